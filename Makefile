@@ -1,0 +1,120 @@
+# The dependency graph of the reproduction:
+#   params/ -> data/ (solvers in bin/) -> figures/ and report/ tables.
+# `make deps figures` on a fresh Debian machine, then `make check`.
+
+.DELETE_ON_ERROR:
+.SUFFIXES:
+.SECONDARY:
+MAKEFLAGS += --no-builtin-rules
+
+CFLAGS = -std=c11 -O2 -Wall -Wextra -pedantic -D_XOPEN_SOURCE=700
+CPPFLAGS = -Isolvers
+LDLIBS_CORE = -llapacke -llapack -lblas -lm
+
+# SANITIZE=1 builds everything with ASan and UBSan into its own tree, so the
+# two builds never mix objects.
+ifeq ($(SANITIZE),1)
+CFLAGS += -g -O1 -fsanitize=address,undefined -fno-omit-frame-pointer
+LDFLAGS += -fsanitize=address,undefined
+BUILD = build/sanitize
+BIN = build/sanitize/bin
+else
+BUILD = build/release
+BIN = bin
+endif
+
+# Only the commit, not "-dirty": editing a parameter file must rebuild what
+# depends on it, not every program and so every output.
+VERSION := $(shell git describe --always --tags 2>/dev/null || echo unknown)
+
+PROGRAMS = fem-frequencies
+CORE_OBJ = $(patsubst solvers/core/%.c,$(BUILD)/core/%.o,\
+             $(wildcard solvers/core/*.c))
+# C unit tests (tests/NAME.c) and shell tests (tests/NAME.sh), in run order.
+C_TESTS = test-modes test-frequencies
+SH_TESTS = test-bad-input check-published
+
+all: $(addprefix $(BIN)/,$(PROGRAMS))
+
+# ---------------------------------------------------------------- build ---
+$(BUILD)/core/%.o: solvers/core/%.c $(wildcard solvers/core/*.h)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<
+
+$(BUILD)/version.stamp: FORCE
+	@mkdir -p $(@D)
+	@echo '$(VERSION)' | cmp -s - $@ || echo '$(VERSION)' > $@
+
+$(BUILD)/core/version.o: solvers/core/version.c $(BUILD)/version.stamp
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -DPROJECT_VERSION='"$(VERSION)"' -c -o $@ $<
+
+$(BUILD)/libcore.a: $(CORE_OBJ)
+	$(AR) rcs $@ $^
+
+$(BUILD)/%.o: solvers/%.c $(wildcard solvers/core/*.h)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<
+
+$(BIN)/%: $(BUILD)/%.o $(BUILD)/libcore.a
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS_$*) $(LDLIBS_CORE)
+
+$(BUILD)/tests/%.o: tests/%.c tests/check.h $(wildcard solvers/core/*.h)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -Itests $(CFLAGS) -c -o $@ $<
+
+$(BUILD)/tests/%: $(BUILD)/tests/%.o $(BUILD)/libcore.a
+	$(CC) $(LDFLAGS) -o $@ $^ -lgsl -lgslcblas -lquadmath $(LDLIBS_CORE)
+
+# ----------------------------------------------------------------- data ---
+data/table3-%.dat: params/table3-%.par $(BIN)/fem-frequencies
+	@mkdir -p $(@D)
+	$(BIN)/fem-frequencies -o $@ $<
+
+# --------------------------------------------------------------- tables ---
+TABLE3_DATA = data/table3-se0.9.dat data/table3-se0.5.dat
+report/table3.md: report/table3.sh tests/published.tsv tests/lookup.awk \
+                  $(TABLE3_DATA)
+	sh report/table3.sh $(TABLE3_DATA) > $@
+
+table3: report/table3.md
+
+# -------------------------------------------------------------- figures ---
+# Every figure is drawn twice by the same script, once per terminal; the
+# PDF's creation date is pinned so that reruns are byte-identical.
+GNUPLOT = SOURCE_DATE_EPOCH=0 gnuplot
+figures/%.pdf: figures/%.gp figures/style.gp
+	$(GNUPLOT) -e "terminal='pdf'; output='$@'" $<
+	sh figures/pin-pdf-date.sh $@
+
+figures/%.png: figures/%.gp figures/style.gp
+	$(GNUPLOT) -e "terminal='png'; output='$@'" $<
+
+FIGURES = fig01
+$(FIGURES): %: figures/%.pdf figures/%.png
+figures: $(FIGURES) table3
+
+# ---------------------------------------------------------------- tests ---
+check: all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(TABLE3_DATA)
+	BIN=$(BIN) TESTBIN=$(BUILD)/tests sh tests/run.sh $(C_TESTS) $(SH_TESTS)
+
+# ----------------------------------------------------------------- deps ---
+DEBIAN_PACKAGES = build-essential libsundials-dev libfftw3-dev libgsl-dev \
+                  liblapacke-dev gnuplot-nox fonts-dejavu-core pandoc
+deps:
+	@missing=$$(for p in $(DEBIAN_PACKAGES); do \
+	    dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | \
+	    grep -q 'install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	    sudo=; [ "$$(id -u)" = 0 ] || sudo=sudo; \
+	    echo "installing:" $$missing; \
+	    $$sudo apt-get update -q && \
+	    DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -q $$missing; \
+	fi
+
+clean:
+	rm -rf build bin data/*.dat figures/*.pdf figures/*.png report/table*.md
+
+FORCE:
+.PHONY: all check deps clean figures table3 $(FIGURES) FORCE

@@ -1,0 +1,44 @@
+# Figure 1. System model: a cantilever beam (length l, EI, rho A) carrying a
+# mass m that slides along it, held by a virtual spring k about s_e; s is
+# the arclength position of the mass and v(x, t) the deflection.
+width = 14; height = 7.5
+load "figures/style.gp"
+unset border; unset tics
+set xrange [-0.25:1.2]; set yrange [-0.28:0.32]
+set size ratio -1
+set lmargin 0; set rmargin 0; set tmargin 0; set bmargin 0
+
+# Deflected beam: the first cantilever mode shape (k_1 = 1.8751), scaled.
+k = 1.87510407
+r = (cos(k) + cosh(k)) / (sin(k) + sinh(k))
+phi(x) = cosh(k*x) - cos(k*x) - r*(sinh(k*x) - sin(k*x))
+v(x) = 0.06 * phi(x)
+s = 0.62                                  # position of the mass
+
+# Wall with hatching
+set object 1 rect from -0.06, -0.2 to 0, 0.2 fc rgb "#d8d8d8" fs solid noborder behind
+do for [i = 0:7] {
+    set arrow from -0.06, -0.2 + i*0.05 to 0, -0.15 + i*0.05 nohead lw 0.6
+}
+set arrow from 0, -0.2 to 0, 0.2 nohead lw 1.2
+# Undeformed axis and coordinates
+set arrow from 0, 0 to 1.12, 0 lw 0.7 dt 2 size 0.02, 20
+set label "x" at 1.13, -0.015
+set arrow from 0.92, 0 to 0.92, v(0.92) lw 0.7 size 0.015, 20 filled
+set label "v(x,t)" at 0.93, 0.06
+set arrow from 0, -0.12 to s, -0.12 lw 0.7 size 0.015, 20 filled
+set label "s(t)" at s/2 - 0.03, -0.15
+set arrow from 0, -0.21 to 1, -0.21 heads lw 0.7 size 0.015, 90
+set label "l" at 0.5, -0.24
+set label "EI, {/Symbol r}A" at 0.25, 0.07
+# The mass: a block normal to the beam at x = s
+slope = atan(0.06 * 0.5 * (phi(s + 0.01) - phi(s - 0.01)) / 0.01 * 2)
+set object 2 rect center s, v(s) + 0.03 size 0.08, 0.05 fc rgb "#ffffff" fs solid border lc rgb "#000000" lw 1.0 front
+set label "m" at s - 0.012, v(s) + 0.03 front
+# The virtual spring from the clamp to the mass, drawn as a zigzag above the beam
+set label "k" at 0.3, 0.2
+set samples 400
+zig(x) = x < 0.04 || x > s - 0.09 ? 0 : 0.025 * (2 * abs(2 * ((x - 0.04) / 0.05 - floor((x - 0.04) / 0.05 + 0.5))) - 1) * 1
+plot [0:1] v(x) w l lw 3 lc rgb "#000000", \
+     [0:s - 0.04] v(x) + 0.14 + zig(x) w l lw 0.9 lc rgb "#000000", \
+     "+" using (s - 0.04):(v(s) + 0.14):(0):(v(s) + 0.03 - v(s) - 0.14 + 0.025) every ::0::0 with vectors nohead lw 0.9 lc rgb "#000000"

@@ -1,0 +1,27 @@
+# Shared figure conventions, loaded at the top of every figures/figNN.gp
+# after it sets width and height (cm).  Make passes terminal ('pdf' or 'png')
+# and output.  One font for every figure, from Debian's fonts-dejavu-core.
+if (!exists("width")) width = 16
+if (!exists("height")) height = 10
+font = "DejaVu Sans,9"
+if (terminal eq "pdf") {
+    set terminal pdfcairo enhanced color font font size width cm, height cm \
+        linewidth 1
+} else {
+    # 75 pixels per cm; text scaled to match the PDF's proportions
+    set terminal pngcairo enhanced color font "DejaVu Sans,12" \
+        size int(width * 75), int(height * 75) linewidth 1.5
+}
+set output output
+set encoding utf8
+set datafile commentschars "#"
+set datafile columnheaders
+set border lw 0.8
+set tics nomirror out scale 0.6
+set key noautotitle
+set style line 1 lc rgb "#000000" lw 1.2
+set style line 2 lc rgb "#1f5fa8" lw 1.2
+set style line 3 lc rgb "#b8321a" lw 1.2
+set style line 4 lc rgb "#2a8a3e" lw 1.2
+set style line 5 lc rgb "#7a7a7a" lw 1.0 dt 2
+set palette gray negative

@@ -1,0 +1,42 @@
+#!/bin/sh
+# Table 3 as Markdown: our frequencies for each case, beside the published
+# values of tests/published.tsv (the one place they are kept).
+# Usage: sh report/table3.sh data/table3-*.dat > report/table3.md
+published() { # file column row -> published value or empty
+    awk -F '\t' -v f="$1" -v c="$2" -v r="$3" \
+        '$8 == f && $9 == c && $10 == r { print $4 }' tests/published.tsv
+}
+value() { awk -v column="$2" -v row="$3" -f tests/lookup.awk "$1"; }
+
+echo "# Table 3. Beam frequencies by finite elements and the one-mode equation"
+echo
+echo "Non-dimensional angular frequencies (eq. 1) of the cantilever carrying"
+echo "the mass m at s_e. *FEM*: $(awk '/^# elements =/ {print $4; exit}' "$1") C2 quintic elements"
+echo "(fem-frequencies). *Exact*: the frequency equation of the beam with a"
+echo "point mass. *Galerkin*: eq. (4) linearised with the modes of the"
+echo "parameter file. *Published*: Table 3 as read in NOTES.md. Differences"
+echo "are FEM minus published; the verdicts are in the report's verdict table."
+for f in "$@"; do
+    m=$(awk '/^# m =/ {print $4; exit}' "$f")
+    se=$(awk '/^# se =/ {print $4; exit}' "$f")
+    modes=$(awk '/^# modes =/ {print $4; exit}' "$f")
+    echo
+    echo "## m = $m, s_e = $se ($f)"
+    echo
+    echo "| n | FEM | exact | Galerkin ($modes modes) | published | FEM - published |"
+    echo "|---|---|---|---|---|---|"
+    awk '!/^#/' "$f" | tail -n +2 | while read -r n fem exact gal; do
+        p=$(published "$f" fem "$n")
+        if [ -n "$p" ]; then
+            d=$(awk -v a="$fem" -v b="$p" 'BEGIN { printf "%+.1e", a - b }')
+        else
+            p="(not printed)"; d=""
+        fi
+        printf '| %s | %.6f | %.6f | %.6f | %s | %s |\n' "$n" "$fem" "$exact" "$gal" "$p" "$d"
+    done
+    w=$(value "$f" '#omega1_onemode' -)
+    p=$(published "$f" '#omega1_onemode' -)
+    d=$(awk -v a="$w" -v b="$p" 'BEGIN { printf "%+.1e", a - b }')
+    echo
+    printf 'One-mode omega_1, eq. (10): %.6f (published %s, difference %s).\n' "$w" "$p" "$d"
+done

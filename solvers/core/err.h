@@ -1,0 +1,29 @@
+/* Error reporting shared by every program.
+ *
+ * Two exit statuses: EXIT_INPUT (2) for anything the user can fix in the
+ * input (parameters, files, options), EXIT_RUNTIME (1) for failures of the
+ * computation itself (solver gave up, non-finite result).  Both paths run the
+ * atexit cleanup that removes a half-written output file, so no program
+ * leaves one behind.
+ */
+#ifndef CORE_ERR_H
+#define CORE_ERR_H
+
+#include <stdnoreturn.h>
+
+enum { EXIT_RUNTIME = 1, EXIT_INPUT = 2 };
+
+/* Set once from main(); prefixes every message. */
+void err_set_program(const char *name);
+const char *err_program(void);
+
+noreturn void die_input(const char *fmt, ...)
+    __attribute__((format(printf, 1, 2)));
+noreturn void die_runtime(const char *fmt, ...)
+    __attribute__((format(printf, 1, 2)));
+void warn(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+/* The temporary file that must disappear if the program dies, or NULL. */
+void err_guard_file(const char *tmp_path);
+
+#endif

@@ -1,0 +1,31 @@
+/* Data files: `#` header lines (program, version, every effective
+ * parameter, results), one line naming the columns, then rows printed with
+ * %.17g so that every double round-trips.  A file is written under a
+ * temporary name in the same directory and renamed into place on success, so
+ * a run that fails or is interrupted never leaves a partial file. */
+#ifndef CORE_OUT_H
+#define CORE_OUT_H
+
+#include <stdio.h>
+
+struct params;
+struct out;
+
+/* path NULL or "-": standard output. */
+struct out *out_open(const char *path);
+FILE *out_file(struct out *o);
+
+/* `# program version` and the parameter header. */
+void out_begin(struct out *o, const char *program, const struct params *p);
+void out_comment(struct out *o, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+/* `# result name = value`: a computed scalar a reader can pick up. */
+void out_result(struct out *o, const char *name, double value);
+/* The column line, names separated by blanks. */
+void out_columns(struct out *o, const char *names);
+/* A row; a NaN or infinity stops the program instead of being written. */
+void out_row(struct out *o, int n, const double *values);
+/* Flushes, checks for write errors and moves the file into place. */
+void out_close(struct out *o);
+
+#endif

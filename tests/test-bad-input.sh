@@ -1,0 +1,73 @@
+#!/bin/sh
+# Every error path of the parameter handling and of fem-frequencies: exit
+# status 2, a message naming file, line or key and the reason, and no output
+# file (nor a temporary one) left behind.
+: "${BIN:=bin}"
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+
+# expect NAME REGEX PROGRAM ARGS...: runs PROGRAM -o $dir/out ARGS...
+expect() {
+    name=$1 pattern=$2 prog=$3; shift 3
+    "$BIN/$prog" -o "$dir/out" "$@" >"$dir/stdout" 2>"$dir/stderr"
+    rc=$?
+    left=$(ls "$dir" | grep -v -e '^stdout$' -e '^stderr$' -e '\.par$')
+    if [ "$rc" -eq 2 ] && grep -Eq -- "$pattern" "$dir/stderr" && [ -z "$left" ]; then
+        echo "PASS $name"
+    else
+        echo "FAIL $name: status $rc, files left: '${left}', stderr:"
+        sed 's/^/     /' "$dir/stderr"
+    fi
+    rm -f "$dir/out"*
+}
+par() { printf '%s\n' "$@" > "$dir/case.par"; }
+
+F=fem-frequencies
+par 'm = 1' 'se = 0.5'
+expect "missing file is named" "nosuch.par: cannot open" $F "$dir/nosuch.par"
+expect "unknown option" "unknown option '-x'" $F -x "$dir/case.par"
+expect "unknown key on the command line" "argument 1: key 'mass': unknown key" $F "$dir/case.par" mass=2
+expect "vocabulary key the program does not use" "key 'sigma': not used by fem-frequencies" $F "$dir/case.par" sigma=0
+expect "second positional argument" "unexpected argument" $F "$dir/case.par" other.par
+par 'm = 1'
+expect "missing required key" "required key 'se'.*missing" $F "$dir/case.par"
+par 'm = 1' 'se = 0.5' 'colour = red'
+expect "unknown key in a file names file and line" "case.par:3: key 'colour': unknown key" $F "$dir/case.par"
+par 'm = 1' 'se = 0.5' 'm = 2'
+expect "duplicate key names both lines" "case.par:3: key 'm': given twice \(first at line 1\)" $F "$dir/case.par"
+par 'm = 1' 'se'
+expect "line without '='" "case.par:2: expected 'key = value'" $F "$dir/case.par"
+par 'M = 1' 'se = 0.5'
+expect "malformed key" "case.par:1: 'M' is not a valid key" $F "$dir/case.par"
+for bad in '1e' 'nan' 'inf' '' '0.5x' '1e400' '1e-400' '0x'; do
+    par "m = $bad" 'se = 0.5'
+    case "$bad" in
+        1e|0.5x|0x) why="trailing characters";; nan|inf) why="not a finite number";;
+        '') why="empty value";; 1e400) why="overflows";; 1e-400) why="underflows";;
+    esac
+    expect "malformed number '$bad'" "case.par:1: key 'm' = '$bad': $why" $F "$dir/case.par"
+done
+par 'm = 1' 'se = 0.5'
+expect "negative mass" "key 'm' = '-1': out of range \[0," $F "$dir/case.par" m=-1
+expect "s_e beyond the free end" "argument 1: key 'se' = '1.5': out of range \[0, 1\]" $F "$dir/case.par" se=1.5
+expect "s_e before the clamp" "key 'se' = '-0.1': out of range" $F "$dir/case.par" se=-0.1
+expect "fractional element count" "key 'elements' = '2.5': not a whole number" $F "$dir/case.par" elements=2.5
+expect "zero elements" "key 'elements' = '0': out of range" $F "$dir/case.par" elements=0
+expect "too many frequencies" "key 'frequencies' = '41': out of range" $F "$dir/case.par" frequencies=41
+expect "fewer modes than frequencies" "key 'modes' = '2': .*at least as many modes" $F "$dir/case.par" modes=2
+expect "too few elements for the frequencies" "key 'elements' = '1': .*fewer unknowns" $F "$dir/case.par" elements=1 frequencies=4
+expect "unwritable output directory" "cannot create" $F "$dir/case.par" -o "$dir/no/such/dir/out"
+
+# A good run writes exactly the file, with no temporary left beside it.
+"$BIN/$F" -o "$dir/good.dat" "$dir/case.par" 2>/dev/null
+if [ -s "$dir/good.dat" ] && [ "$(ls "$dir" | grep -c 'good.dat')" -eq 1 ]; then
+    echo "PASS a good run leaves exactly its output file"
+else
+    echo "FAIL a good run leaves exactly its output file: $(ls "$dir")"
+fi
+# --help is a success and lists every parameter the program takes.
+if "$BIN/$F" --help | grep -q 'elements' && "$BIN/$F" --help >/dev/null; then
+    echo "PASS --help lists the parameters and exits 0"
+else
+    echo "FAIL --help"
+fi
