@@ -9,7 +9,7 @@ MAKEFLAGS += --no-builtin-rules
 
 CFLAGS = -std=c11 -O2 -Wall -Wextra -pedantic -D_XOPEN_SOURCE=700
 CPPFLAGS = -Isolvers
-LDLIBS_CORE = -llapacke -llapack -lblas -lm
+LDLIBS_CORE = -lgsl -lgslcblas -llapacke -llapack -lblas -lm
 
 # SANITIZE=1 builds everything with ASan and UBSan into its own tree, so the
 # two builds never mix objects.
@@ -27,11 +27,11 @@ endif
 # depends on it, not every program and so every output.
 VERSION := $(shell git describe --always --tags 2>/dev/null || echo unknown)
 
-PROGRAMS = fem-frequencies
+PROGRAMS = fem-frequencies perturb-elliptic
 CORE_OBJ = $(patsubst solvers/core/%.c,$(BUILD)/core/%.o,\
              $(wildcard solvers/core/*.c))
 # C unit tests (tests/NAME.c) and shell tests (tests/NAME.sh), in run order.
-C_TESTS = test-modes test-frequencies
+C_TESTS = test-modes test-frequencies test-perturb
 SH_TESTS = test-bad-input check-published
 
 all: $(addprefix $(BIN)/,$(PROGRAMS))

@@ -93,6 +93,8 @@ void out_row(struct out *o, int n, const double *values)
     o->rows++;
 }
 
+void out_break(struct out *o) { fputc('\n', o->fp); }
+
 void out_close(struct out *o)
 {
     const char *name = o->path ? o->path : "standard output";
