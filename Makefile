@@ -65,12 +65,16 @@ $(BUILD)/tests/%.o: tests/%.c tests/check.h $(wildcard solvers/core/*.h)
 	$(CC) $(CPPFLAGS) -Itests $(CFLAGS) -c -o $@ $<
 
 $(BUILD)/tests/%: $(BUILD)/tests/%.o $(BUILD)/libcore.a
-	$(CC) $(LDFLAGS) -o $@ $^ -lgsl -lgslcblas -lquadmath $(LDLIBS_CORE)
+	$(CC) $(LDFLAGS) -o $@ $^ -lquadmath $(LDLIBS_CORE)
 
 # ----------------------------------------------------------------- data ---
 data/table3-%.dat: params/table3-%.par $(BIN)/fem-frequencies
 	@mkdir -p $(@D)
-	$(BIN)/fem-frequencies -o $@ $<
+	$(BIN)/fem-frequencies -q -o $@ $<
+
+data/pm1-%.dat: params/pm1-%.par $(BIN)/perturb-elliptic
+	@mkdir -p $(@D)
+	$(BIN)/perturb-elliptic -q -o $@ $<
 
 # --------------------------------------------------------------- tables ---
 TABLE3_DATA = data/table3-se0.9.dat data/table3-se0.5.dat
@@ -91,13 +95,26 @@ figures/%.pdf: figures/%.gp figures/style.gp
 figures/%.png: figures/%.gp figures/style.gp
 	$(GNUPLOT) -e "terminal='png'; output='$@'" $<
 
-FIGURES = fig01
+FIGURES = fig01 fig06 fig07 fig08 fig09 fig10 fig11 fig12 fig13
 $(FIGURES): %: figures/%.pdf figures/%.png
+# What each figure plots (the scripts also read their parameter files).
+fig_data = $(foreach f,$1,figures/$f.pdf figures/$f.png)
+$(call fig_data,fig06 fig10): data/pm1-sigma-beam.dat params/pm1-sigma-beam.par
+$(call fig_data,fig07 fig11): data/pm1-sigma-mass.dat params/pm1-sigma-mass.par
+$(call fig_data,fig08 fig12): data/pm1-se-beam.dat params/pm1-se-beam.par
+$(call fig_data,fig09 fig13): data/pm1-se-mass.dat params/pm1-se-mass.par
 figures: $(FIGURES) table3
 
 # ---------------------------------------------------------------- tests ---
 check: all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(TABLE3_DATA)
 	BIN=$(BIN) TESTBIN=$(BUILD)/tests sh tests/run.sh $(C_TESTS) $(SH_TESTS)
+
+# ---------------------------------------------------------------- bench ---
+# Performance is measured here, never in the tests: each benchmark times
+# its baseline in the same process and reports a ratio.
+BENCHES = bench-perturb
+bench: $(addprefix $(BUILD)/tests/,$(BENCHES))
+	@for b in $(BENCHES); do $(BUILD)/tests/$$b || exit 1; done
 
 # ----------------------------------------------------------------- deps ---
 DEBIAN_PACKAGES = build-essential libsundials-dev libfftw3-dev libgsl-dev \
@@ -117,4 +134,4 @@ clean:
 	rm -rf build bin data/*.dat figures/*.pdf figures/*.png report/table*.md
 
 FORCE:
-.PHONY: all check deps clean figures table3 $(FIGURES) FORCE
+.PHONY: all bench check deps clean figures table3 $(FIGURES) FORCE

@@ -25,3 +25,12 @@ set style line 3 lc rgb "#b8321a" lw 1.2
 set style line 4 lc rgb "#2a8a3e" lw 1.2
 set style line 5 lc rgb "#7a7a7a" lw 1.0 dt 2
 set palette gray negative
+
+# Curves of a sweep are selected by value, since gnuplot maps column names
+# only in the first data block: pick("m", 0.4, "tau_b").
+pick(key, value, name) = (column(key) == value ? column(name) : NaN)
+# A value of a parameter file, lists as blank-separated words, so that a
+# figure plots exactly the masses its parameter file swept.
+param(file, key) = system(sprintf("sed -n 's/^%s *= *//p' %s | sed 's/#.*//; s/,/ /g'", key, file))
+# The n-th of N curves: a hue ramp from red to blue.
+ramp(n, N) = hsv2rgb(0.75 * (n - 1) / (N > 1 ? N - 1 : 1), 0.85, 0.75)

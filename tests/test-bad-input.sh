@@ -58,6 +58,25 @@ expect "fewer modes than frequencies" "key 'modes' = '2': .*at least as many mod
 expect "too few elements for the frequencies" "key 'elements' = '1': .*fewer unknowns" $F "$dir/case.par" elements=1 frequencies=4
 expect "unwritable output directory" "cannot create" $F "$dir/case.par" -o "$dir/no/such/dir/out"
 
+P=perturb-elliptic
+par 'm = 1' 'se = 0.5' 'sigma = -0.0002'
+expect "perturb: both initial-value pairs" "give either p10, p20 or s0, vt0, not both" $P "$dir/case.par" p10=1e-5 p20=0.05 s0=0.5
+expect "perturb: half a pair" "required key 'vt0' is missing" $P "$dir/case.par" s0=0.50001
+expect "perturb: no initial values" "required key 'p10' is missing" $P "$dir/case.par"
+expect "perturb: far from 1:2 resonance" "key 'sigma' = '2': .*too far from 1:2" $P "$dir/case.par" p10=1e-5 p20=0.05 sigma=2
+expect "perturb: nu1 <= 0 (sigma < -2 omega1)" "key 'sigma' = '-6': .*too far from 1:2" $P "$dir/case.par" p10=1e-5 p20=0.05 sigma=-6
+expect "perturb: m = 0" "key 'sigma' = .*m = 0: the beam does not feel the mass" $P "$dir/case.par" p10=1e-5 p20=0.05 m=0
+expect "perturb: mass at the clamp" "s_e = 0: the mass sits at the clamp" $P "$dir/case.par" p10=1e-5 p20=0.05 se=0
+expect "perturb: no motion" "p10 = p20 = 0: no motion" $P "$dir/case.par" p10=0 p20=0
+expect "perturb: unknown run" "key 'run' = 'all': must be one of summary|history|sweep" $P "$dir/case.par" run=all
+expect "perturb: unknown phases" "key 'phases' = 'paper': must be one of exact|eq41" $P "$dir/case.par" phases=paper
+expect "perturb: sweep without its variable" "run = sweep needs 'sweep'" $P "$dir/case.par" p10=1e-5 p20=0.05 run=sweep m_list=1
+expect "perturb: se sweep off the beam" "key 'sweep_max' = '1.2': s_e must stay on the beam" $P "$dir/case.par" p10=1e-5 p20=0.05 run=sweep sweep=se m_list=1 sweep_min=0.1 sweep_max=1.2
+expect "perturb: sweep reaching invalid sigma" "key 'm_list' = '1': at m = 1, sigma = 3: .*too far" $P "$dir/case.par" p10=1e-5 p20=0.05 run=sweep sweep=sigma m_list=1 sweep_min=-0.1 sweep_max=3 sweep_points=2
+expect "perturb: empty mass list" "key 'm_list' = '': empty value|key 'm_list' = '': empty list" $P "$dir/case.par" p10=1e-5 p20=0.05 run=sweep sweep=sigma m_list= sweep_min=0 sweep_max=0.1
+expect "perturb: negative mass in the list" "key 'm_list' = '1, -1': out of range" $P "$dir/case.par" p10=1e-5 p20=0.05 run=sweep sweep=sigma "m_list=1, -1" sweep_min=0 sweep_max=0.1
+expect "perturb: non-positive dt_out" "key 'dt_out' = '0': out of range \(0," $P "$dir/case.par" p10=1e-5 p20=0.05 run=history dt_out=0
+
 # A good run writes exactly the file, with no temporary left beside it.
 "$BIN/$F" -o "$dir/good.dat" "$dir/case.par" 2>/dev/null
 if [ -s "$dir/good.dat" ] && [ "$(ls "$dir" | grep -c 'good.dat')" -eq 1 ]; then

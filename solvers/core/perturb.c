@@ -8,9 +8,11 @@
 
 void pm1_coefficients(double m, double se, struct pm1_coef *c)
 {
-    struct mode md;
+    /* Sweeps over s_e call this once a point: find k1 once. */
+    static struct mode md;
     double d[4], tip[4];
-    mode_init(&md, 1);
+    if (md.k == 0)
+        mode_init(&md, 1);
     mode_eval(&md, se, d);
     mode_eval(&md, 1, tip);
     double modal_mass = 1 + m * d[0] * d[0];

@@ -1,0 +1,13 @@
+# Figure 10. Beating period tau_b, 1:2 IR, s_e = 0.5, s10 = 0.00001,
+# vt0 = 0.1, against sigma, one curve per m.
+width = 16; height = 9
+load "figures/style.gp"
+file = "data/pm1-sigma-beam.dat"
+masses = param("params/pm1-sigma-beam.par", "m_list")
+N = words(masses)
+set title "Figure 10. Beat period, beam-started (s_{10} = 10^{-5}, v_{t0} = 0.1, s_e = 0.5)"
+set key right top font ",8"
+set xlabel "{/Symbol s}"; set ylabel "{/Symbol t}_b"
+set logscale y
+plot for [i = 1:N] file using "sigma":(pick("m", real(word(masses, i)), "tau_b")) \
+     with lines lw 1.2 lc rgb ramp(i, N) title "m = ".word(masses, i)

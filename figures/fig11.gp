@@ -1,0 +1,18 @@
+# Figure 11. Beating period tau_b, 1:2 IR, s_e = 0.5, s10 = 0.03,
+# vt0 = 0.00001, against sigma: (a) m = 0.1-0.5, (b) m = 0.6-1.0.
+width = 16; height = 12
+load "figures/style.gp"
+file = "data/pm1-sigma-mass.dat"
+masses = param("params/pm1-sigma-mass.par", "m_list")
+N = words(masses)
+half = N / 2
+set multiplot layout 2, 1 title "Figure 11. Beat period, mass-started (s_{10} = 0.03, v_{t0} = 10^{-5}, s_e = 0.5)"
+set key right top font ",8"
+set ylabel "{/Symbol t}_b"; set logscale y
+set label 1 "(a)" at graph 0.02, 0.9
+plot for [i = 1:half] file using "sigma":(pick("m", real(word(masses, i)), "tau_b")) \
+     with lines lw 1.2 lc rgb ramp(i, N) title "m = ".word(masses, i)
+set label 1 "(b)"; set xlabel "{/Symbol s}"
+plot for [i = half + 1:N] file using "sigma":(pick("m", real(word(masses, i)), "tau_b")) \
+     with lines lw 1.2 lc rgb ramp(i, N) title "m = ".word(masses, i)
+unset multiplot
