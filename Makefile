@@ -9,7 +9,10 @@ MAKEFLAGS += --no-builtin-rules
 
 CFLAGS = -std=c11 -O2 -Wall -Wextra -pedantic -D_XOPEN_SOURCE=700
 CPPFLAGS = -Isolvers
-LDLIBS_CORE = -lgsl -lgslcblas -llapacke -llapack -lblas -lm
+SUNDIALS = -lsundials_cvode -lsundials_sunlinsoldense \
+           -lsundials_sunmatrixdense -lsundials_nvecserial
+# Debian ships no pkg-config file for SUNDIALS: linked explicitly.
+LDLIBS_CORE = $(SUNDIALS) -lgsl -lgslcblas -llapacke -llapack -lblas -lm
 
 # SANITIZE=1 builds everything with ASan and UBSan into its own tree, so the
 # two builds never mix objects.
@@ -27,11 +30,11 @@ endif
 # depends on it, not every program and so every output.
 VERSION := $(shell git describe --always --tags 2>/dev/null || echo unknown)
 
-PROGRAMS = fem-frequencies perturb-elliptic
+PROGRAMS = fem-frequencies perturb-elliptic galerkin-integrate
 CORE_OBJ = $(patsubst solvers/core/%.c,$(BUILD)/core/%.o,\
              $(wildcard solvers/core/*.c))
 # C unit tests (tests/NAME.c) and shell tests (tests/NAME.sh), in run order.
-C_TESTS = test-modes test-frequencies test-perturb
+C_TESTS = test-modes test-frequencies test-perturb test-galerkin
 SH_TESTS = test-bad-input check-published
 
 all: $(addprefix $(BIN)/,$(PROGRAMS))
@@ -76,6 +79,19 @@ data/pm1-%.dat: params/pm1-%.par $(BIN)/perturb-elliptic
 	@mkdir -p $(@D)
 	$(BIN)/perturb-elliptic -q -o $@ $<
 
+# The time histories of Figures 2-5 and 14-17: one parameter file per case
+# feeds the numerical model and the perturbation solution.
+CASES = fig02-03 fig04-05 fig14-15 fig16-17
+data/%-numerical.dat: params/%.par $(BIN)/galerkin-integrate
+	@mkdir -p $(@D)
+	$(BIN)/galerkin-integrate -q -o $@ $<
+
+data/%-perturbation.dat: params/%.par $(BIN)/perturb-elliptic
+	@mkdir -p $(@D)
+	$(BIN)/perturb-elliptic -q -o $@ $<
+
+histories: $(foreach c,$(CASES),data/$c-numerical.dat data/$c-perturbation.dat)
+
 # --------------------------------------------------------------- tables ---
 TABLE3_DATA = data/table3-se0.9.dat data/table3-se0.5.dat
 report/table3.md: report/table3.sh tests/published.tsv tests/lookup.awk \
@@ -112,7 +128,7 @@ check: all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(TABLE3_DATA)
 # ---------------------------------------------------------------- bench ---
 # Performance is measured here, never in the tests: each benchmark times
 # its baseline in the same process and reports a ratio.
-BENCHES = bench-perturb
+BENCHES = bench-perturb bench-galerkin
 bench: $(addprefix $(BUILD)/tests/,$(BENCHES))
 	@for b in $(BENCHES); do $(BUILD)/tests/$$b || exit 1; done
 
@@ -134,4 +150,4 @@ clean:
 	rm -rf build bin data/*.dat figures/*.pdf figures/*.png report/table*.md
 
 FORCE:
-.PHONY: all bench check deps clean figures table3 $(FIGURES) FORCE
+.PHONY: all bench check deps clean figures histories table3 $(FIGURES) FORCE

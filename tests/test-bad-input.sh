@@ -77,6 +77,38 @@ expect "perturb: empty mass list" "key 'm_list' = '': empty value|key 'm_list' =
 expect "perturb: negative mass in the list" "key 'm_list' = '1, -1': out of range" $P "$dir/case.par" p10=1e-5 p20=0.05 run=sweep sweep=sigma "m_list=1, -1" sweep_min=0 sweep_max=0.1
 expect "perturb: non-positive dt_out" "key 'dt_out' = '0': out of range \(0," $P "$dir/case.par" p10=1e-5 p20=0.05 run=history dt_out=0
 
+G=galerkin-integrate
+par 'm = 1' 'se = 0.9' 's0 = 0.90001' 'vt0 = 0.1' 'omega_from = fem' 't_end = 1'
+expect "galerkin: unknown model" "key 'model' = 'nm4': must be one of nm1\|nm\|lagrangian" $G "$dir/case.par" model=nm4
+expect "galerkin: zero modes" "key 'modes' = '0': out of range \[1, 40\]" $G "$dir/case.par" modes=0
+expect "galerkin: too many modes" "key 'modes' = '41': out of range" $G "$dir/case.par" modes=41
+expect "galerkin: zero rtol" "key 'rtol' = '0': out of range" $G "$dir/case.par" rtol=0
+expect "galerkin: negative atol" "key 'atol' = '-1e-12': out of range" $G "$dir/case.par" atol=-1e-12
+expect "galerkin: s0 beyond the free end" "key 's0' = '1.2': out of range" $G "$dir/case.par" s0=1.2
+expect "galerkin: s0 at the tip" "key 's0' = '1': the mass must start strictly inside" $G "$dir/case.par" s0=1
+expect "galerkin: se at the clamp" "key 'se' = '0': the mass must rest strictly inside" $G "$dir/case.par" se=0
+expect "galerkin: omega and omega_from" "give omega or omega_from, not both" $G "$dir/case.par" omega=3
+expect "galerkin: dt_out beyond t_end" "key 'dt_out' = '2': longer than t_end" $G "$dir/case.par" dt_out=2
+expect "galerkin: unknown method" "key 'method' = 'rk4': must be one of adams\|bdf" $G "$dir/case.par" method=rk4
+par 'm = 1' 'se = 0.9' 's0 = 0.90001' 'vt0 = 0.1' 't_end = 1'
+expect "galerkin: missing omega" "required key 'omega' \(or 'omega_from'\) is missing" $G "$dir/case.par"
+# Failures of the computation itself: exit status 1, a message, no file.
+expect_runtime() {
+    name=$1 pattern=$2; shift 2
+    "$BIN/$G" -q -o "$dir/out" "$@" >"$dir/stdout" 2>"$dir/stderr"
+    rc=$?
+    left=$(ls "$dir" | grep -v -e '^stdout$' -e '^stderr$' -e '\.par$')
+    if [ "$rc" -eq 1 ] && grep -Eq -- "$pattern" "$dir/stderr" && [ -z "$left" ]; then
+        echo "PASS $name"
+    else
+        echo "FAIL $name: status $rc, files left: '${left}'"; sed 's/^/     /' "$dir/stderr"
+    fi
+    rm -f "$dir/out"*
+}
+expect_runtime "galerkin: the mass leaves the beam" "the mass left the beam \(s = 1\) at t = " model=nm m=1 se=0.95 s0=0.999 vt0=0.3 omega=1 t_end=50
+expect_runtime "galerkin: singular accelerations" "became singular .*reduce vt0" model=nm m=1 se=0.95 s0=0.999 vt0=0.9 omega=1 t_end=50
+expect_runtime "galerkin: too much work" "CV_TOO_MUCH_WORK: more than max_steps steps .*raise max_steps" model=nm m=1 se=0.5 s0=0.5 vt0=0.1 omega=5 t_end=10 dt_out=10 max_steps=10
+
 # A good run writes exactly the file, with no temporary left beside it.
 "$BIN/$F" -o "$dir/good.dat" "$dir/case.par" 2>/dev/null
 if [ -s "$dir/good.dat" ] && [ "$(ls "$dir" | grep -c 'good.dat')" -eq 1 ]; then

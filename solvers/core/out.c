@@ -5,6 +5,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "err.h"
@@ -38,6 +39,11 @@ struct out *out_open(const char *path)
     int fd = mkstemp(o->tmp);
     if (fd < 0)
         die_input("%s: cannot create: %s", path, strerror(errno));
+    /* mkstemp makes the file private; the output is an ordinary file */
+    mode_t mask = umask(0);
+    umask(mask);
+    if (fchmod(fd, 0666 & ~mask) != 0)
+        die_runtime("%s: %s", path, strerror(errno));
     err_guard_file(o->tmp);
     o->fp = fdopen(fd, "w");
     if (!o->fp)

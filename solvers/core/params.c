@@ -40,6 +40,11 @@ static const struct par_def vocabulary[] = {
     {"p10", PAR_REAL, -1, 1, 0, NULL, "initial mass amplitude, eq. (19)"},
     {"p20", PAR_REAL, -1, 1, 0, NULL, "initial beam amplitude, eq. (19)"},
     {"model", PAR_WORD, 0, 0, 0, "nm1|nm|lagrangian", "Galerkin model"},
+    {"omega_from", PAR_WORD, 0, 0, 0, "onemode|fem|galerkin",
+     "omega = 2 omega_1 with omega_1 from eq. (10), the FEM or the Galerkin "
+     "model (instead of omega)"},
+    {"method", PAR_WORD, 0, 0, 0, "adams|bdf", "CVODE's linear multistep "
+     "method"},
     {"modes", PAR_INT, 1, MODES_MAX, 0, NULL, "number of cantilever modes"},
     {"elements", PAR_INT, 1, 2000, 0, NULL, "number of finite elements"},
     {"frequencies", PAR_INT, 1, MODES_MAX, 0, NULL,
@@ -59,6 +64,8 @@ static const struct par_def vocabulary[] = {
      "number of equally spaced values"},
     {"m_list", PAR_LIST, 0, INFINITY, 0, NULL,
      "mass ratios, one sweep (data block) each"},
+    {"max_steps", PAR_INT, 1, 1e12, 0, NULL,
+     "most solver steps in one output interval"},
     {"rtol", PAR_REAL, 1e-15, 0.1, 0, NULL, "relative tolerance"},
     {"atol", PAR_REAL, 0, 1, MIN_OPEN, NULL, "absolute tolerance"},
 };

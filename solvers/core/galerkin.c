@@ -1,0 +1,139 @@
+#include "galerkin.h"
+
+#include <math.h>
+
+#include "perturb.h"
+
+void galerkin_init(struct galerkin *g, enum galerkin_model model, int modes,
+                   double m, double se, double omega)
+{
+    g->model = model;
+    g->n = model == MODEL_NM1 ? 1 : modes;
+    g->m = m;
+    g->se = se;
+    g->omega = omega;
+    for (int i = 0; i < g->n; i++) {
+        double d[4];
+        mode_init(&g->mode[i], i + 1);
+        g->k4[i] = pow(g->mode[i].k, 4);
+        mode_eval(&g->mode[i], 1, d);
+        g->phi_tip[i] = d[0];
+    }
+    struct pm1_coef c;
+    pm1_coefficients(m, se, &c);
+    g->c1 = c.c1;
+    g->c2 = c.c2;
+    g->omega1 = c.omega1;
+}
+
+int galerkin_size(const struct galerkin *g) { return 2 * g->n + 2; }
+
+void galerkin_initial(const struct galerkin *g, double s0, double vt0,
+                      double *y)
+{
+    for (int i = 0; i < galerkin_size(g); i++)
+        y[i] = 0;
+    y[0] = g->model == MODEL_NM1 ? s0 - g->se : s0;
+    y[2] = 0.5 * vt0;
+}
+
+static int rhs_nm1(const struct galerkin *g, const double *y, double *f)
+{
+    double x = y[0], xd = y[1], a = y[2], ad = y[3];
+    double mc2 = g->m * g->c2;
+    /* [1, c1 a; m c2 a, 1 + 2 m c2 x] (x'', a'') = (r1, r2) */
+    double r1 = -g->omega * g->omega * x;
+    double r2 = -g->omega1 * g->omega1 * a - 2 * mc2 * xd * ad;
+    double a11 = 1, a12 = g->c1 * a, a21 = mc2 * a, a22 = 1 + 2 * mc2 * x;
+    double det = a11 * a22 - a12 * a21;
+    if (!(fabs(det) > 1e-12))
+        return -1;
+    f[0] = xd;
+    f[1] = (r1 * a22 - a12 * r2) / det;
+    f[2] = ad;
+    f[3] = (a11 * r2 - a21 * r1) / det;
+    return 0;
+}
+
+/* phi, phi', phi'' of every mode at s, and w' = phi'.a, w'' = phi''.a,
+ * phi'.a' for the state y. */
+static void at_mass(struct galerkin *g, const double *y, double *w,
+                    double *w1, double *w2, double *w1dot)
+{
+    int n = g->n;
+    const double *a = y + 2, *ad = y + 2 + n;
+    *w = *w1 = *w2 = *w1dot = 0;
+    for (int i = 0; i < n; i++) {
+        double d[4];
+        mode_eval(&g->mode[i], y[0], d);
+        g->phi[i] = d[0];
+        g->dphi[i] = d[1];
+        g->ddphi[i] = d[2];
+        *w += d[0] * a[i];
+        *w1 += d[1] * a[i];
+        *w2 += d[2] * a[i];
+        *w1dot += d[1] * ad[i];
+    }
+}
+
+int galerkin_rhs(struct galerkin *g, const double *y, double *f)
+{
+    if (g->model == MODEL_NM1)
+        return rhs_nm1(g, y, f);
+    int n = g->n;
+    const double *a = y + 2, *ad = y + 2 + n;
+    double s = y[0], sd = y[1], m = g->m;
+    double w, w1, w2, w1dot;
+    at_mass(g, y, &w, &w1, &w2, &w1dot);
+    double lambda = g->model == MODEL_LAGRANGIAN;
+    /* Everything of V' but the accelerations. */
+    double vrest = 2 * sd * w1dot + sd * sd * w2;
+    double rs = -g->omega * g->omega * (s - g->se) - lambda * w1 * vrest;
+    double P = 0, phir = 0;
+    for (int i = 0; i < n; i++) {
+        g->r[i] = -g->k4[i] * a[i] - m * g->phi[i] * vrest;
+        P += g->phi[i] * g->phi[i];
+        phir += g->phi[i] * g->r[i];
+    }
+    /* q = phi . a'', from the rank-two structure (solvers/core/galerkin.h) */
+    double D = 1 + lambda * w1 * w1;
+    double den = (1 + m * P) * D - m * P * w1 * w1;
+    if (!(den > 1e-12))
+        return -1;
+    double q = (D * phir - m * P * w1 * rs) / den;
+    double sdd = (rs - w1 * q) / D;
+    f[0] = sd;
+    f[1] = sdd;
+    for (int i = 0; i < n; i++) {
+        f[2 + i] = ad[i];
+        f[2 + n + i] = g->r[i] - m * g->phi[i] * (q + w1 * sdd);
+    }
+    return 0;
+}
+
+double galerkin_tip(const struct galerkin *g, const double *y)
+{
+    double v = 0;
+    for (int i = 0; i < g->n; i++)
+        v += g->phi_tip[i] * y[2 + i];
+    return v;
+}
+
+double galerkin_energy(struct galerkin *g, const double *y)
+{
+    int n = g->n;
+    const double *a = y + 2, *ad = y + 2 + n;
+    if (g->model == MODEL_NM1)
+        return 0.5 * (y[1] * y[1] + g->omega * g->omega * y[0] * y[0] +
+                      a[0] * a[0] * g->omega1 * g->omega1 + ad[0] * ad[0]);
+    double w, w1, w2, w1dot, e = 0, V = 0;
+    at_mass(g, y, &w, &w1, &w2, &w1dot);
+    for (int i = 0; i < n; i++) {
+        e += 0.5 * (ad[i] * ad[i] + g->k4[i] * a[i] * a[i]);
+        V += g->phi[i] * ad[i];
+    }
+    V += y[1] * w1;
+    double ds = y[0] - g->se;
+    return e + 0.5 * g->m * (y[1] * y[1] + V * V +
+                             g->omega * g->omega * ds * ds);
+}

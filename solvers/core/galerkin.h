@@ -1,0 +1,60 @@
+/* The Galerkin equations of motion of the beam and the moving mass.
+ *
+ * nm (eqs. 3-4, N cantilever modes, s the absolute position):
+ *   s'' + omega^2 (s - s_e) + w' (phi . a'') = 0,
+ *   a_i'' + k_i^4 a_i + m phi_i V' = 0,
+ *   V' = phi . a'' + s'' w' + 2 s' (phi' . a') + s'^2 w'',
+ * with phi, phi', phi'' at x = s(t), w' = phi' . a, w'' = phi'' . a.
+ * V = d/dt v(s(t), t) is the transverse velocity of the mass, and (4) is
+ * m phi_i V'.  lagrangian (beyond the paper) replaces phi . a'' in the
+ * s-equation by the whole V': the Euler-Lagrange equations of
+ *   E = |a'|^2/2 + sum k_i^4 a_i^2/2 + m (s'^2 + V^2)/2
+ *       + m omega^2 (s - s_e)^2/2,
+ * which conserve E exactly.  The paper's (3) keeps only the quadratic
+ * coupling, so E is not conserved by nm (NOTES.md).
+ *
+ * nm1 (eq. 9, one mode, y = s - s_e):
+ *   y'' + omega^2 y + c1 a'' a = 0,
+ *   a'' + omega1^2 a + m c2 (y'' a + 2 y' a' + 2 y a'') = 0;
+ * its "energy" column is the quadratic part (y'^2 + omega^2 y^2 + a'^2 +
+ * omega1^2 a^2)/2.
+ *
+ * The accelerations solve an identity-plus-rank-two system in O(N), with
+ * no allocation; the state is (s, s', a_1..a_N, a_1'..a_N'). */
+#ifndef CORE_GALERKIN_H
+#define CORE_GALERKIN_H
+
+#include "modes.h"
+
+enum galerkin_model { MODEL_NM1, MODEL_NM, MODEL_LAGRANGIAN };
+
+struct galerkin {
+    enum galerkin_model model;
+    int n;             /* modes (1 for nm1) */
+    double m, se, omega;
+    double c1, c2, omega1; /* nm1: eq. (10) */
+    struct mode mode[MODES_MAX];
+    double k4[MODES_MAX];
+    double phi_tip[MODES_MAX];
+    /* scratch for the right-hand side */
+    double phi[MODES_MAX], dphi[MODES_MAX], ddphi[MODES_MAX], r[MODES_MAX];
+};
+
+void galerkin_init(struct galerkin *g, enum galerkin_model model, int modes,
+                   double m, double se, double omega);
+
+/* Number of state variables, 2 N + 2. */
+int galerkin_size(const struct galerkin *g);
+
+/* Initial values (6)-(8): s(0) = s0, a_1(0) = vt0 / 2, all else zero. */
+void galerkin_initial(const struct galerkin *g, double s0, double vt0,
+                      double *y);
+
+/* dy/dt; returns 0, or -1 where the acceleration system is singular. */
+int galerkin_rhs(struct galerkin *g, const double *y, double *dydt);
+
+/* Tip deflection v(1, t) and the energy column. */
+double galerkin_tip(const struct galerkin *g, const double *y);
+double galerkin_energy(struct galerkin *g, const double *y);
+
+#endif

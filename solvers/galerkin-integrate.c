@@ -1,0 +1,177 @@
+/* galerkin-integrate: time histories of the Galerkin models of the beam
+ * and the moving mass, integrated with SUNDIALS CVODE.
+ *
+ *   model = nm1         the one-mode Taylor-expanded equations (9)
+ *   model = nm          equations (3)-(4) with `modes` cantilever modes (5),
+ *                       every position-dependent term at x = s(t)
+ *   model = lagrangian  (3)-(4) with the full transverse acceleration of the
+ *                       mass in (3): the energy-conserving Euler-Lagrange
+ *                       equations (solvers/core/galerkin.h)
+ *
+ * Initial values (6)-(8): s(0) = s0, alpha_1(0) = vt0 / 2, the rest and all
+ * velocities zero.  omega is given, or omega_from derives omega = 2 omega_1
+ * from eq. (10), the FEM (`elements`) or the Galerkin model (`modes`).
+ * Columns: t s sdot alpha1..N alphadot1..N tip energy, with s the absolute
+ * position for every model and tip = v(1, t).  Solver statistics follow
+ * the data as `# result` lines; steps' mean is the "average delta t" of
+ * Tables 2 and 4.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/cli.h"
+#include "core/err.h"
+#include "core/frequencies.h"
+#include "core/galerkin.h"
+#include "core/integrate.h"
+#include "core/out.h"
+
+static const struct par_use use[] = {
+    {"model", "nm"},          {"modes", "4"},
+    {"m", PAR_REQUIRED},      {"se", PAR_REQUIRED},
+    {"s0", PAR_REQUIRED},     {"vt0", PAR_REQUIRED},
+    {"omega", PAR_OPTIONAL},  {"omega_from", PAR_OPTIONAL},
+    {"elements", "20"},       {"t_end", PAR_REQUIRED},
+    {"dt_out", "0.01"},       {"rtol", "1e-10"},
+    {"atol", "1e-12"},        {"method", "adams"},
+    {"max_steps", "1000000"},
+};
+
+static const char synopsis[] =
+    "Integrates the Galerkin equations of the cantilever with a sliding\n"
+    "spring-mass (model nm1: eq. 9; nm: eqs. 3-4 with N modes; lagrangian:\n"
+    "the energy-conserving equations) with SUNDIALS CVODE and writes the\n"
+    "state every dt_out.  Give omega, or omega_from = onemode|fem|galerkin\n"
+    "for omega = 2 omega_1.";
+
+struct writer {
+    struct out *o;
+    struct galerkin *g;
+    double *row;
+};
+
+static void write_row(void *ctx, double t, const double *y)
+{
+    struct writer *w = ctx;
+    struct galerkin *g = w->g;
+    int n = g->n, k = 0;
+    w->row[k++] = t;
+    w->row[k++] = g->model == MODEL_NM1 ? g->se + y[0] : y[0];
+    for (int i = 1; i < 2 * n + 2; i++)
+        w->row[k++] = y[i];
+    w->row[k++] = galerkin_tip(g, y);
+    w->row[k++] = galerkin_energy(g, y);
+    out_row(w->o, k, w->row);
+}
+
+static double derived_omega(struct params *p, double m, double se)
+{
+    int given = par_has(p, "omega"), derived = par_has(p, "omega_from");
+    if (given && derived)
+        par_die(p, "omega_from", "give omega or omega_from, not both");
+    if (given)
+        return par_real(p, "omega");
+    if (!derived)
+        die_input("%s: required key 'omega' (or 'omega_from') is missing",
+                  err_program());
+    const char *from = par_word(p, "omega_from");
+    double w1;
+    char how[96];
+    if (strcmp(from, "onemode") == 0) {
+        w1 = onemode_omega1(m, se);
+        snprintf(how, sizeof how, "2 x one-mode omega_1 of eq. (10)");
+    } else if (strcmp(from, "fem") == 0) {
+        int ne = (int)par_int(p, "elements");
+        if (fem_frequencies(m, se, ne, 1, &w1) != 0)
+            die_runtime("LAPACK failed on the finite-element matrices");
+        snprintf(how, sizeof how, "2 x FEM omega_1, %d elements", ne);
+    } else {
+        int nm = (int)par_int(p, "modes");
+        if (galerkin_frequencies(m, se, nm, 1, &w1) != 0)
+            die_runtime("LAPACK failed on the Galerkin matrices");
+        snprintf(how, sizeof how, "2 x Galerkin omega_1, %d modes", nm);
+    }
+    par_set_derived(p, "omega", 2 * w1, how);
+    return 2 * w1;
+}
+
+int main(int argc, char **argv)
+{
+    struct cli cli;
+    cli_parse(argc, argv, synopsis, use, sizeof use / sizeof use[0], &cli);
+    struct params *p = cli.par;
+    const char *name = par_word(p, "model");
+    enum galerkin_model model = strcmp(name, "nm1") == 0   ? MODEL_NM1
+                                : strcmp(name, "nm") == 0 ? MODEL_NM
+                                                          : MODEL_LAGRANGIAN;
+    double m = par_real(p, "m"), se = par_real(p, "se");
+    double s0 = par_real(p, "s0"), vt0 = par_real(p, "vt0");
+    if (se <= 0 || se >= 1)
+        par_die(p, "se", "the mass must rest strictly inside the beam, "
+                         "0 < se < 1");
+    if (s0 <= 0 || s0 >= 1)
+        par_die(p, "s0", "the mass must start strictly inside the beam, "
+                         "0 < s0 < 1");
+    struct integrate_opts o = {
+        .t_end = par_real(p, "t_end"),
+        .dt_out = par_real(p, "dt_out"),
+        .rtol = par_real(p, "rtol"),
+        .atol = par_real(p, "atol"),
+        .max_steps = par_int(p, "max_steps"),
+        .bdf = strcmp(par_word(p, "method"), "bdf") == 0,
+        .progress = !cli.quiet,
+    };
+    if (o.dt_out > o.t_end)
+        par_die(p, "dt_out", "longer than t_end (%g)", o.t_end);
+    double omega = derived_omega(p, m, se);
+
+    static struct galerkin g;
+    galerkin_init(&g, model, (int)par_int(p, "modes"), m, se, omega);
+    int n = g.n, size = galerkin_size(&g);
+    double *y0 = malloc(size * sizeof *y0);
+    struct writer w = {NULL, &g, malloc((size + 3) * sizeof(double))};
+    if (!y0 || !w.row)
+        die_runtime("out of memory");
+    galerkin_initial(&g, s0, vt0, y0);
+
+    w.o = out_open(cli.output);
+    out_begin(w.o, "galerkin-integrate", p);
+    if (model == MODEL_NM1)
+        out_result(w.o, "omega1_onemode", g.omega1);
+    /* the column line: t s sdot alpha1..N alphadot1..N tip energy */
+    size_t cap = 64 + 24 * (size_t)n;
+    char *columns = malloc(cap);
+    if (!columns)
+        die_runtime("out of memory");
+    int len = snprintf(columns, cap, "t s sdot");
+    for (int i = 1; i <= n; i++)
+        len += snprintf(columns + len, cap - len, " alpha%d", i);
+    for (int i = 1; i <= n; i++)
+        len += snprintf(columns + len, cap - len, " alphadot%d", i);
+    snprintf(columns + len, cap - len, " tip energy");
+    out_columns(w.o, columns);
+
+    struct integrate_stats st;
+    const char *why = galerkin_integrate(&g, y0, &o, write_row, &w, &st);
+    if (why)
+        die_runtime("%s", why);
+    out_result(w.o, "steps", st.steps);
+    out_result(w.o, "mean_step", st.mean_step);
+    out_result(w.o, "rhs_evals", st.rhs);
+    out_result(w.o, "jac_evals", st.jac);
+    out_result(w.o, "error_test_fails", st.error_fails);
+    out_result(w.o, "nonlinear_iters", st.nonlin_iters);
+    out_close(w.o);
+    if (!cli.quiet)
+        fprintf(stderr,
+                "%s: %ld steps (mean %.6g), %ld RHS and %ld Jacobian "
+                "evaluations, %ld error test failures\n",
+                err_program(), st.steps, st.mean_step, st.rhs, st.jac,
+                st.error_fails);
+    free(columns);
+    free(y0);
+    free(w.row);
+    params_free(p);
+    return 0;
+}
