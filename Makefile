@@ -12,7 +12,7 @@ CPPFLAGS = -Isolvers
 SUNDIALS = -lsundials_cvode -lsundials_sunlinsoldense \
            -lsundials_sunmatrixdense -lsundials_nvecserial
 # Debian ships no pkg-config file for SUNDIALS: linked explicitly.
-LDLIBS_CORE = $(SUNDIALS) -lgsl -lgslcblas -llapacke -llapack -lblas -lm
+LDLIBS_CORE = $(SUNDIALS) -lfftw3 -lgsl -lgslcblas -llapacke -llapack -lblas -lm
 
 # SANITIZE=1 builds everything with ASan and UBSan into its own tree, so the
 # two builds never mix objects.
@@ -30,12 +30,13 @@ endif
 # depends on it, not every program and so every output.
 VERSION := $(shell git describe --always --tags 2>/dev/null || echo unknown)
 
-PROGRAMS = fem-frequencies perturb-elliptic galerkin-integrate
+PROGRAMS = fem-frequencies perturb-elliptic galerkin-integrate stft sigma-match
 CORE_OBJ = $(patsubst solvers/core/%.c,$(BUILD)/core/%.o,\
              $(wildcard solvers/core/*.c))
 # C unit tests (tests/NAME.c) and shell tests (tests/NAME.sh), in run order.
-C_TESTS = test-modes test-frequencies test-perturb test-galerkin
-SH_TESTS = test-bad-input check-published
+C_TESTS = test-modes test-frequencies test-perturb test-galerkin test-spectrum \
+          test-beats
+SH_TESTS = test-stft test-sigma-match test-bad-input check-published
 
 all: $(addprefix $(BIN)/,$(PROGRAMS))
 
@@ -80,17 +81,37 @@ data/pm1-%.dat: params/pm1-%.par $(BIN)/perturb-elliptic
 	$(BIN)/perturb-elliptic -q -o $@ $<
 
 # The time histories of Figures 2-5 and 14-17: one parameter file per case
-# feeds the numerical model and the perturbation solution.
+# feeds the numerical model, the beat-period match (Algorithm 4.1), the
+# perturbation solution at the matched sigma, and the spectra.
 CASES = fig02-03 fig04-05 fig14-15 fig16-17
+lookup = $$(awk -v column='\#$(1)' -v row=- -f tests/lookup.awk $(2))
+
 data/%-numerical.dat: params/%.par $(BIN)/galerkin-integrate
 	@mkdir -p $(@D)
 	$(BIN)/galerkin-integrate -q -o $@ $<
 
-data/%-perturbation.dat: params/%.par $(BIN)/perturb-elliptic
-	@mkdir -p $(@D)
-	$(BIN)/perturb-elliptic -q -o $@ $<
+data/%-match.dat: params/%.par data/%-numerical.dat $(BIN)/sigma-match
+	$(BIN)/sigma-match -q -o $@ $< in=data/$*-numerical.dat
 
-histories: $(foreach c,$(CASES),data/$c-numerical.dat data/$c-perturbation.dat)
+data/%-perturbation.dat: params/%.par data/%-match.dat $(BIN)/perturb-elliptic tests/lookup.awk
+	$(BIN)/perturb-elliptic -q -o $@ $< sigma=$(call lookup,sigma,data/$*-match.dat)
+
+data/%-perturbation-eq41.dat: params/%.par data/%-match.dat $(BIN)/perturb-elliptic tests/lookup.awk
+	$(BIN)/perturb-elliptic -q -o $@ $< phases=eq41 sigma=$(call lookup,sigma,data/$*-match.dat)
+
+# Spectrogram and power spectrum of the mass (column s) and of the tip.
+data/%-spectrogram-mass.dat: params/%.par data/%-numerical.dat $(BIN)/stft
+	$(BIN)/stft -q -o $@ $< in=data/$*-numerical.dat column=s mode=spectrogram detrend=mean
+data/%-spectrogram-tip.dat: params/%.par data/%-numerical.dat $(BIN)/stft
+	$(BIN)/stft -q -o $@ $< in=data/$*-numerical.dat column=tip mode=spectrogram
+data/%-psd-mass.dat: params/%.par data/%-numerical.dat $(BIN)/stft
+	$(BIN)/stft -q -o $@ $< in=data/$*-numerical.dat column=s mode=psd detrend=mean
+data/%-psd-tip.dat: params/%.par data/%-numerical.dat $(BIN)/stft
+	$(BIN)/stft -q -o $@ $< in=data/$*-numerical.dat column=tip mode=psd
+
+case_data = $(foreach k,numerical match perturbation perturbation-eq41 \
+              spectrogram-mass spectrogram-tip psd-mass psd-tip,data/$1-$k.dat)
+histories: $(foreach c,$(CASES),$(call case_data,$c))
 
 # --------------------------------------------------------------- tables ---
 TABLE3_DATA = data/table3-se0.9.dat data/table3-se0.5.dat
@@ -99,6 +120,15 @@ report/table3.md: report/table3.sh tests/published.tsv tests/lookup.awk \
 	sh report/table3.sh $(TABLE3_DATA) > $@
 
 table3: report/table3.md
+
+report/table2.md: report/cases-table.sh tests/published.tsv tests/lookup.awk \
+                  $(call case_data,fig02-03) $(call case_data,fig04-05)
+	sh report/cases-table.sh 2 "Comparison between perturbation and numerical solutions: parameter set 1" fig02-03 fig04-05 > $@
+report/table4.md: report/cases-table.sh tests/published.tsv tests/lookup.awk \
+                  $(call case_data,fig14-15) $(call case_data,fig16-17)
+	sh report/cases-table.sh 4 "Comparison between perturbation and numerical solutions: parameter set 2" fig14-15 fig16-17 > $@
+table2: report/table2.md
+table4: report/table4.md
 
 # -------------------------------------------------------------- figures ---
 # Every figure is drawn twice by the same script, once per terminal; the
@@ -111,7 +141,8 @@ figures/%.pdf: figures/%.gp figures/style.gp
 figures/%.png: figures/%.gp figures/style.gp
 	$(GNUPLOT) -e "terminal='png'; output='$@'" $<
 
-FIGURES = fig01 fig06 fig07 fig08 fig09 fig10 fig11 fig12 fig13
+FIGURES = fig01 fig02 fig03 fig04 fig05 fig06 fig07 fig08 fig09 fig10 \
+          fig11 fig12 fig13 fig14 fig15 fig16 fig17
 $(FIGURES): %: figures/%.pdf figures/%.png
 # What each figure plots (the scripts also read their parameter files).
 fig_data = $(foreach f,$1,figures/$f.pdf figures/$f.png)
@@ -119,10 +150,16 @@ $(call fig_data,fig06 fig10): data/pm1-sigma-beam.dat params/pm1-sigma-beam.par
 $(call fig_data,fig07 fig11): data/pm1-sigma-mass.dat params/pm1-sigma-mass.par
 $(call fig_data,fig08 fig12): data/pm1-se-beam.dat params/pm1-se-beam.par
 $(call fig_data,fig09 fig13): data/pm1-se-mass.dat params/pm1-se-mass.par
-figures: $(FIGURES) table3
+$(call fig_data,fig02 fig03): $(call case_data,fig02-03) params/fig02-03.par figures/response.gp
+$(call fig_data,fig04 fig05): $(call case_data,fig04-05) params/fig04-05.par figures/response.gp
+$(call fig_data,fig14 fig15): $(call case_data,fig14-15) params/fig14-15.par figures/response.gp
+$(call fig_data,fig16 fig17): $(call case_data,fig16-17) params/fig16-17.par figures/response.gp
+figures: $(FIGURES) table2 table3 table4
 
 # ---------------------------------------------------------------- tests ---
-check: all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(TABLE3_DATA)
+# Every output that tests/published.tsv compares against.
+PUBLISHED_DATA = $(sort $(shell awk -F '\t' 'NR > 1 { print $$8 }' tests/published.tsv))
+check: all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(PUBLISHED_DATA)
 	BIN=$(BIN) TESTBIN=$(BUILD)/tests sh tests/run.sh $(C_TESTS) $(SH_TESTS)
 
 # ---------------------------------------------------------------- bench ---
@@ -134,7 +171,8 @@ bench: $(addprefix $(BUILD)/tests/,$(BENCHES))
 
 # ----------------------------------------------------------------- deps ---
 DEBIAN_PACKAGES = build-essential libsundials-dev libfftw3-dev libgsl-dev \
-                  liblapacke-dev gnuplot-nox fonts-dejavu-core pandoc
+                  liblapacke-dev gnuplot-nox fonts-dejavu-core pandoc \
+                  python3-scipy
 deps:
 	@missing=$$(for p in $(DEBIAN_PACKAGES); do \
 	    dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | \
@@ -150,4 +188,4 @@ clean:
 	rm -rf build bin data/*.dat figures/*.pdf figures/*.png report/table*.md
 
 FORCE:
-.PHONY: all bench check deps clean figures histories table3 $(FIGURES) FORCE
+.PHONY: all bench check deps clean figures histories table2 table3 table4 $(FIGURES) FORCE

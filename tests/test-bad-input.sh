@@ -11,7 +11,7 @@ expect() {
     name=$1 pattern=$2 prog=$3; shift 3
     "$BIN/$prog" -o "$dir/out" "$@" >"$dir/stdout" 2>"$dir/stderr"
     rc=$?
-    left=$(ls "$dir" | grep -v -e '^stdout$' -e '^stderr$' -e '\.par$')
+    left=$(ls "$dir" | grep '^out')
     if [ "$rc" -eq 2 ] && grep -Eq -- "$pattern" "$dir/stderr" && [ -z "$left" ]; then
         echo "PASS $name"
     else
@@ -97,7 +97,7 @@ expect_runtime() {
     name=$1 pattern=$2; shift 2
     "$BIN/$G" -q -o "$dir/out" "$@" >"$dir/stdout" 2>"$dir/stderr"
     rc=$?
-    left=$(ls "$dir" | grep -v -e '^stdout$' -e '^stderr$' -e '\.par$')
+    left=$(ls "$dir" | grep '^out')
     if [ "$rc" -eq 1 ] && grep -Eq -- "$pattern" "$dir/stderr" && [ -z "$left" ]; then
         echo "PASS $name"
     else
@@ -108,6 +108,35 @@ expect_runtime() {
 expect_runtime "galerkin: the mass leaves the beam" "the mass left the beam \(s = 1\) at t = " model=nm m=1 se=0.95 s0=0.999 vt0=0.3 omega=1 t_end=50
 expect_runtime "galerkin: singular accelerations" "became singular .*reduce vt0" model=nm m=1 se=0.95 s0=0.999 vt0=0.9 omega=1 t_end=50
 expect_runtime "galerkin: too much work" "CV_TOO_MUCH_WORK: more than max_steps steps .*raise max_steps" model=nm m=1 se=0.5 s0=0.5 vt0=0.1 omega=5 t_end=10 dt_out=10 max_steps=10
+
+# Data files for stft and sigma-match.
+S=stft M=sigma-match
+printf '# ok\nt tip\n' > "$dir/empty.dat"
+printf 't tip\n0 1\n' > "$dir/one.dat"
+printf 't tip\n0 1\n0.1 2\n0.25 3\n0.3 4\n' > "$dir/uneven.dat"
+printf 't tip\n0 1\n0.1 nan\n' > "$dir/nan.dat"
+printf 't tip\n0 1\n0.1 2 3\n' > "$dir/wide.dat"
+printf 't tip\n0 1\n0.1\n' > "$dir/narrow.dat"
+printf 't tip\n0 1\n0.1 x2\n' > "$dir/text.dat"
+printf 'no column line, just a comment?\n' > "$dir/nocols.dat"
+awk 'BEGIN { print "t tip"; for (i = 0; i < 100; i++) printf "%.17g %.17g\n", 0.1 * i, sin(i) }' > "$dir/short.dat"
+expect "stft: missing input" "nosuch.dat: cannot open" $S in="$dir/nosuch.dat"
+expect "stft: no data rows" "empty.dat: no data rows" $S in="$dir/empty.dat"
+expect "stft: a single row" "one.dat: a single row is not a time series" $S in="$dir/one.dat"
+expect "stft: non-uniform time step" "uneven.dat: row 3: non-uniform time step" $S in="$dir/uneven.dat" segment=8
+expect "stft: NaN in the data" "nan.dat:3: column 'tip': nan in the data" $S in="$dir/nan.dat"
+expect "stft: row too long" "wide.dat:3: more values than the 2 columns" $S in="$dir/wide.dat"
+expect "stft: row too short" "narrow.dat:3: 1 values where the column line names 2" $S in="$dir/narrow.dat"
+expect "stft: not a number" "text.dat:3: column 'tip': 'x2' is not a number" $S in="$dir/text.dat"
+expect "stft: unknown column" "no column 'mass' \(the columns are: t, tip\)" $S in="$dir/short.dat" column=mass
+expect "stft: segment longer than the series" "key 'segment' = '256': longer than the series \(100 points" $S in="$dir/short.dat"
+expect "stft: window longer than the series" "key 'segments' = '16': a window of 16 segments is 512 points" $S in="$dir/short.dat" segment=32 mode=spectrogram
+expect "stft: overlap as long as the segment" "key 'overlap' = '32': must be less than the segment" $S in="$dir/short.dat" segment=32 overlap=32
+expect "stft: unknown mode" "key 'mode' = 'wavelet': must be one of psd\|spectrogram" $S in="$dir/short.dat" mode=wavelet
+expect "sigma-match: too few beats" "short.dat: .*hardly crosses zero|short.dat: .*complete beat" $M in="$dir/short.dat" m=1 se=0.5 s0=0.50001 vt0=0.1
+expect "sigma-match: NaN in the data" "nan.dat:3: column 'tip': nan in the data" $M in="$dir/nan.dat" m=1 se=0.5 s0=0.50001 vt0=0.1
+expect "sigma-match: analysis does not apply" "does not apply: m = 0" $M in="$dir/short.dat" m=0 se=0.5 s0=0.50001 vt0=0.1
+expect "sigma-match: unknown branch" "key 'branch' = 'left': must be one of" $M in="$dir/short.dat" m=1 se=0.5 s0=0.50001 vt0=0.1 branch=left
 
 # A good run writes exactly the file, with no temporary left beside it.
 "$BIN/$F" -o "$dir/good.dat" "$dir/case.par" 2>/dev/null

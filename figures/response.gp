@@ -1,0 +1,77 @@
+# Response figures 2-5 and 14-17, loaded by figNN.gp after it sets:
+#   case     the case name: params/CASE.par, data/CASE-*.dat
+#   part     "mass" (s - s_e) or "tip" (v(1, t))
+#   heading  the figure's title line
+#   bands    spectrogram panels: blank-separated "lo:hi" ranges of
+#            omega / omega_1, one panel each; empty for one full panel
+#   spectrum 1 to add the power-spectrum panel (Figures 14-17)
+#   phases   1 to add the phase panel (Figures 2-5)
+load "figures/style.gp"
+num = "data/".case."-numerical.dat"
+pert = "data/".case."-perturbation.dat"
+eq41 = "data/".case."-perturbation-eq41.dat"
+spec = "data/".case."-spectrogram-".part.".dat"
+psd = "data/".case."-psd-".part.".dat"
+parfile = "params/".case.".par"
+se = real(param(parfile, "se"))
+published = param(parfile, "sigma")
+header(file, key) = real(system(sprintf("awk '$1 == \"#\" && $2 == \"%s\" && $3 == \"=\" {print $4; exit}' %s", key, file)))
+result(file, key) = real(system(sprintf("awk '$2 == \"result\" && $3 == \"%s\" {print $5; exit}' %s", key, file)))
+w1 = header(num, "omega") / 2
+sigma = result("data/".case."-match.dat", "sigma")
+nb = words(bands)
+rows = 2 + phases + (nb > 0 ? nb : 1) + spectrum
+set multiplot layout rows, 1 title heading."\n{/*0.85 perturbation at the matched {/Symbol s} = ".sprintf("%.4g", sigma)." (published ".published."); frequencies in units of {/Symbol w}_1 = ".sprintf("%.6f", w1)."}"
+set lmargin 10; set rmargin 9
+set ylabel (part eq "mass" ? "s_1" : "v(1,t)")
+label = 0
+panel(k) = "(".substr("abcdefgh", k, k).")"
+set label 1 panel(label = label + 1) at graph 0.01, 0.85 front
+plot pert using "t":(column(part eq "mass" ? "s1" : "tip")) with lines ls 1 lw 0.3
+if (phases) {
+    set label 1 panel(label = label + 1)
+    # scaled to the exact phases; eq. (41) is singular where xi = 2/3
+    # and its spikes are clipped
+    stats pert using "phi1" name "P1" nooutput
+    stats pert using "phi2" name "P2" nooutput
+    plo = P1_min < P2_min ? P1_min : P2_min
+    phi = P1_max > P2_max ? P1_max : P2_max
+    set yrange [plo - 0.2 * (phi - plo) - 0.1 : phi + 0.4 * (phi - plo) + 0.1]
+    set ylabel "phase"; set key right top horizontal font ",8"
+    plot pert using "t":"phi1" with lines ls 2 title "{/Symbol j}_1 exact", \
+         pert using "t":"phi2" with lines ls 3 title "{/Symbol j}_2 exact", \
+         eq41 using "t":"phi1" with lines ls 2 dt 2 title "{/Symbol j}_1 eq. (41)", \
+         eq41 using "t":"phi2" with lines ls 3 dt 2 title "{/Symbol j}_2 eq. (41)"
+    unset key
+    set autoscale y
+}
+set label 1 panel(label = label + 1)
+set ylabel (part eq "mass" ? "s - s_e" : "v(1,t)")
+plot num using "t":(part eq "mass" ? column("s") - se : column("tip")) with lines ls 1 lw 0.3
+# spectrograms: grey scale, darker is more power, logarithmic over four
+# decades below each panel's own maximum (the harmonics are weak)
+unset colorbox
+set logscale cb
+in_band(lo, hi) = (column("omega") / w1 >= lo && column("omega") / w1 <= hi) ? column("psd") : NaN
+set ylabel "{/Symbol w} / {/Symbol w}_1"
+do for [b = 1 : (nb > 0 ? nb : 1)] {
+    range = nb > 0 ? word(bands, b) : "0:6"
+    lo = real(substr(range, 1, strstrt(range, ":") - 1))
+    hi = real(substr(range, strstrt(range, ":") + 1, strlen(range)))
+    set autoscale y  # stats keeps only points inside the current ranges
+    stats spec using (in_band(lo, hi)) name "BAND" nooutput
+    set cbrange [BAND_max * 1e-4 : BAND_max]
+    set yrange [lo : hi]
+    set label 1 panel(label = label + 1)
+    if (b == (nb > 0 ? nb : 1) && !spectrum) { set xlabel "t" }
+    plot spec using "t":(column("omega") / w1):"psd" with image
+}
+set autoscale y
+unset logscale cb
+if (spectrum) {
+    set label 1 panel(label = label + 1)
+    set xlabel "{/Symbol w} / {/Symbol w}_1"; set ylabel "PSD"
+    set logscale y; set format y "10^{%T}"; set xrange [0 : 14]
+    plot psd using (column("omega") / w1):"psd" with lines ls 1
+}
+unset multiplot

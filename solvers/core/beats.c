@@ -1,0 +1,157 @@
+#include "beats.h"
+
+#include <fftw3.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "err.h"
+
+void hilbert_envelope(const double *x, long n, double *envelope)
+{
+    fftw_complex *z = fftw_malloc(n * sizeof *z);
+    if (!z)
+        die_runtime("out of memory");
+    fftw_plan fwd = fftw_plan_dft_1d((int)n, z, z, FFTW_FORWARD, FFTW_ESTIMATE);
+    fftw_plan inv = fftw_plan_dft_1d((int)n, z, z, FFTW_BACKWARD, FFTW_ESTIMATE);
+    if (!fwd || !inv)
+        die_runtime("FFTW could not plan a transform of %ld points", n);
+    for (long i = 0; i < n; i++) {
+        z[i][0] = x[i];
+        z[i][1] = 0;
+    }
+    fftw_execute(fwd);
+    /* keep DC (and Nyquist for even n), double positive, drop negative */
+    for (long k = 1; k < n; k++) {
+        double scale = 2 * k < n ? 2 : 2 * k == n ? 1 : 0;
+        z[k][0] *= scale;
+        z[k][1] *= scale;
+    }
+    fftw_execute(inv);
+    for (long i = 0; i < n; i++)
+        envelope[i] = hypot(z[i][0], z[i][1]) / n;
+    fftw_destroy_plan(fwd);
+    fftw_destroy_plan(inv);
+    fftw_free(z);
+}
+
+/* Zero-phase Gaussian low-pass, gain exp(-(w / w0)^2 / 2): it cannot move
+ * a symmetric peak, and at the carrier's ripple (2 w_c and above, with
+ * w0 = w_c / 4) its gain is below e^-32. */
+static void gaussian_lowpass(double *v, long n, double dt, double w0)
+{
+    long bins = n / 2 + 1;
+    fftw_complex *z = fftw_malloc(bins * sizeof *z);
+    if (!z)
+        die_runtime("out of memory");
+    fftw_plan fwd = fftw_plan_dft_r2c_1d((int)n, v, z, FFTW_ESTIMATE);
+    fftw_plan inv = fftw_plan_dft_c2r_1d((int)n, z, v, FFTW_ESTIMATE);
+    if (!fwd || !inv)
+        die_runtime("FFTW could not plan a transform of %ld points", n);
+    fftw_execute(fwd);
+    for (long k = 0; k < bins; k++) {
+        double w = 2 * M_PI * k / (n * dt), gain = exp(-0.5 * pow(w / w0, 2)) / n;
+        z[k][0] *= gain;
+        z[k][1] *= gain;
+    }
+    fftw_execute(inv);
+    fftw_destroy_plan(fwd);
+    fftw_destroy_plan(inv);
+    fftw_free(z);
+}
+
+const char *beat_periods(const double *t, const double *x, long n,
+                         double edge, int troughs, struct beats *b)
+{
+    static char why[512];
+    memset(b, 0, sizeof *b);
+    if (n < 16)
+        return "fewer than 16 samples: no beats can be measured";
+    double dt = (t[n - 1] - t[0]) / (n - 1);
+    long crossings = 0;
+    for (long i = 1; i < n; i++)
+        crossings += (x[i - 1] < 0) != (x[i] < 0);
+    if (crossings < 4)
+        return "the signal hardly crosses zero: no carrier to modulate";
+    b->carrier = 2 * (t[n - 1] - t[0]) / crossings;
+
+    double *env = fftw_malloc(n * sizeof *env);
+    if (!env)
+        die_runtime("out of memory");
+    hilbert_envelope(x, n, env);
+    gaussian_lowpass(env, n, dt, 0.25 * 2 * M_PI / b->carrier);
+    /* the filter's reach is about 1 / w0 < a carrier period: two more
+     * carrier periods are left out at each end */
+    long margin = (long)(2 * b->carrier / dt);
+    long first = (long)(edge * n) + margin, last = n - 1 - first;
+    if (last - first < 8) {
+        fftw_free(env);
+        return "the record is too short once its edges are left out";
+    }
+    b->from = t[first];
+    b->to = t[last];
+    double lo = INFINITY, hi = -INFINITY;
+    for (long i = first; i <= last; i++) {
+        lo = fmin(lo, env[i]);
+        hi = fmax(hi, env[i]);
+    }
+    double sign = troughs ? -1 : 1;
+    double upper = troughs ? -(lo + 0.25 * (hi - lo)) : lo + 0.75 * (hi - lo);
+    double lower = troughs ? -(lo + 0.75 * (hi - lo)) : lo + 0.25 * (hi - lo);
+    /* hysteresis: an excursion starts above `upper` and ends below `lower`;
+     * a beat counts only when the excursion both starts and ends inside */
+    int inside = sign * env[first] > lower, capacity = 16;
+    long best = -1;
+    b->times = malloc(capacity * sizeof *b->times);
+    if (!b->times)
+        die_runtime("out of memory");
+    for (long i = first; i <= last; i++) {
+        double v = sign * env[i];
+        if (!inside && v > upper) {
+            inside = 2; /* a fresh excursion */
+            best = i;
+        } else if (inside && v < lower) {
+            if (inside == 2 && best > first && best < last) {
+                double y0 = sign * env[best - 1], y1 = sign * env[best],
+                       y2 = sign * env[best + 1];
+                double den = y0 - 2 * y1 + y2;
+                double shift = den != 0 ? 0.5 * (y0 - y2) / den : 0;
+                if (b->peaks == capacity) {
+                    capacity *= 2;
+                    b->times = realloc(b->times, capacity * sizeof *b->times);
+                    if (!b->times)
+                        die_runtime("out of memory");
+                }
+                b->times[b->peaks++] = t[best] + shift * dt;
+            }
+            inside = 0;
+        } else if (inside == 2 && v > sign * env[best]) {
+            best = i;
+        }
+    }
+    fftw_free(env);
+    if (b->peaks < 3) {
+        snprintf(why, sizeof why,
+                 "only %d complete beat%s in t = [%.6g, %.6g]: at least 3 "
+                 "peaks are needed for a mean period and its spread; "
+                 "integrate to about t = %.3g",
+                 b->peaks, b->peaks == 1 ? "" : "s", b->from, b->to,
+                 t[n - 1] * (b->peaks > 1 ? 4.0 / b->peaks : 4.0));
+        return why;
+    }
+    double sum = 0, sq = 0;
+    int np = b->peaks - 1;
+    for (int i = 0; i < np; i++)
+        sum += b->times[i + 1] - b->times[i];
+    b->mean = sum / np;
+    for (int i = 0; i < np; i++)
+        sq += pow(b->times[i + 1] - b->times[i] - b->mean, 2);
+    b->spread = np > 1 ? sqrt(sq / (np - 1)) : 0;
+    return NULL;
+}
+
+void beats_free(struct beats *b)
+{
+    free(b->times);
+    b->times = NULL;
+}

@@ -1,0 +1,34 @@
+/* Beat periods of a modulated oscillation (Algorithm 4.1, step 1).
+ *
+ * The envelope is |x + i H[x]|, H the Hilbert transform, from the analytic
+ * signal by FFT (negative frequencies removed, positive ones doubled).  A
+ * signal carrying several harmonics gives an envelope that ripples at
+ * their difference frequencies (2 w_c and up), so it is low-passed with a
+ * zero-phase Gaussian of width w_c / 4 (the carrier period from the zero
+ * crossings), which leaves below e^-32 of the ripple and cannot move a
+ * symmetric peak.  Beats are the
+ * peaks (or troughs) of the smoothed envelope, one per excursion above 75%
+ * (below 25%) of its range, found with hysteresis so that sub-peaks and
+ * ripple do not count twice, and placed by a parabola through the three
+ * samples around the extremum.  A fraction `edge` of the record at each
+ * end, where the transform and the smoothing see the ends, is left out. */
+#ifndef CORE_BEATS_H
+#define CORE_BEATS_H
+
+void hilbert_envelope(const double *x, long n, double *envelope);
+
+struct beats {
+    int peaks;
+    double *times;        /* of the peaks, ascending */
+    double mean, spread;  /* of the periods between them (spread: sample
+                             standard deviation) */
+    double from, to;      /* the part of the record used */
+    double carrier;       /* period of the carrier, from zero crossings */
+};
+
+/* Returns NULL, or why no beat period could be measured. */
+const char *beat_periods(const double *t, const double *x, long n,
+                         double edge, int troughs, struct beats *b);
+void beats_free(struct beats *b);
+
+#endif

@@ -1,0 +1,143 @@
+#include "table.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "err.h"
+
+static void *xrealloc(void *p, size_t n)
+{
+    p = realloc(p, n);
+    if (!p)
+        die_runtime("out of memory");
+    return p;
+}
+
+static char *next_token(char **cursor)
+{
+    char *s = *cursor;
+    while (*s && isspace((unsigned char)*s))
+        s++;
+    if (!*s)
+        return NULL;
+    char *start = s;
+    while (*s && !isspace((unsigned char)*s))
+        s++;
+    if (*s)
+        *s++ = '\0';
+    *cursor = s;
+    return start;
+}
+
+struct table *table_read(const char *path)
+{
+    FILE *fp = fopen(path, "r");
+    if (!fp)
+        die_input("%s: cannot open: %s", path, strerror(errno));
+    struct table *t = calloc(1, sizeof *t);
+    if (!t)
+        die_runtime("out of memory");
+    t->path = strcpy(xrealloc(NULL, strlen(path) + 1), path);
+    char *line = NULL;
+    size_t cap = 0, vcap = 0;
+    ssize_t len;
+    long lineno = 0;
+    while ((len = getline(&line, &cap, fp)) != -1) {
+        lineno++;
+        if (memchr(line, '\0', (size_t)len))
+            die_input("%s:%ld: binary data in a data file", path, lineno);
+        char *cursor = line, *tok = next_token(&cursor);
+        if (!tok || tok[0] == '#')
+            continue;
+        if (!t->names) { /* the column line */
+            do {
+                t->names = xrealloc(t->names, (t->ncol + 1) * sizeof *t->names);
+                t->names[t->ncol] = strcpy(xrealloc(NULL, strlen(tok) + 1), tok);
+                t->ncol++;
+            } while ((tok = next_token(&cursor)));
+            continue;
+        }
+        if ((size_t)(t->nrow + 1) * t->ncol > vcap) {
+            vcap = vcap ? 2 * vcap : 1024 * (size_t)t->ncol;
+            t->v = xrealloc(t->v, vcap * sizeof *t->v);
+        }
+        double *row = t->v + t->nrow * t->ncol;
+        for (int c = 0; c < t->ncol; c++, tok = next_token(&cursor)) {
+            if (!tok)
+                die_input("%s:%ld: %d values where the column line names %d",
+                          path, lineno, c, t->ncol);
+            char *end;
+            errno = 0;
+            row[c] = strtod(tok, &end);
+            if (*end || end == tok || errno == ERANGE)
+                die_input("%s:%ld: column '%s': '%s' is not a number", path,
+                          lineno, t->names[c], tok);
+            if (!isfinite(row[c]))
+                die_input("%s:%ld: column '%s': %s in the data", path, lineno,
+                          t->names[c], tok);
+        }
+        if (tok)
+            die_input("%s:%ld: more values than the %d columns named", path,
+                      lineno, t->ncol);
+        t->nrow++;
+    }
+    if (ferror(fp))
+        die_input("%s: read error: %s", path, strerror(errno));
+    fclose(fp);
+    free(line);
+    if (!t->names)
+        die_input("%s: no column line: not a data file of this project",
+                  path);
+    if (t->nrow == 0)
+        die_input("%s: no data rows", path);
+    return t;
+}
+
+int table_column(const struct table *t, const char *name)
+{
+    for (int c = 0; c < t->ncol; c++)
+        if (strcmp(t->names[c], name) == 0)
+            return c;
+    char known[1024] = "";
+    for (int c = 0; c < t->ncol && strlen(known) < sizeof known - 64; c++) {
+        strcat(known, c ? ", " : "");
+        strncat(known, t->names[c], 60);
+    }
+    die_input("%s: no column '%s' (the columns are: %s)", t->path, name,
+              known);
+}
+
+double table_uniform_step(const struct table *t, int col)
+{
+    if (t->nrow < 2)
+        die_input("%s: a single row is not a time series", t->path);
+    double t0 = table_at(t, 0, col);
+    double dt = (table_at(t, t->nrow - 1, col) - t0) / (t->nrow - 1);
+    if (!(dt > 0))
+        die_input("%s: column '%s' does not increase", t->path,
+                  t->names[col]);
+    for (long i = 1; i < t->nrow; i++) {
+        double step = table_at(t, i, col) - table_at(t, i - 1, col);
+        if (fabs(step - dt) > 1e-9 * dt + 1e-12 * fabs(t0))
+            die_input("%s: row %ld: non-uniform time step %.17g in column "
+                      "'%s' (expected %.17g)", t->path, i + 1, step,
+                      t->names[col], dt);
+    }
+    return dt;
+}
+
+void table_free(struct table *t)
+{
+    if (!t)
+        return;
+    for (int c = 0; c < t->ncol; c++)
+        free(t->names[c]);
+    free(t->names);
+    free(t->v);
+    free(t->path);
+    free(t);
+}

@@ -1,0 +1,29 @@
+/* Reading the project's data files (out.h writes them): `#` lines, one
+ * line of column names, rows of numbers.  Any deviation is an input error
+ * naming file, line and column: a row of the wrong length, a token that is
+ * not a number, a NaN or infinity, a file with no rows. */
+#ifndef CORE_TABLE_H
+#define CORE_TABLE_H
+
+struct table {
+    char *path;
+    int ncol;
+    char **names;
+    long nrow;
+    double *v; /* row-major, nrow x ncol */
+};
+
+struct table *table_read(const char *path);
+/* Index of a named column; exits with status 2 naming the columns there
+ * are if it is missing. */
+int table_column(const struct table *t, const char *name);
+static inline double table_at(const struct table *t, long row, int col)
+{
+    return t->v[row * t->ncol + col];
+}
+/* Checks that column col (time) is increasing with a constant step, to a
+ * relative 1e-9; returns the step. */
+double table_uniform_step(const struct table *t, int col);
+void table_free(struct table *t);
+
+#endif

@@ -1,0 +1,173 @@
+/* sigma-match: the detuning that matches a numerical beat period
+ * (Algorithm 4.1).
+ *
+ * Step 1: the beat period of a column (default the tip deflection) of a
+ * time history, from the peaks of its Hilbert envelope
+ * (solvers/core/beats.h): mean, spread and number of periods.
+ * Step 2: sigma with tau_b(sigma) = the mean period, tau_b of eq. (42) for
+ * the one-mode model (9) with p10 = s0 - s_e, p20 = vt0 / 2 (eq. 19).
+ * tau_b is scanned on a geometric grid of |sigma| from 1e-7 to omega_1 / 2
+ * on the chosen branch, every crossing is bisected, and the match is the
+ * crossing nearest sigma = 0 (the others are listed).  Beyond the paper:
+ * the slope d tau_b / d sigma there and the interval of sigma that the
+ * spread of the periods implies (linearised: spread / |slope|).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/beats.h"
+#include "core/cli.h"
+#include "core/err.h"
+#include "core/out.h"
+#include "core/perturb.h"
+#include "core/table.h"
+
+static const struct par_use use[] = {
+    {"in", PAR_REQUIRED},     {"column", "tip"},   {"time", "t"},
+    {"m", PAR_REQUIRED},      {"se", PAR_REQUIRED}, {"s0", PAR_REQUIRED},
+    {"vt0", PAR_REQUIRED},    {"branch", "negative"},
+    {"extremum", "max"},      {"edge", "0.05"},
+};
+
+static const char synopsis[] =
+    "Measures the beat period of a time history (peaks of the Hilbert\n"
+    "envelope of `column`) and finds the detuning sigma whose perturbation\n"
+    "beat period tau_b (eq. 42) equals it (Algorithm 4.1).";
+
+static struct pm1_coef coef;
+static double p10, p20;
+
+static double tau_b(double sigma)
+{
+    struct pm1 s;
+    if (pm1_solve(&coef, sigma, p10, p20, &s))
+        return NAN;
+    return s.tau_b;
+}
+
+static double bisect(double lo, double hi, double target)
+{
+    double flo = tau_b(lo) - target;
+    for (int i = 0; i < 200; i++) {
+        double mid = 0.5 * (lo + hi), f = tau_b(mid) - target;
+        if (mid <= fmin(lo, hi) || mid >= fmax(lo, hi) || f == 0)
+            return mid;
+        if ((f > 0) == (flo > 0)) {
+            lo = mid;
+            flo = f;
+        } else {
+            hi = mid;
+        }
+    }
+    return 0.5 * (lo + hi);
+}
+
+enum { GRID = 4000, MAX_ROOTS = 64 };
+
+/* Crossings of tau_b = target on one branch (sign = -1 or +1). */
+static int crossings(double sign, double target, double *roots, int found,
+                     double *lo_tau, double *hi_tau)
+{
+    double top = 0.5 * coef.omega1 * (1 - 1e-9);
+    double prev_s = 0, prev_f = NAN;
+    for (int j = 0; j <= GRID; j++) {
+        double s = sign * 1e-7 * pow(top / 1e-7, (double)j / GRID);
+        double tau = tau_b(s), f = tau - target;
+        if (isfinite(tau)) {
+            *lo_tau = fmin(*lo_tau, tau);
+            *hi_tau = fmax(*hi_tau, tau);
+        }
+        if (isfinite(f) && isfinite(prev_f) && (f > 0) != (prev_f > 0) &&
+            found < MAX_ROOTS)
+            roots[found++] = bisect(prev_s, s, target);
+        prev_s = s;
+        prev_f = f;
+    }
+    return found;
+}
+
+int main(int argc, char **argv)
+{
+    struct cli cli;
+    cli_parse(argc, argv, synopsis, use, sizeof use / sizeof use[0], &cli);
+    struct params *p = cli.par;
+    double m = par_real(p, "m"), se = par_real(p, "se");
+    p10 = par_real(p, "s0") - se;
+    p20 = par_real(p, "vt0") / 2;
+    pm1_coefficients(m, se, &coef);
+    {
+        struct pm1 s;
+        const char *why = pm1_solve(&coef, 0, p10, p20, &s);
+        if (why)
+            die_input("the perturbation analysis does not apply: %s", why);
+    }
+
+    struct table *t = table_read(par_word(p, "in"));
+    int tc = table_column(t, par_word(p, "time"));
+    int xc = table_column(t, par_word(p, "column"));
+    table_uniform_step(t, tc);
+    double *tt = malloc(2 * t->nrow * sizeof *tt);
+    if (!tt)
+        die_runtime("out of memory");
+    double *x = tt + t->nrow;
+    for (long i = 0; i < t->nrow; i++) {
+        tt[i] = table_at(t, i, tc);
+        x[i] = table_at(t, i, xc);
+    }
+    struct beats b;
+    const char *why = beat_periods(tt, x, t->nrow, par_real(p, "edge"),
+                                   strcmp(par_word(p, "extremum"), "min") == 0,
+                                   &b);
+    if (why)
+        die_input("%s: %s", t->path, why);
+
+    const char *branch = par_word(p, "branch");
+    double roots[MAX_ROOTS], lo_tau = INFINITY, hi_tau = 0;
+    int n = 0;
+    if (strcmp(branch, "positive") != 0)
+        n = crossings(-1, b.mean, roots, n, &lo_tau, &hi_tau);
+    if (strcmp(branch, "negative") != 0)
+        n = crossings(+1, b.mean, roots, n, &lo_tau, &hi_tau);
+    if (n == 0)
+        die_input("no sigma on the %s branch gives tau_b = %.6g: there tau_b "
+                  "ranges over [%.6g, %.6g]", branch, b.mean, lo_tau, hi_tau);
+    int best = 0;
+    for (int i = 1; i < n; i++)
+        if (fabs(roots[i]) < fabs(roots[best]))
+            best = i;
+    double sigma = roots[best];
+    double h = 1e-6 * fmax(fabs(sigma), 1e-4);
+    double slope = (tau_b(sigma + h) - tau_b(sigma - h)) / (2 * h);
+    double half = b.spread / fabs(slope);
+
+    struct out *o = out_open(cli.output);
+    out_begin(o, "sigma-match", p);
+    out_comment(o, "beats: peaks of the smoothed Hilbert envelope of '%s' "
+                   "in t = [%.9g, %.9g], carrier period %.9g",
+                par_word(p, "column"), b.from, b.to, b.carrier);
+    out_result(o, "tau_measured", b.mean);
+    out_result(o, "tau_spread", b.spread);
+    out_result(o, "periods", b.peaks - 1);
+    out_result(o, "sigma", sigma);
+    out_result(o, "tau_b_at_sigma", tau_b(sigma));
+    out_result(o, "dtau_dsigma", slope);
+    out_result(o, "sigma_low", sigma - half);
+    out_result(o, "sigma_high", sigma + half);
+    out_result(o, "omega1_onemode", coef.omega1);
+    for (int i = 0; i < n; i++)
+        if (i != best)
+            out_comment(o, "another sigma with the same tau_b: %.17g",
+                        roots[i]);
+    out_columns(o, "beat t_peak period");
+    for (int i = 0; i < b.peaks; i++)
+        out_row(o, 3, (double[]){i + 1, b.times[i],
+                                 i ? b.times[i] - b.times[i - 1] : 0});
+    out_close(o);
+    beats_free(&b);
+    free(tt);
+    table_free(t);
+    params_free(p);
+    return 0;
+}
