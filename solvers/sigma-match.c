@@ -22,6 +22,7 @@
 #include "core/err.h"
 #include "core/out.h"
 #include "core/perturb.h"
+#include "core/roots.h"
 #include "core/table.h"
 
 static const struct par_use use[] = {
@@ -47,21 +48,9 @@ static double tau_b(double sigma)
     return s.tau_b;
 }
 
-static double bisect(double lo, double hi, double target)
+static double tau_minus(double sigma, void *target)
 {
-    double flo = tau_b(lo) - target;
-    for (int i = 0; i < 200; i++) {
-        double mid = 0.5 * (lo + hi), f = tau_b(mid) - target;
-        if (mid <= fmin(lo, hi) || mid >= fmax(lo, hi) || f == 0)
-            return mid;
-        if ((f > 0) == (flo > 0)) {
-            lo = mid;
-            flo = f;
-        } else {
-            hi = mid;
-        }
-    }
-    return 0.5 * (lo + hi);
+    return tau_b(sigma) - *(double *)target;
 }
 
 enum { GRID = 4000, MAX_ROOTS = 64 };
@@ -81,7 +70,7 @@ static int crossings(double sign, double target, double *roots, int found,
         }
         if (isfinite(f) && isfinite(prev_f) && (f > 0) != (prev_f > 0) &&
             found < MAX_ROOTS)
-            roots[found++] = bisect(prev_s, s, target);
+            roots[found++] = bisect_root(tau_minus, &target, prev_s, s);
         prev_s = s;
         prev_f = f;
     }

@@ -6,6 +6,7 @@
 #include "eigen.h"
 #include "err.h"
 #include "modes.h"
+#include "roots.h"
 
 /* Frequency determinant of the two segments joined at s_e.  Left of the
  * mass w = a1 (cosh bx - cos bx) + a2 (sinh bx - sin bx) satisfies the clamp;
@@ -64,24 +65,14 @@ static double determinant(double b, double m, double se)
     return det;
 }
 
-/* Bisection to adjacent doubles: the root is as good as the determinant. */
-static double bisect(double lo, double hi, double m, double se)
+struct beam_point {
+    double m, se;
+};
+
+static double frequency_determinant(double b, void *ctx)
 {
-    double flo = determinant(lo, m, se);
-    for (;;) {
-        double mid = 0.5 * (lo + hi);
-        if (mid <= lo || mid >= hi)
-            return mid;
-        double fmid = determinant(mid, m, se);
-        if (fmid == 0)
-            return mid;
-        if ((fmid > 0) == (flo > 0)) {
-            lo = mid;
-            flo = fmid;
-        } else {
-            hi = mid;
-        }
-    }
+    const struct beam_point *p = ctx;
+    return determinant(b, p->m, p->se);
 }
 
 int exact_frequencies(double m, double se, int count, double *w)
@@ -105,7 +96,8 @@ int exact_frequencies(double m, double se, int count, double *w)
             double hi = below + (above - below) * s / SCAN;
             double fhi = determinant(hi, m, se);
             if (fhi == 0 || (fhi > 0) != (flo > 0)) {
-                root = fhi == 0 ? hi : bisect(lo, hi, m, se);
+                struct beam_point at = {m, se};
+                root = bisect_root(frequency_determinant, &at, lo, hi);
                 break;
             }
             lo = hi;

@@ -1,10 +1,14 @@
 #include "modes.h"
 
 #include <math.h>
+#include <stddef.h>
+
+#include "roots.h"
 
 /* cos k + 1/cosh k has the roots of 1 + cos k cosh k and stays bounded. */
-static double frequency_function(double k)
+static double frequency_function(double k, void *ctx)
 {
+    (void)ctx;
     return cos(k) + 1.0 / cosh(k);
 }
 
@@ -12,24 +16,7 @@ double mode_root(int i)
 {
     /* On ((i-1) pi, i pi) cos k runs monotonically between -1 and 1 and
      * meets -sech k (|sech k| < 1) exactly once: a sure bracket. */
-    double lo = (i - 1) * M_PI, hi = i * M_PI;
-    double flo = frequency_function(lo);
-    for (;;) {
-        double mid = 0.5 * (lo + hi);
-        if (mid <= lo || mid >= hi)
-            break;
-        double fmid = frequency_function(mid);
-        if (fmid == 0.0)
-            return mid;
-        if ((fmid > 0.0) == (flo > 0.0)) {
-            lo = mid;
-            flo = fmid;
-        } else {
-            hi = mid;
-        }
-    }
-    return fabs(frequency_function(lo)) < fabs(frequency_function(hi)) ? lo
-                                                                        : hi;
+    return bisect_root(frequency_function, NULL, (i - 1) * M_PI, i * M_PI);
 }
 
 void mode_init(struct mode *md, int i)
