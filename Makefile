@@ -17,7 +17,8 @@ LDLIBS_CORE = $(SUNDIALS) -lfftw3 -lgsl -lgslcblas -llapacke -llapack -lblas -lm
 # SANITIZE=1 builds everything with ASan and UBSan into its own tree, so the
 # two builds never mix objects.
 ifeq ($(SANITIZE),1)
-CFLAGS += -g -O1 -fsanitize=address,undefined -fno-omit-frame-pointer
+CFLAGS += -g -O1 -fsanitize=address,undefined -fno-sanitize-recover=all \
+          -fno-omit-frame-pointer
 LDFLAGS += -fsanitize=address,undefined
 BUILD = build/sanitize
 BIN = build/sanitize/bin
@@ -35,8 +36,8 @@ CORE_OBJ = $(patsubst solvers/core/%.c,$(BUILD)/core/%.o,\
              $(wildcard solvers/core/*.c))
 # C unit tests (tests/NAME.c) and shell tests (tests/NAME.sh), in run order.
 C_TESTS = test-modes test-frequencies test-perturb test-galerkin test-spectrum \
-          test-beats
-SH_TESTS = test-stft test-sigma-match test-bad-input check-published
+          test-beats test-out
+SH_TESTS = test-stft test-sigma-match test-bad-input test-robust check-published
 
 all: $(addprefix $(BIN)/,$(PROGRAMS))
 
@@ -159,8 +160,28 @@ figures: $(FIGURES) table2 table3 table4
 # ---------------------------------------------------------------- tests ---
 # Every output that tests/published.tsv compares against.
 PUBLISHED_DATA = $(sort $(shell awk -F '\t' 'NR > 1 { print $$8 }' tests/published.tsv))
-check: all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(PUBLISHED_DATA)
+# One build's whole suite: unit, program, bad-input, robustness and
+# published-value tests.
+check-suite: all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(PUBLISHED_DATA)
 	BIN=$(BIN) TESTBIN=$(BUILD)/tests sh tests/run.sh $(C_TESTS) $(SH_TESTS)
+
+check-fuzz: $(addprefix build/fuzz/,$(FUZZERS))
+	FUZZ_SECONDS=$(FUZZ_SHORT) FUZZERS="$(FUZZERS)" sh tests/run.sh fuzz
+
+# make check: the suite, the suite again under ASan and UBSan, and a short
+# fuzz run, closing with one "N passed, N failed" line for all of them.
+# make check SANITIZE=1: the sanitizer suite alone.
+FUZZ_SHORT = 15
+ifeq ($(SANITIZE),1)
+check: check-suite
+else
+check:
+	@mkdir -p build && rm -f build/check-counts
+	@$(MAKE) --no-print-directory check-suite COUNTS=$(CURDIR)/build/check-counts
+	@$(MAKE) --no-print-directory check-suite SANITIZE=1 COUNTS=$(CURDIR)/build/check-counts
+	@$(MAKE) --no-print-directory check-fuzz COUNTS=$(CURDIR)/build/check-counts
+	@awk '{ p += $$1; f += $$2 } END { print "total: " p " passed, " f " failed"; exit f > 0 }' build/check-counts
+endif
 
 # ---------------------------------------------------------------- bench ---
 # Performance is measured here, never in the tests: each benchmark times
@@ -169,10 +190,27 @@ BENCHES = bench-perturb bench-galerkin
 bench: $(addprefix $(BUILD)/tests/,$(BENCHES))
 	@for b in $(BENCHES); do $(BUILD)/tests/$$b || exit 1; done
 
+# ----------------------------------------------------------------- fuzz ---
+# libFuzzer (clang) with ASan and UBSan on the two parsers that read user
+# files.  `make fuzz` runs each for FUZZ_SECONDS; inputs that ever crashed
+# go into tests/fuzz/regressions and are replayed by `make check`
+# (tests/fuzz.sh).
+FUZZ_SECONDS = 120
+FUZZERS = fuzz-params fuzz-table
+FUZZ_CORE = $(filter-out solvers/core/version.c,$(wildcard solvers/core/*.c))
+build/fuzz/%: tests/fuzz/%.c $(FUZZ_CORE) $(wildcard solvers/core/*.h)
+	@mkdir -p $(@D)
+	clang -std=c11 -D_XOPEN_SOURCE=700 -g -O1 -Isolvers \
+	    -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
+	    -o $@ $< $(FUZZ_CORE) solvers/core/version.c $(LDLIBS_CORE)
+
+fuzz: $(addprefix build/fuzz/,$(FUZZERS))
+	sh tests/fuzz.sh $(FUZZ_SECONDS) $(FUZZERS)
+
 # ----------------------------------------------------------------- deps ---
 DEBIAN_PACKAGES = build-essential libsundials-dev libfftw3-dev libgsl-dev \
                   liblapacke-dev gnuplot-nox fonts-dejavu-core pandoc \
-                  python3-scipy
+                  python3-scipy clang libclang-rt-14-dev valgrind
 deps:
 	@missing=$$(for p in $(DEBIAN_PACKAGES); do \
 	    dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | \
@@ -188,4 +226,4 @@ clean:
 	rm -rf build bin data/*.dat figures/*.pdf figures/*.png report/table*.md
 
 FORCE:
-.PHONY: all bench check deps clean figures histories table2 table3 table4 $(FIGURES) FORCE
+.PHONY: all bench check check-suite check-fuzz deps fuzz clean figures histories table2 table3 table4 $(FIGURES) FORCE

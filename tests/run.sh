@@ -2,6 +2,7 @@
 # Runs every test and ends with the line "N passed, N failed".
 # Test binaries and scripts print one "PASS ..." or "FAIL ..." line a check.
 # Usage: BIN=bin TESTBIN=build/release/tests sh tests/run.sh NAME...
+# With COUNTS=FILE the totals are also appended to FILE.
 : "${BIN:=bin}" "${TESTBIN:=build/release/tests}"
 export BIN
 log=$(mktemp)
@@ -10,6 +11,8 @@ status=0
 for t in "$@"; do
     if [ -x "$TESTBIN/$t" ]; then
         "$TESTBIN/$t" >"$log" 2>&1
+    elif [ "$t" = fuzz ]; then
+        sh tests/fuzz.sh "$FUZZ_SECONDS" $FUZZERS >"$log" 2>&1
     else
         sh "tests/$t.sh" >"$log" 2>&1
     fi
@@ -23,4 +26,5 @@ for t in "$@"; do
     passed=$(( ${passed:-0} + p )); failed=$(( ${failed:-0} + f ))
 done
 echo "${passed:-0} passed, ${failed:-0} failed"
+[ -n "$COUNTS" ] && echo "${passed:-0} ${failed:-0}" >> "$COUNTS"
 [ "${failed:-0}" -eq 0 ]

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 static const char *program = "?";
+static jmp_buf *recover;
 /* A fixed buffer, so the signal handler can unlink without touching malloc. */
 static char guarded[4096];
 
@@ -39,6 +40,8 @@ void err_set_program(const char *name)
 
 const char *err_program(void) { return program; }
 
+void err_recover_at(jmp_buf *where) { recover = where; }
+
 void err_guard_file(const char *tmp_path)
 {
     if (!tmp_path) {
@@ -64,6 +67,8 @@ void die_input(const char *fmt, ...)
     va_start(ap, fmt);
     vreport("error: ", fmt, ap);
     va_end(ap);
+    if (recover)
+        longjmp(*recover, EXIT_INPUT);
     exit(EXIT_INPUT);
 }
 
@@ -73,6 +78,8 @@ void die_runtime(const char *fmt, ...)
     va_start(ap, fmt);
     vreport("error: ", fmt, ap);
     va_end(ap);
+    if (recover)
+        longjmp(*recover, EXIT_RUNTIME);
     exit(EXIT_RUNTIME);
 }
 

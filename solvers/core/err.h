@@ -26,4 +26,9 @@ void warn(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 /* The temporary file that must disappear if the program dies, or NULL. */
 void err_guard_file(const char *tmp_path);
 
+/* For the fuzz targets only: errors return to this point (longjmp with the
+ * exit status) instead of ending the process.  NULL restores exit. */
+#include <setjmp.h>
+void err_recover_at(jmp_buf *where);
+
 #endif

@@ -111,6 +111,13 @@ struct params {
     struct entry e[NVOCAB];
 };
 
+/* A parse that an error abandoned (only the fuzz targets survive one, by
+ * err_recover_at) is released when the next one begins. */
+static struct params *building;
+static FILE *reading;
+static char *line;
+static size_t line_cap;
+
 static const struct par_def *lookup(const char *key)
 {
     for (int i = 0; i < NVOCAB; i++)
@@ -337,15 +344,13 @@ static uint64_t fnv1a64(uint64_t h, const char *s, size_t n)
 
 static void read_file(struct params *p, const char *file)
 {
-    FILE *fp = fopen(file, "r");
+    FILE *fp = reading = fopen(file, "r");
     if (!fp)
         die_input("%s: cannot open: %s", file, strerror(errno));
     p->file = xstrdup(file);
     p->hash = 14695981039346656037u;
-    char *line = NULL;
-    size_t cap = 0;
     ssize_t len;
-    for (int n = 1; (len = getline(&line, &cap, fp)) != -1; n++) {
+    for (int n = 1; (len = getline(&line, &line_cap, fp)) != -1; n++) {
         if (memchr(line, '\0', (size_t)len))
             die_input("%s:%d: binary data in a parameter file", file, n);
         p->hash = fnv1a64(p->hash, line, (size_t)len);
@@ -358,14 +363,18 @@ static void read_file(struct params *p, const char *file)
     }
     if (ferror(fp))
         die_input("%s: read error: %s", file, strerror(errno));
-    free(line);
     fclose(fp);
+    reading = NULL;
 }
 
 struct params *params_read(const struct par_use *use, int nuse,
                            const char *file, int nargs, char *const *args)
 {
-    struct params *p = calloc(1, sizeof *p);
+    if (reading)
+        fclose(reading);
+    reading = NULL;
+    params_free(building);
+    struct params *p = building = calloc(1, sizeof *p);
     if (!p)
         die_runtime("out of memory");
     for (int i = 0; i < NVOCAB; i++)
@@ -375,9 +384,14 @@ struct params *params_read(const struct par_use *use, int nuse,
     if (file)
         read_file(p, file);
     for (int i = 0; i < nargs; i++) {
-        char *copy = xstrdup(args[i]);
-        assign(p, copy, FROM_ARG, i + 1);
-        free(copy);
+        size_t n = strlen(args[i]) + 1;
+        if (n > line_cap) {
+            line = realloc(line, n);
+            if (!line)
+                die_runtime("out of memory");
+            line_cap = n;
+        }
+        assign(p, strcpy(line, args[i]), FROM_ARG, i + 1);
     }
     for (int i = 0; i < nuse; i++) {
         struct entry *e = entry_of(p, use[i].key);
@@ -396,6 +410,7 @@ struct params *params_read(const struct par_use *use, int nuse,
         e->given = 1;
         e->origin = FROM_DEFAULT;
     }
+    building = NULL;
     return p;
 }
 

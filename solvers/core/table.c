@@ -33,17 +33,26 @@ static char *next_token(char **cursor)
     return start;
 }
 
+/* A read that an error abandoned (only the fuzz targets survive one, by
+ * err_recover_at) is released when the next one begins. */
+static struct table *building;
+static FILE *reading;
+static char *line;
+static size_t cap;
+
 struct table *table_read(const char *path)
 {
-    FILE *fp = fopen(path, "r");
+    if (reading)
+        fclose(reading);
+    table_free(building);
+    FILE *fp = reading = fopen(path, "r");
     if (!fp)
         die_input("%s: cannot open: %s", path, strerror(errno));
-    struct table *t = calloc(1, sizeof *t);
+    struct table *t = building = calloc(1, sizeof *t);
     if (!t)
         die_runtime("out of memory");
     t->path = strcpy(xrealloc(NULL, strlen(path) + 1), path);
-    char *line = NULL;
-    size_t cap = 0, vcap = 0;
+    size_t vcap = 0;
     ssize_t len;
     long lineno = 0;
     while ((len = getline(&line, &cap, fp)) != -1) {
@@ -73,7 +82,9 @@ struct table *table_read(const char *path)
             char *end;
             errno = 0;
             row[c] = strtod(tok, &end);
-            if (*end || end == tok || errno == ERANGE)
+            /* ERANGE on underflow is a subnormal or zero, a value we may
+             * have written ourselves; only overflow is an error */
+            if (*end || end == tok || (errno == ERANGE && fabs(row[c]) > 1))
                 die_input("%s:%ld: column '%s': '%s' is not a number", path,
                           lineno, t->names[c], tok);
             if (!isfinite(row[c]))
@@ -88,12 +99,13 @@ struct table *table_read(const char *path)
     if (ferror(fp))
         die_input("%s: read error: %s", path, strerror(errno));
     fclose(fp);
-    free(line);
+    reading = NULL;
     if (!t->names)
         die_input("%s: no column line: not a data file of this project",
                   path);
     if (t->nrow == 0)
         die_input("%s: no data rows", path);
+    building = NULL;
     return t;
 }
 
