@@ -37,6 +37,7 @@ CORE_OBJ = $(patsubst solvers/core/%.c,$(BUILD)/core/%.o,\
 # C unit tests (tests/NAME.c) and shell tests (tests/NAME.sh), in run order.
 C_TESTS = test-modes test-frequencies test-perturb test-galerkin test-spectrum \
           test-beats test-out
+FUZZERS = fuzz-params fuzz-table
 SH_TESTS = test-stft test-sigma-match test-bad-input test-robust check-published
 
 all: $(addprefix $(BIN)/,$(PROGRAMS))
@@ -196,7 +197,6 @@ bench: $(addprefix $(BUILD)/tests/,$(BENCHES))
 # go into tests/fuzz/regressions and are replayed by `make check`
 # (tests/fuzz.sh).
 FUZZ_SECONDS = 120
-FUZZERS = fuzz-params fuzz-table
 FUZZ_CORE = $(filter-out solvers/core/version.c,$(wildcard solvers/core/*.c))
 build/fuzz/%: tests/fuzz/%.c $(FUZZ_CORE) $(wildcard solvers/core/*.h)
 	@mkdir -p $(@D)

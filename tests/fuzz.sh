@@ -9,6 +9,10 @@ for f in "$@"; do
     corpus=tests/fuzz/corpus-${f#fuzz-}
     work=build/fuzz/$f.corpus
     mkdir -p "$work"
+    if [ ! -x build/fuzz/$f ]; then
+        echo "FAIL $f: build/fuzz/$f is not built"
+        continue
+    fi
     if build/fuzz/$f -max_total_time="$seconds" -detect_leaks=0 -timeout=5 \
         -close_fd_mask=2 -artifact_prefix="tests/fuzz/regressions/$f-" \
         "$work" "$corpus" >"$log" 2>&1; then
