@@ -38,7 +38,8 @@ CORE_OBJ = $(patsubst solvers/core/%.c,$(BUILD)/core/%.o,\
 C_TESTS = test-modes test-frequencies test-perturb test-galerkin test-spectrum \
           test-beats test-out
 FUZZERS = fuzz-params fuzz-table
-SH_TESTS = test-stft test-sigma-match test-bad-input test-robust check-published
+SH_TESTS = test-stft test-sigma-match test-bad-input test-robust test-repeat \
+           check-published
 
 all: $(addprefix $(BIN)/,$(PROGRAMS))
 
@@ -115,6 +116,23 @@ case_data = $(foreach k,numerical match perturbation perturbation-eq41 \
               spectrogram-mass spectrogram-tip psd-mass psd-tip,data/$1-$k.dat)
 histories: $(foreach c,$(CASES),$(call case_data,$c))
 
+# Candidate readings of each matched sigma (the report): the case's run
+# with other models, over 5.5 of its measured beat periods.  The run the
+# figures use is the reading its parameter file names, and not repeated.
+READINGS = nm1 nm-1 nm-2 nm-4 nm-8 lagrangian-4
+native = $(if $(filter nm1,$(shell sed -n 's/^model *= *//p' params/$1.par)),nm1,nm-4)
+readings_of = $(filter-out $(call native,$1),$(READINGS))
+reading_args = model=$(word 1,$(subst -, ,$1)) $(if $(word 2,$(subst -, ,$1)),modes=$(word 2,$(subst -, ,$1)))
+define reading_rule
+data/$1-reading-$2.dat: params/$1.par data/$1-match.dat $$(BIN)/galerkin-integrate
+	$$(BIN)/galerkin-integrate -q -o $$@ $$< $(call reading_args,$2) t_end=$$$$(awk '$$$$2 == "result" && $$$$3 == "tau_measured" { print 5.5 * $$$$5 }' data/$1-match.dat)
+data/$1-reading-$2-match.dat: params/$1.par data/$1-reading-$2.dat $$(BIN)/sigma-match
+	$$(BIN)/sigma-match -q -o $$@ $$< in=data/$1-reading-$2.dat
+endef
+$(foreach c,$(CASES),$(foreach r,$(call readings_of,$c),$(eval $(call reading_rule,$c,$r))))
+READING_DATA = $(foreach c,$(CASES),$(foreach r,$(call readings_of,$c),data/$c-reading-$r-match.dat))
+readings: $(READING_DATA)
+
 # --------------------------------------------------------------- tables ---
 TABLE3_DATA = data/table3-se0.9.dat data/table3-se0.5.dat
 report/table3.md: report/table3.sh tests/published.tsv tests/lookup.awk \
@@ -129,6 +147,18 @@ report/table2.md: report/cases-table.sh tests/published.tsv tests/lookup.awk \
 report/table4.md: report/cases-table.sh tests/published.tsv tests/lookup.awk \
                   $(call case_data,fig14-15) $(call case_data,fig16-17)
 	sh report/cases-table.sh 4 "Comparison between perturbation and numerical solutions: parameter set 2" fig14-15 fig16-17 > $@
+report/report.md: report/make-report.sh report/figures.tsv tests/published.tsv \
+                  tests/check-published.sh tests/lookup.awk \
+                  report/table2.md report/table3.md report/table4.md \
+                  $(foreach f,$(FIGURES),figures/$f.png) $(READING_DATA)
+	sh report/make-report.sh > $@
+# HTML beside the Markdown where pandoc is installed (make deps installs it)
+report/report.html: report/report.md
+	if command -v pandoc >/dev/null; then \
+	    pandoc -s --metadata title="Reproduction report" -o $@ $<; \
+	else echo "pandoc not installed: no HTML report"; fi
+report: report/report.md report/report.html
+
 table2: report/table2.md
 table4: report/table4.md
 
@@ -146,16 +176,11 @@ figures/%.png: figures/%.gp figures/style.gp
 FIGURES = fig01 fig02 fig03 fig04 fig05 fig06 fig07 fig08 fig09 fig10 \
           fig11 fig12 fig13 fig14 fig15 fig16 fig17
 $(FIGURES): %: figures/%.pdf figures/%.png
-# What each figure plots (the scripts also read their parameter files).
-fig_data = $(foreach f,$1,figures/$f.pdf figures/$f.png)
-$(call fig_data,fig06 fig10): data/pm1-sigma-beam.dat params/pm1-sigma-beam.par
-$(call fig_data,fig07 fig11): data/pm1-sigma-mass.dat params/pm1-sigma-mass.par
-$(call fig_data,fig08 fig12): data/pm1-se-beam.dat params/pm1-se-beam.par
-$(call fig_data,fig09 fig13): data/pm1-se-mass.dat params/pm1-se-mass.par
-$(call fig_data,fig02 fig03): $(call case_data,fig02-03) params/fig02-03.par figures/response.gp
-$(call fig_data,fig04 fig05): $(call case_data,fig04-05) params/fig04-05.par figures/response.gp
-$(call fig_data,fig14 fig15): $(call case_data,fig14-15) params/fig14-15.par figures/response.gp
-$(call fig_data,fig16 fig17): $(call case_data,fig16-17) params/fig16-17.par figures/response.gp
+# What each figure plots: report/figures.tsv, read here for the
+# dependencies and by the report for the provenance.
+figure_inputs = $(shell awk -F '\t' -v f=$1 '$$1 == f { print $$2 }' report/figures.tsv)
+$(foreach f,$(FIGURES),$(eval figures/$f.pdf figures/$f.png: $(call figure_inputs,$f) report/figures.tsv))
+$(foreach f,fig02 fig03 fig04 fig05 fig14 fig15 fig16 fig17,$(eval figures/$f.pdf figures/$f.png: figures/response.gp))
 figures: $(FIGURES) table2 table3 table4
 
 # ---------------------------------------------------------------- tests ---
@@ -190,6 +215,7 @@ endif
 BENCHES = bench-perturb bench-galerkin
 bench: $(addprefix $(BUILD)/tests/,$(BENCHES))
 	@for b in $(BENCHES); do $(BUILD)/tests/$$b || exit 1; done
+	sh tests/bench-pipeline.sh
 
 # ----------------------------------------------------------------- fuzz ---
 # libFuzzer (clang) with ASan and UBSan on the two parsers that read user
@@ -226,4 +252,4 @@ clean:
 	rm -rf build bin data/*.dat figures/*.pdf figures/*.png report/table*.md
 
 FORCE:
-.PHONY: all bench check check-suite check-fuzz deps fuzz clean figures histories table2 table3 table4 $(FIGURES) FORCE
+.PHONY: all bench check check-suite check-fuzz deps fuzz clean figures histories readings report table2 table3 table4 $(FIGURES) FORCE

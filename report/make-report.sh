@@ -1,0 +1,135 @@
+#!/bin/sh
+# The reproduction report as Markdown, from the generated tables, figures
+# and data and from tests/published.tsv (the one place published values
+# are kept).  Usage: sh report/make-report.sh > report/report.md
+value() { awk -v column="$2" -v row=- -f tests/lookup.awk "$1"; }
+version=$(awk 'NR == 1 { print $3 }' data/table3-se0.9.dat)
+body() { tail -n +2 "$1" | sed 's/^## /### /'; }  # a table file without its title
+fmt() { awk -v x="$1" -v d="$2" 'BEGIN { printf "%.*f", d, x }'; }
+
+cat <<EOF2
+# Reproduction report: Siddiqui, Golnaraghi & Heppler, J. Sound Vib. 229(5), 2000
+
+Built by \`make report\` from commit \`$version\`. Every number below was
+computed by the programs in \`bin/\` from the parameter files in \`params/\`;
+the published values come only from \`tests/published.tsv\`, which
+\`make check\` checks at the precision the paper printed. Figure and table
+captions are the paper's, with the slips that NOTES.md records marked.
+
+EOF2
+total=$(tail -n +2 tests/published.tsv | wc -l)
+same=$(awk -F '\t' 'NR > 1 && $7 == "reproduced"' tests/published.tsv | wc -l)
+echo "**Verdict:** of $total published numbers checked, $same are reproduced"
+echo "at their printed precision and $((total - same)) differ; each difference is"
+echo "explained, with evidence, under *Discrepancies*."
+echo
+echo "## Table 1. Model designations"
+echo
+echo "| Model | Description | Here |"
+echo "|---|---|---|"
+echo "| PM1 | Perturbation solution, first mode of a cantilever beam as basis function | \`perturb-elliptic\` (Algorithm 3.1) |"
+echo "| NM1 | Numerical solution of the one-mode equations (9) | \`galerkin-integrate model=nm1\` |"
+echo "| NM4 | Numerical solution of equations (3)-(4), four mode shapes of a cantilever beam as basis functions | \`galerkin-integrate model=nm modes=4\` |"
+echo
+for n in 2 3 4; do
+    echo "## $(head -n 1 report/table$n.md | sed 's/^# //')"
+    body report/table$n.md
+    echo
+done
+echo "## Figures"
+tail -n +2 report/figures.tsv | while IFS='	' read -r fig inputs caption; do
+    n=$(echo "$fig" | sed 's/fig0*//')
+    echo
+    echo "### Figure $n"
+    echo
+    echo "*$caption*"
+    echo
+    echo "![Figure $n](../figures/$fig.png)"
+    echo
+    echo "Drawn by \`figures/$fig.gp\`$( [ -z "$inputs" ] && echo '.' || echo ' from:')"
+    for f in $inputs; do
+        case "$f" in
+        params/*) echo "- \`$f\`, the parameter file";;
+        *) echo "- \`$f\`: $(awk 'NR == 1 { print "`" $2 " " $3 "`" } /^# parameter file:/ { sub(/^# parameter file: /, ""); print "from " $0; exit }' "$f" | tr '\n' ' ')";;
+        esac
+    done
+done
+echo
+echo "## Verdict table"
+echo
+echo "Each published number, ours, the difference, the tolerance (half a unit"
+echo "of the last printed digit) and the status, as \`make check\` checks them."
+echo
+sh tests/check-published.sh -t
+echo
+echo "## Discrepancies"
+awk -F '\t' 'NR > 1 && $7 == "differs" { print $1 "\t" $2 "\t" $3 "\t" $11 }' tests/published.tsv |
+while IFS='	' read -r id source quantity reason; do
+    echo
+    echo "### $id ($source): $quantity"
+    echo
+    echo "$reason"
+done
+echo
+echo "### Candidate readings of the matched sigma"
+echo
+echo "Each case's run repeated with other models (same omega, initial values and"
+echo "tolerance, over 5.5 of its beat periods), every one matched by Algorithm"
+echo "4.1 against the same one-mode tau_b(sigma). *natural* is omega - 2 omega_1"
+echo "with the one-mode omega_1 of eq. (10). A published value *fits* a reading"
+echo "when it agrees with it at the printed precision."
+echo
+echo "| case | published | reading | beat period | sigma | interval | fits |"
+echo "|---|---|---|---|---|---|---|"
+for c in fig02-03 fig04-05 fig14-15 fig16-17; do
+    pub=$(awk -F '\t' -v f="data/$c-match.dat" '$8 == f && $9 == "#sigma" { print $4 }' tests/published.tsv)
+    native=$(sed -n 's/^model *= *//p' params/$c.par)
+    [ "$native" = nm ] && native="nm-$(sed -n 's/^modes *= *//p' params/$c.par)"
+    for m in data/$c-match.dat data/$c-reading-*-match.dat; do
+        r=$(echo "$m" | sed "s|data/$c-reading-||; s|-match.dat||; s|data/$c.dat|$native|")
+        [ "$m" = "data/$c-match.dat" ] && r="$native (the figures' run)"
+        s=$(value "$m" '#sigma'); lo=$(value "$m" '#sigma_low'); hi=$(value "$m" '#sigma_high')
+        fits=$(awk -v s="$s" -v p="$pub" 'BEGIN { d = s - p; if (d < 0) d = -d; print (d <= 0.00005 ? "yes" : "") }')
+        printf '| %s | %s | %s | %.3f +- %.2g | %.5f | [%.5f, %.5f] | %s |\n' "$c" "$pub" "$r" \
+            "$(value "$m" '#tau_measured')" "$(value "$m" '#tau_spread')" "$s" "$lo" "$hi" "$fits"
+    done
+    w=$(awk '/^# omega =/ { print $4; exit }' "data/$c-numerical.dat")
+    nat=$(awk -v w="$w" -v w1="$(value "data/$c-match.dat" '#omega1_onemode')" 'BEGIN { printf "%.5f", w - 2 * w1 }')
+    fits=$(awk -v s="$nat" -v p="$pub" 'BEGIN { d = s - p; if (d < 0) d = -d; print (d <= 0.00005 ? "yes" : "") }')
+    echo "| $c | $pub | natural detuning | | $nat | | $fits |"
+done
+cat <<'EOF2'
+
+Readings the published values fit: Figures 2-3 fit the paper's own
+procedure (NM1). Figures 14-15 (-0.0008) fit the energy-conserving model
+(`lagrangian`, the full acceleration of the mass in the s-equation), not
+eqs. (3)-(4) as printed: this suggests, but does not prove, that the
+computation behind the published value kept the terms that eq. (3) drops.
+Figures 16-17 (-0.0097) fit the natural detuning of the run, not any beat
+period we can measure. Figures 4-5 (-0.0085) fit none; their beat period is
+too sensitive to integration error for a printed value without a stated
+tolerance to be checked.
+
+## Beyond the paper
+
+- **Exact frequencies beside the FEM** (Table 3): the exact frequency
+  equation of the beam with a point mass confirms every FEM value to 1e-10
+  or better, and so shows which published digits are slips.
+- **Exact phases beside eq. (41)** (Figures 2-5, panel b): NOTES.md shows
+  that (41) is not an integral of (16); its phases (dashed) are singular
+  wherever xi = 2/3, while the exact phases (solid), integrals of the third
+  kind, agree with a direct integration of (16) to 3e-11.
+- **Convergence in the number of Galerkin modes** and **the
+  energy-conserving model**: the candidate-readings table above, rows
+  nm-1 ... nm-8 and lagrangian-4.
+- **Sensitivity of the mass-started beats**: the Figure 4-5 beat period
+  moves by 10% between rtol 1e-9 and 1e-12 (`params/fig04-05.par`).
+
+## Reproducing this report
+
+    make deps figures report
+    make check
+
+`make -j2 figures report` rebuilds everything from `params/`; reruns
+give byte-identical data, tables and figures (`tests/test-repeat.sh`).
+EOF2

@@ -1,0 +1,27 @@
+#!/bin/sh
+# Wall time of each stage of `make -j2 figures report` from a clean clone
+# of the committed tree (after make deps), on this machine, and each
+# stage's share of the total.  The goal: the whole pipeline under two
+# minutes.
+src=$(pwd)
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+git clone -q "$src" "$dir/c" && cd "$dir/c" || exit 1
+now() { date +%s.%N; }
+: > "$dir/times"
+stage() { # name make-targets...
+    name=$1; shift
+    t0=$(now)
+    make -j2 "$@" >"$dir/log" 2>&1 || { echo "bench-pipeline: stage '$name' failed:"; tail -5 "$dir/log"; exit 1; }
+    awk -v n="$name" -v a="$t0" -v b="$(now)" 'BEGIN { printf "%s %.1f\n", n, b - a }' >> "$dir/times"
+}
+stage build all
+stage sweeps $(ls params/pm1-*.par | sed 's|params/\(.*\)\.par|data/\1.dat|') data/table3-se0.9.dat data/table3-se0.5.dat
+stage integrations $(for c in fig02-03 fig04-05 fig14-15 fig16-17; do echo data/$c-numerical.dat; done)
+stage matches-and-spectra histories
+stage readings readings
+stage figures figures
+stage report report
+awk '{ t[NR] = $2; n[NR] = $1; s += $2 } END {
+    for (i = 1; i <= NR; i++) { printf "pipeline: %-20s %6.1f s  %4.0f%%\n", n[i], t[i], 100 * t[i] / s; if (t[i] > t[m]) m = i }
+    printf "pipeline: total %.1f s (goal < 120 s: %s); the largest stage is %s\n", s, s < 120 ? "met" : "missed", n[m] }' "$dir/times"

@@ -1,0 +1,29 @@
+#!/bin/sh
+# Reruns give byte-identical outputs: every program twice on the same
+# input, and a figure drawn twice (PDF and PNG).  Names the output that
+# changed when one does.
+: "${BIN:=bin}"
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+twice() { # name command... (the command writes to $out)
+    name=$1; shift
+    for k in 1 2; do
+        out="$dir/$name.$k"
+        eval "$@" 2>/dev/null || { echo "FAIL $name: the command failed"; return; }
+    done
+    if cmp -s "$dir/$name.1" "$dir/$name.2"; then
+        echo "PASS $name: two runs, identical bytes"
+    else
+        echo "FAIL $name: the output changed between two runs:"; cmp "$dir/$name.1" "$dir/$name.2"
+    fi
+}
+twice fem-frequencies '"$BIN/fem-frequencies" -o "$out" params/table3-se0.5.par'
+twice perturb-sweep '"$BIN/perturb-elliptic" -o "$out" params/pm1-sigma-mass.par sweep_points=41'
+twice perturb-history '"$BIN/perturb-elliptic" -o "$out" params/fig04-05.par t_end=500'
+twice galerkin-integrate '"$BIN/galerkin-integrate" -q -o "$out" params/fig14-15.par t_end=50'
+"$BIN/perturb-elliptic" -o "$dir/h.dat" params/fig02-03.par
+twice stft '"$BIN/stft" -o "$out" in="$dir/h.dat" mode=spectrogram'
+twice sigma-match '"$BIN/sigma-match" -o "$out" params/fig02-03.par in="$dir/h.dat"'
+for term in pdf png; do
+    twice "figure-1-$term" 'SOURCE_DATE_EPOCH=0 gnuplot -e "terminal='"'$term'"'; output='"'"'$out'"'"'" figures/fig01.gp && { [ '"$term"' = png ] || sh figures/pin-pdf-date.sh "$out"; }'
+done
