@@ -26,7 +26,8 @@ set lmargin 10; set rmargin 9
 set ylabel (part eq "mass" ? "s_1" : "v(1,t)")
 label = 0
 panel(k) = "(".substr("abcdefgh", k, k).")"
-set label 1 panel(label = label + 1) at graph 0.01, 0.85 front
+set style textbox opaque noborder
+set label 1 panel(label = label + 1) at graph 0.01, 0.85 front boxed
 plot pert using "t":(column(part eq "mass" ? "s1" : "tip")) with lines ls 1 lw 0.3
 if (phases) {
     set label 1 panel(label = label + 1)
