@@ -65,7 +65,7 @@ $(BUILD)/%.o: solvers/%.c $(wildcard solvers/core/*.h)
 
 $(BIN)/%: $(BUILD)/%.o $(BUILD)/libcore.a
 	@mkdir -p $(@D)
-	$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS_$*) $(LDLIBS_CORE)
+	$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS_CORE)
 
 $(BUILD)/tests/%.o: tests/%.c tests/check.h $(wildcard solvers/core/*.h)
 	@mkdir -p $(@D)

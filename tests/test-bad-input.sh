@@ -25,6 +25,9 @@ par() { printf '%s\n' "$@" > "$dir/case.par"; }
 F=fem-frequencies
 par 'm = 1' 'se = 0.5'
 expect "missing file is named" "nosuch.par: cannot open" $F "$dir/nosuch.par"
+mkdir -p "$dir/adir.par"
+expect "unreadable file (a directory) is named" "adir.par: read error: Is a directory" $F "$dir/adir.par"
+rmdir "$dir/adir.par"
 expect "unknown option" "unknown option '-x'" $F -x "$dir/case.par"
 expect "unknown key on the command line" "argument 1: key 'mass': unknown key" $F "$dir/case.par" mass=2
 expect "vocabulary key the program does not use" "key 'sigma': not used by fem-frequencies" $F "$dir/case.par" sigma=0
@@ -121,6 +124,7 @@ printf 't tip\n0 1\n0.1 x2\n' > "$dir/text.dat"
 printf 'no column line, just a comment?\n' > "$dir/nocols.dat"
 awk 'BEGIN { print "t tip"; for (i = 0; i < 100; i++) printf "%.17g %.17g\n", 0.1 * i, sin(i) }' > "$dir/short.dat"
 expect "stft: missing input" "nosuch.dat: cannot open" $S in="$dir/nosuch.dat"
+expect "stft: unreadable input (a directory)" "read error: Is a directory" $S in="$dir"
 expect "stft: no data rows" "empty.dat: no data rows" $S in="$dir/empty.dat"
 expect "stft: a single row" "one.dat: a single row is not a time series" $S in="$dir/one.dat"
 expect "stft: non-uniform time step" "uneven.dat: row 3: non-uniform time step" $S in="$dir/uneven.dat" segment=8

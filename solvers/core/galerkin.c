@@ -57,19 +57,18 @@ static int rhs_nm1(const struct galerkin *g, const double *y, double *f)
 
 /* phi, phi', phi'' of every mode at s, and w' = phi'.a, w'' = phi''.a,
  * phi'.a' for the state y. */
-static void at_mass(struct galerkin *g, const double *y, double *w,
-                    double *w1, double *w2, double *w1dot)
+static void at_mass(struct galerkin *g, const double *y, double *w1,
+                    double *w2, double *w1dot)
 {
     int n = g->n;
     const double *a = y + 2, *ad = y + 2 + n;
-    *w = *w1 = *w2 = *w1dot = 0;
+    *w1 = *w2 = *w1dot = 0;
     for (int i = 0; i < n; i++) {
         double d[4];
         mode_eval(&g->mode[i], y[0], d);
         g->phi[i] = d[0];
         g->dphi[i] = d[1];
         g->ddphi[i] = d[2];
-        *w += d[0] * a[i];
         *w1 += d[1] * a[i];
         *w2 += d[2] * a[i];
         *w1dot += d[1] * ad[i];
@@ -83,8 +82,8 @@ int galerkin_rhs(struct galerkin *g, const double *y, double *f)
     int n = g->n;
     const double *a = y + 2, *ad = y + 2 + n;
     double s = y[0], sd = y[1], m = g->m;
-    double w, w1, w2, w1dot;
-    at_mass(g, y, &w, &w1, &w2, &w1dot);
+    double w1, w2, w1dot;
+    at_mass(g, y, &w1, &w2, &w1dot);
     double lambda = g->model == MODEL_LAGRANGIAN;
     /* Everything of V' but the accelerations. */
     double vrest = 2 * sd * w1dot + sd * sd * w2;
@@ -126,8 +125,8 @@ double galerkin_energy(struct galerkin *g, const double *y)
     if (g->model == MODEL_NM1)
         return 0.5 * (y[1] * y[1] + g->omega * g->omega * y[0] * y[0] +
                       a[0] * a[0] * g->omega1 * g->omega1 + ad[0] * ad[0]);
-    double w, w1, w2, w1dot, e = 0, V = 0;
-    at_mass(g, y, &w, &w1, &w2, &w1dot);
+    double w1, w2, w1dot, e = 0, V = 0;
+    at_mass(g, y, &w1, &w2, &w1dot);
     for (int i = 0; i < n; i++) {
         e += 0.5 * (ad[i] * ad[i] + g->k4[i] * a[i] * a[i]);
         V += g->phi[i] * ad[i];
