@@ -2,7 +2,8 @@
 # Wall time of each stage of `make -j2 figures report` from a clean clone
 # of the committed tree (after make deps), on this machine, and each
 # stage's share of the total.  The goal: the whole pipeline under two
-# minutes.
+# minutes.  Then the same outputs are rebuilt serially from clean and
+# compared byte for byte with the -j2 ones.
 src=$(pwd)
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
@@ -22,6 +23,19 @@ stage matches-and-spectra histories
 stage readings readings
 stage figures figures
 stage report report
+# Reproducibility: the same outputs again from clean, serially this time,
+# must be byte-identical to the -j2 ones.
+sums() { find data figures report -type f \( -name '*.dat' -o -name '*.pdf' \
+    -o -name '*.png' -o -name '*.md' -o -name '*.html' \) | sort | xargs md5sum; }
+sums > "$dir/sums.j2"
+make clean >/dev/null && make figures report >"$dir/log" 2>&1 || { echo "bench-pipeline: serial rebuild failed"; exit 1; }
+sums > "$dir/sums.serial"
+if cmp -s "$dir/sums.j2" "$dir/sums.serial"; then
+    echo "pipeline: $(wc -l < "$dir/sums.j2") outputs byte-identical between make -j2 and a serial clean rebuild"
+else
+    echo "pipeline: outputs that differ between make -j2 and a serial clean rebuild:"
+    diff "$dir/sums.j2" "$dir/sums.serial" | awk '/^[<>]/ { print "  " $3 }' | sort -u
+fi
 awk '{ t[NR] = $2; n[NR] = $1; s += $2 } END {
     for (i = 1; i <= NR; i++) { printf "pipeline: %-20s %6.1f s  %4.0f%%\n", n[i], t[i], 100 * t[i] / s; if (t[i] > t[m]) m = i }
     printf "pipeline: total %.1f s (goal < 120 s: %s); the largest stage is %s\n", s, s < 120 ? "met" : "missed", n[m] }' "$dir/times"
