@@ -36,6 +36,19 @@ else
     echo "pipeline: outputs that differ between make -j2 and a serial clean rebuild:"
     diff "$dir/sums.j2" "$dir/sums.serial" | awk '/^[<>]/ { print "  " $3 }' | sort -u
 fi
+# The dependency graph: touching one parameter file rebuilds exactly the
+# outputs that depend on it.
+touch "$dir/marker"
+sleep 1
+touch params/pm1-se-beam.par
+make -j2 figures report >"$dir/log" 2>&1
+rebuilt=$(find data figures report -type f -newer "$dir/marker" | sort | tr '\n' ' ')
+expected="data/pm1-se-beam.dat figures/fig08.pdf figures/fig08.png figures/fig12.pdf figures/fig12.png report/report.html report/report.md "
+if [ "$rebuilt" = "$expected" ]; then
+    echo "pipeline: touching params/pm1-se-beam.par rebuilt exactly its dependents: $rebuilt"
+else
+    echo "pipeline: touching params/pm1-se-beam.par rebuilt: $rebuilt (expected: $expected)"
+fi
 awk '{ t[NR] = $2; n[NR] = $1; s += $2 } END {
     for (i = 1; i <= NR; i++) { printf "pipeline: %-20s %6.1f s  %4.0f%%\n", n[i], t[i], 100 * t[i] / s; if (t[i] > t[m]) m = i }
     printf "pipeline: total %.1f s (goal < 120 s: %s); the largest stage is %s\n", s, s < 120 ? "met" : "missed", n[m] }' "$dir/times"
