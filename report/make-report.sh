@@ -113,8 +113,9 @@ tolerance to be checked.
 ## Beyond the paper
 
 - **Exact frequencies beside the FEM** (Table 3): the exact frequency
-  equation of the beam with a point mass confirms every FEM value to 1e-10
-  or better, and so shows which published digits are slips.
+  equation of the beam with a point mass confirms every FEM value of
+  Table 3 to 2e-10 or better (2e-12 for the fundamental), and so shows
+  which published digits are slips.
 - **Exact phases beside eq. (41)** (Figures 2-5, panel b): NOTES.md shows
   that (41) is not an integral of (16); its phases (dashed) are singular
   wherever xi = 2/3, while the exact phases (solid), integrals of the third
@@ -122,8 +123,9 @@ tolerance to be checked.
 - **Convergence in the number of Galerkin modes** and **the
   energy-conserving model**: the candidate-readings table above, rows
   nm-1 ... nm-8 and lagrangian-4.
-- **Sensitivity of the mass-started beats**: the Figure 4-5 beat period
-  moves by 10% between rtol 1e-9 and 1e-12 (`params/fig04-05.par`).
+- **Sensitivity of the mass-started beats**: the Figure 4-5 beat periods
+  range over 413-474 at rtol 1e-9 and settle at 437.4-437.5 by rtol 1e-12
+  (`params/fig04-05.par`).
 
 ## Reproducing this report
 
