@@ -31,6 +31,10 @@ endif
 # depends on it, not every program and so every output.
 VERSION := $(shell git describe --always --tags 2>/dev/null || echo unknown)
 
+# Lists used in prerequisites must be defined before the rules that use
+# them: make expands prerequisites as it reads.
+FIGURES = fig01 fig02 fig03 fig04 fig05 fig06 fig07 fig08 fig09 fig10 \
+          fig11 fig12 fig13 fig14 fig15 fig16 fig17
 PROGRAMS = fem-frequencies perturb-elliptic galerkin-integrate stft sigma-match
 CORE_OBJ = $(patsubst solvers/core/%.c,$(BUILD)/core/%.o,\
              $(wildcard solvers/core/*.c))
@@ -173,8 +177,6 @@ figures/%.pdf: figures/%.gp figures/style.gp
 figures/%.png: figures/%.gp figures/style.gp
 	$(GNUPLOT) -e "terminal='png'; output='$@'" $<
 
-FIGURES = fig01 fig02 fig03 fig04 fig05 fig06 fig07 fig08 fig09 fig10 \
-          fig11 fig12 fig13 fig14 fig15 fig16 fig17
 $(FIGURES): %: figures/%.pdf figures/%.png
 # What each figure plots: report/figures.tsv, read here for the
 # dependencies and by the report for the provenance.
@@ -249,7 +251,8 @@ deps:
 	fi
 
 clean:
-	rm -rf build bin data/*.dat figures/*.pdf figures/*.png report/table*.md
+	rm -rf build bin data/*.dat figures/*.pdf figures/*.png report/table*.md \
+	    report/report.md report/report.html
 
 FORCE:
 .PHONY: all bench check check-suite check-fuzz deps fuzz clean figures histories readings report table2 table3 table4 $(FIGURES) FORCE
