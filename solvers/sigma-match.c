@@ -97,14 +97,7 @@ int main(int argc, char **argv)
     int tc = table_column(t, par_word(p, "time"));
     int xc = table_column(t, par_word(p, "column"));
     table_uniform_step(t, tc);
-    double *tt = malloc(2 * t->nrow * sizeof *tt);
-    if (!tt)
-        die_runtime("out of memory");
-    double *x = tt + t->nrow;
-    for (long i = 0; i < t->nrow; i++) {
-        tt[i] = table_at(t, i, tc);
-        x[i] = table_at(t, i, xc);
-    }
+    double *tt = table_copy_column(t, tc), *x = table_copy_column(t, xc);
     struct beats b;
     const char *why = beat_periods(tt, x, t->nrow, par_real(p, "edge"),
                                    strcmp(par_word(p, "extremum"), "min") == 0,
@@ -156,6 +149,7 @@ int main(int argc, char **argv)
     out_close(o);
     beats_free(&b);
     free(tt);
+    free(x);
     table_free(t);
     params_free(p);
     return 0;

@@ -61,11 +61,7 @@ int main(int argc, char **argv)
         par_die(p, "segments", "a window of %d segments is %ld points, "
                 "longer than the series (%ld)", per_window, window, n);
 
-    double *x = malloc(n * sizeof *x);
-    if (!x)
-        die_runtime("out of memory");
-    for (long i = 0; i < n; i++)
-        x[i] = table_at(t, i, xc);
+    double *x = table_copy_column(t, xc);
     struct welch w;
     welch_init(&w, L, dt);
     double *psd = malloc(w.bins * sizeof *psd);

@@ -123,6 +123,14 @@ int table_column(const struct table *t, const char *name)
               known);
 }
 
+double *table_copy_column(const struct table *t, int col)
+{
+    double *v = xrealloc(NULL, t->nrow * sizeof *v);
+    for (long i = 0; i < t->nrow; i++)
+        v[i] = table_at(t, i, col);
+    return v;
+}
+
 double table_uniform_step(const struct table *t, int col)
 {
     if (t->nrow < 2)

@@ -21,6 +21,8 @@ static inline double table_at(const struct table *t, long row, int col)
 {
     return t->v[row * t->ncol + col];
 }
+/* A fresh copy of column col (free it). */
+double *table_copy_column(const struct table *t, int col);
 /* Checks that column col (time) is increasing with a constant step, to a
  * relative 1e-9; returns the step. */
 double table_uniform_step(const struct table *t, int col);
