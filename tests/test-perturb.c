@@ -78,7 +78,8 @@ static void third_kind(void)
                                     &err);
                 /* quadrature to 1e-13 relative, plus a few ulps of the
                  * integral's size for the Carlson forms */
-                check_abs(ellip_Pi_u(u, a.n, 1 - a.n, a.m1, K), ref,
+                double complete = ellip_Pi_complete(a.n, 1 - a.n, a.m1);
+                check_abs(ellip_Pi_u(u, a.n, 1 - a.n, a.m1, K, complete), ref,
                           1e-12 * (fabs(ref) + 1),
                           "Pi_u(%.2f K; n = %g, m1 = %g) = quadrature",
                           u / K, a.n, a.m1);

@@ -86,7 +86,13 @@ static double Pi_reduced(double s, double c, double delta2, double n,
            n / 3 * s * s * s * carlson_RJ(c2, delta2, 1, n1 + n * c2);
 }
 
-double ellip_Pi_u(double u, double n, double n1, double m1, double K)
+double ellip_Pi_complete(double n, double n1, double m1)
+{
+    return carlson_RF(0, m1, 1) + n / 3 * carlson_RJ(0, m1, 1, n1);
+}
+
+double ellip_Pi_u(double u, double n, double n1, double m1, double K,
+                  double complete)
 {
     /* u = 2 K j + r with |r| <= K: am(u) = j pi + am(r), and over each
      * half period am advances by pi and the integral by 2 Pi(n|m). */
@@ -95,9 +101,5 @@ double ellip_Pi_u(double u, double n, double n1, double m1, double K)
     double sn, cn, dn;
     ellip_sncndn(r, m1, &sn, &cn, &dn);
     double part = Pi_reduced(sn, cn, dn * dn, n, n1);
-    if (j == 0)
-        return part;
-    double complete = carlson_RF(0, m1, 1) +
-                      n / 3 * carlson_RJ(0, m1, 1, n1);
-    return 2 * j * complete + part;
+    return j == 0 ? part : 2 * j * complete + part;
 }

@@ -16,11 +16,17 @@ double ellip_K(double m1);
  * descending Landen / AGM algorithm, which is naturally written in m1). */
 void ellip_sncndn(double u, double m1, double *sn, double *cn, double *dn);
 
+/* The complete integral of the third kind Pi(n|m), n1 = 1 - n. */
+double ellip_Pi_complete(double n, double n1, double m1);
+
 /* int_0^u dv / (1 - n sn^2(v|m)) for any real u (n < 1): the incomplete
  * integral of the third kind at amplitude am(u), continued past +-K by
  * quasi-periodicity.  n1 = 1 - n is passed as well, because near n = 1 the
  * integrand's denominator n1 + n cn^2 needs it to full relative precision.
- * K is ellip_K(m1), passed to avoid recomputing it. */
-double ellip_Pi_u(double u, double n, double n1, double m1, double K);
+ * K = ellip_K(m1) and complete = ellip_Pi_complete(n, n1, m1) are passed
+ * so that a caller evaluating many u computes them once (complete is not
+ * used when K is infinite). */
+double ellip_Pi_u(double u, double n, double n1, double m1, double K,
+                  double complete);
 
 #endif

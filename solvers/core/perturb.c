@@ -42,6 +42,23 @@ static void quadratic_roots(double A, double B, double D, double a, double nu2,
     *r_neg = B >= 0 ? r2 : r1;
 }
 
+/* phi += coef / (kappa base) (Pi(u) - Pi(u0)), u0 = 0 from xi3, K from
+ * xi2.  A zero coefficient (L = 0 when p10 = 0) leaves the phase alone,
+ * and its integral, singular there, is never formed. */
+static void phase_init(struct pm1_phase *ph, double coef, double base,
+                       double n, double n1, const struct pm1 *s)
+{
+    ph->rate = coef == 0 ? 0 : coef / (s->kappa * base);
+    ph->n = n;
+    ph->n1 = n1;
+    if (ph->rate == 0)
+        return;
+    ph->complete = isinf(s->K) ? INFINITY : ellip_Pi_complete(n, n1, s->m1);
+    ph->start = s->starts_at_xi3
+                    ? 0
+                    : ellip_Pi_u(s->K, n, n1, s->m1, s->K, ph->complete);
+}
+
 const char *pm1_solve(const struct pm1_coef *c, double sigma, double p10,
                       double p20, struct pm1 *s)
 {
@@ -90,6 +107,7 @@ const char *pm1_solve(const struct pm1_coef *c, double sigma, double p10,
         s->tau_b = s->Te = INFINITY;
         s->p1max = s->p1min = fabs(p10);
         s->p2max = s->p2min = 0;
+        s->xi_moves = 0;
         return NULL;
     }
 
@@ -137,6 +155,20 @@ const char *pm1_solve(const struct pm1_coef *c, double sigma, double p10,
     s->p1min = sqrt(2 * s->G * s->one_minus_xi3 / nu2);
     s->p2max = sqrt(2 * s->G * s->xi3 / nu1);
     s->p2min = sqrt(2 * s->G * fmax(s->xi2, 0) / nu1);
+
+    /* The exact phases integrate 1 / (1 - xi) and 1 / xi over T; started
+     * at xi2 = xi1 (eta = 1), xi never leaves xi2 and they are constant. */
+    s->xi_moves = s->d32 > 0 &&
+                  (s->kind != PM1_UNBOUNDED || s->starts_at_xi3);
+    if (s->xi_moves) {
+        /* 1 - xi = (1 - xi3)(1 - n sn^2 u), n = -(xi3 - xi2) / (1 - xi3) */
+        double n = -s->d32 / s->one_minus_xi3;
+        phase_init(&s->phase[0], nu2 * s->L / (2 * s->G), s->one_minus_xi3,
+                   n, 1 - n, s);
+        /* xi = xi3 (1 - n sn^2 u), 1 - n = xi2 / xi3 */
+        phase_init(&s->phase[1], s->nu2L_sigmaG / (2 * s->G), s->xi3,
+                   s->d32 / s->xi3, s->xi2 / s->xi3, s);
+    }
     return NULL;
 }
 
@@ -170,29 +202,21 @@ void pm1_state_at(const struct pm1 *s, double T, int eq41,
 
     /* Exact phases: int dT / xi and int dT / (1 - xi) as integrals of the
      * third kind in u = kappa (T - T_e). */
-    double phi1 = -0.5 * sigma * T, phi2 = 0.5 * sigma * T;
-    /* Started at xi2 = xi1 (eta = 1), xi never leaves xi2. */
-    int moves = s->d32 > 0 && (s->kind != PM1_UNBOUNDED || s->starts_at_xi3);
-    if (moves) {
-        double u0 = s->starts_at_xi3 ? 0 : s->K, u = v + u0;
-        double coef1 = nu2 * s->L / (2 * G);
-        double coef2 = s->nu2L_sigmaG / (2 * G);
-        if (coef1 != 0) { /* 1 - xi = (1 - xi3)(1 - n sn^2 u) */
-            double n = -s->d32 / s->one_minus_xi3, n1 = 1 - n;
-            phi1 += coef1 / (s->kappa * s->one_minus_xi3) *
-                    (ellip_Pi_u(u, n, n1, s->m1, s->K) -
-                     ellip_Pi_u(u0, n, n1, s->m1, s->K));
-        }
-        if (coef2 != 0) { /* xi = xi3 (1 - n sn^2 u), 1 - n = xi2 / xi3 */
-            double n = s->d32 / s->xi3, n1 = s->xi2 / s->xi3;
-            phi2 += coef2 / (s->kappa * s->xi3) *
-                    (ellip_Pi_u(u, n, n1, s->m1, s->K) -
-                     ellip_Pi_u(u0, n, n1, s->m1, s->K));
+    double phi[2] = {-0.5 * sigma * T, 0.5 * sigma * T};
+    if (s->xi_moves) {
+        double u = v + (s->starts_at_xi3 ? 0 : s->K);
+        for (int k = 0; k < 2; k++) {
+            const struct pm1_phase *ph = &s->phase[k];
+            if (ph->rate != 0)
+                phi[k] += ph->rate * (ellip_Pi_u(u, ph->n, ph->n1, s->m1,
+                                                 s->K, ph->complete) -
+                                      ph->start);
         }
     } else { /* constant xi: the integrands are constant */
-        phi1 += nu2 * s->L / (2 * G * one_minus_xi) * T;
-        phi2 += s->nu2L_sigmaG / (2 * G * xi) * T;
+        phi[0] += nu2 * s->L / (2 * G * one_minus_xi) * T;
+        phi[1] += s->nu2L_sigmaG / (2 * G * xi) * T;
     }
+    double phi1 = phi[0], phi2 = phi[1];
     st->gamma = 2 * phi2 - phi1 - sigma * T;
     if (eq41) { /* (41) phi2 = R phi1, R = nu2 p1^2 / (nu1 p2^2), with (20) */
         double R = one_minus_xi / xi;

@@ -39,6 +39,12 @@ enum pm1_kind {
     PM1_UNBOUNDED, /* xi1 = xi2: eta = 1, the period is infinite */
 };
 
+/* One exact phase, phi += rate (Pi(u) - start) with u = kappa (T - T_e):
+ * the constants of its integral of the third kind. */
+struct pm1_phase {
+    double rate, n, n1, complete, start;
+};
+
 struct pm1 {
     struct pm1_coef coef;
     double sigma, p10, p20;
@@ -53,6 +59,8 @@ struct pm1 {
     double kappa, K, tau_b, Te; /* tau_b = T_e = infinity when unbounded */
     double p1max, p1min, p2max, p2min;
     enum pm1_kind kind;
+    int xi_moves;               /* else xi stays at its initial value */
+    struct pm1_phase phase[2];  /* of phi1 and phi2 */
 };
 
 struct pm1_state {
