@@ -139,19 +139,19 @@ readings: $(READING_DATA)
 
 # --------------------------------------------------------------- tables ---
 TABLE3_DATA = data/table3-se0.9.dat data/table3-se0.5.dat
-report/table3.md: report/table3.sh tests/published.tsv tests/lookup.awk \
+report/table3.md: report/table3.sh report/lookup.sh tests/published.tsv tests/lookup.awk \
                   $(TABLE3_DATA)
 	sh report/table3.sh $(TABLE3_DATA) > $@
 
 table3: report/table3.md
 
-report/table2.md: report/cases-table.sh tests/published.tsv tests/lookup.awk \
+report/table2.md: report/cases-table.sh report/lookup.sh tests/published.tsv tests/lookup.awk \
                   $(call case_data,fig02-03) $(call case_data,fig04-05)
 	sh report/cases-table.sh 2 "Comparison between perturbation and numerical solutions: parameter set 1" fig02-03 fig04-05 > $@
-report/table4.md: report/cases-table.sh tests/published.tsv tests/lookup.awk \
+report/table4.md: report/cases-table.sh report/lookup.sh tests/published.tsv tests/lookup.awk \
                   $(call case_data,fig14-15) $(call case_data,fig16-17)
 	sh report/cases-table.sh 4 "Comparison between perturbation and numerical solutions: parameter set 2" fig14-15 fig16-17 > $@
-report/report.md: report/make-report.sh report/figures.tsv tests/published.tsv \
+report/report.md: report/make-report.sh report/lookup.sh report/figures.tsv tests/published.tsv \
                   tests/check-published.sh tests/lookup.awk \
                   report/table2.md report/table3.md report/table4.md \
                   $(foreach f,$(FIGURES),figures/$f.png) $(READING_DATA)

@@ -4,12 +4,9 @@
 # settings, beside the published values of tests/published.tsv.
 # Usage: sh report/cases-table.sh N "TITLE" CASE...
 n=$1 title=$2; shift 2
-value() { awk -v column="$2" -v row=- -f tests/lookup.awk "$1"; }
+. report/lookup.sh
 param() { sed -n "s/^$2 *= *//p" "params/$1.par" | sed 's/#.*//; s/ *$//'; }
-published() { # file column -> published value or "(lost)"
-    v=$(awk -F '\t' -v f="$1" -v c="$2" '$8 == f && $9 == c { print $4 }' tests/published.tsv)
-    echo "${v:-(lost)}"
-}
+published_or_lost() { v=$(published "$1" "$2"); echo "${v:-(lost)}"; }
 echo "# Table $n. $title"
 echo
 echo "Our values from the parameter files and the generated data; the"
@@ -26,8 +23,8 @@ ROW='echo "m = $(param $c m), s_e = $(param $c se), s_0 = $(param $c s0), v_t0 =
 ROW='echo "$(param $c model)$( [ "$(param $c model)" = nm ] && echo ", $(param $c modes) modes"), omega = $(printf %.6f $(awk "/^# omega =/ {print \$4; exit}" data/$c-numerical.dat)) ($(param $c omega_from))"'; row "model" "$@"
 ROW='printf "%.6f" $(value data/$c-match.dat "#tau_measured"); printf " +- %.2g (%s periods)" $(value data/$c-match.dat "#tau_spread") $(value data/$c-match.dat "#periods")'; row "beat period (numerical)" "$@"
 ROW='printf "%.5f [%.5f, %.5f]" $(value data/$c-match.dat "#sigma") $(value data/$c-match.dat "#sigma_low") $(value data/$c-match.dat "#sigma_high")'; row "sigma, ours [interval]" "$@"
-ROW='published data/$c-match.dat "#sigma"'; row "sigma, published" "$@"
+ROW='published_or_lost data/$c-match.dat "#sigma"'; row "sigma, published" "$@"
 ROW='awk -v w=$(awk "/^# omega =/ {print \$4; exit}" data/$c-numerical.dat) -v w1=$(value data/$c-match.dat "#omega1_onemode") "BEGIN { printf \"%.5f\", w - 2 * w1 }"'; row "natural detuning" "$@"
 ROW='printf "%.5f (rtol %s)" $(value data/$c-numerical.dat "#mean_step") $(param $c rtol)'; row "mean solver step, ours" "$@"
-ROW='published data/$c-numerical.dat "#mean_step"'; row "mean solver step, published" "$@"
+ROW='published_or_lost data/$c-numerical.dat "#mean_step"'; row "mean solver step, published" "$@"
 ROW='echo "$(param $c segments) x $(param $c segment) points"'; row "spectrogram window, ours" "$@"

@@ -2,7 +2,7 @@
 # The reproduction report as Markdown, from the generated tables, figures
 # and data and from tests/published.tsv (the one place published values
 # are kept).  Usage: sh report/make-report.sh > report/report.md
-value() { awk -v column="$2" -v row=- -f tests/lookup.awk "$1"; }
+. report/lookup.sh
 version=$(awk 'NR == 1 { print $3 }' data/table3-se0.9.dat)
 body() { tail -n +2 "$1" | sed 's/^## /### /'; }  # a table file without its title
 fmt() { awk -v x="$1" -v d="$2" 'BEGIN { printf "%.*f", d, x }'; }
@@ -82,7 +82,7 @@ echo
 echo "| case | published | reading | beat period | sigma | interval | fits |"
 echo "|---|---|---|---|---|---|---|"
 for c in fig02-03 fig04-05 fig14-15 fig16-17; do
-    pub=$(awk -F '\t' -v f="data/$c-match.dat" '$8 == f && $9 == "#sigma" { print $4 }' tests/published.tsv)
+    pub=$(published "data/$c-match.dat" '#sigma')
     native=$(sed -n 's/^model *= *//p' params/$c.par)
     [ "$native" = nm ] && native="nm-$(sed -n 's/^modes *= *//p' params/$c.par)"
     for m in data/$c-match.dat data/$c-reading-*-match.dat; do

@@ -2,11 +2,7 @@
 # Table 3 as Markdown: our frequencies for each case, beside the published
 # values of tests/published.tsv (the one place they are kept).
 # Usage: sh report/table3.sh data/table3-*.dat > report/table3.md
-published() { # file column row -> published value or empty
-    awk -F '\t' -v f="$1" -v c="$2" -v r="$3" \
-        '$8 == f && $9 == c && $10 == r { print $4 }' tests/published.tsv
-}
-value() { awk -v column="$2" -v row="$3" -f tests/lookup.awk "$1"; }
+. report/lookup.sh
 
 echo "# Table 3. Beam frequencies by finite elements and the one-mode equation"
 echo
