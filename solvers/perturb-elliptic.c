@@ -215,6 +215,7 @@ int main(int argc, char **argv)
         const char *why = pm1_solve(&c, sigma, p10, p20, &s);
         if (why)
             par_die(p, "sigma", "%s", why);
+        pm1_phases(&s);
         par_set_derived(p, "omega", s.omega, "2 omega1 + sigma, eq. (15)");
     }
     struct out *o = out_open(cli.output);

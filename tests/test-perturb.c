@@ -116,6 +116,7 @@ static void against_integration(const char *name, double m, double se,
                    s.starts_at_xi3 == starts_at_xi3,
                "%s: solvable, starts at %s", name,
                starts_at_xi3 ? "xi3" : "xi2");
+    pm1_phases(&s);
     struct pm1_ode q = {s.nu1, s.nu2, sigma};
     gsl_odeiv2_system sys = {modulation, NULL, 4, &q};
     /* Pure relative error control: in the mass-started cases the orbit

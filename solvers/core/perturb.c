@@ -156,11 +156,18 @@ const char *pm1_solve(const struct pm1_coef *c, double sigma, double p10,
     s->p2max = sqrt(2 * s->G * s->xi3 / nu1);
     s->p2min = sqrt(2 * s->G * fmax(s->xi2, 0) / nu1);
 
-    /* The exact phases integrate 1 / (1 - xi) and 1 / xi over T; started
-     * at xi2 = xi1 (eta = 1), xi never leaves xi2 and they are constant. */
+    /* started at xi2 = xi1 (eta = 1), xi never leaves xi2 */
     s->xi_moves = s->d32 > 0 &&
                   (s->kind != PM1_UNBOUNDED || s->starts_at_xi3);
+    return NULL;
+}
+
+void pm1_phases(struct pm1 *s)
+{
+    /* The exact phases integrate 1 / (1 - xi) and 1 / xi over T; with xi
+     * constant they are linear in T and need no constants. */
     if (s->xi_moves) {
+        double nu2 = s->nu2;
         /* 1 - xi = (1 - xi3)(1 - n sn^2 u), n = -(xi3 - xi2) / (1 - xi3) */
         double n = -s->d32 / s->one_minus_xi3;
         phase_init(&s->phase[0], nu2 * s->L / (2 * s->G), s->one_minus_xi3,
@@ -169,7 +176,6 @@ const char *pm1_solve(const struct pm1_coef *c, double sigma, double p10,
         phase_init(&s->phase[1], s->nu2L_sigmaG / (2 * s->G), s->xi3,
                    s->d32 / s->xi3, s->xi2 / s->xi3, s);
     }
-    return NULL;
 }
 
 void pm1_state_at(const struct pm1 *s, double T, int eq41,

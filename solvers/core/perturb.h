@@ -74,7 +74,12 @@ void pm1_coefficients(double m, double se, struct pm1_coef *c);
 const char *pm1_solve(const struct pm1_coef *c, double sigma, double p10,
                       double p20, struct pm1 *s);
 
-/* Step 4 at time T: amplitudes, gamma and phases.  eq41 selects the
+/* The constants of the exact phases (complete and starting integrals of
+ * the third kind), which only pm1_state_at needs: a sweep of beat periods
+ * and amplitude extremes skips them. */
+void pm1_phases(struct pm1 *s);
+
+/* Step 4 at time T (after pm1_phases): amplitudes, gamma and phases.  eq41 selects the
  * paper's phase relation (41) instead of the exact phases. */
 void pm1_state_at(const struct pm1 *s, double T, int eq41,
                   struct pm1_state *st);
