@@ -42,8 +42,10 @@ CORE_OBJ = $(patsubst solvers/core/%.c,$(BUILD)/core/%.o,\
 C_TESTS = test-modes test-frequencies test-perturb test-galerkin test-spectrum \
           test-beats test-out
 FUZZERS = fuzz-params fuzz-table
-SH_TESTS = test-stft test-sigma-match test-bad-input test-robust test-repeat \
-           check-published
+SH_TESTS = test-stft test-sigma-match test-bad-input test-hardening test-robust \
+           test-repeat
+# Tests of the pipeline's outputs in data/ (release build only).
+PIPELINE_TESTS = check-published check-certificates
 
 all: $(addprefix $(BIN)/,$(PROGRAMS))
 
@@ -52,9 +54,11 @@ $(BUILD)/core/%.o: solvers/core/%.c $(wildcard solvers/core/*.h)
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<
 
-$(BUILD)/version.stamp: FORCE
-	@mkdir -p $(@D)
-	@echo '$(VERSION)' | cmp -s - $@ || echo '$(VERSION)' > $@
+# The stamp is brought up to date as the Makefile is read, not by a FORCEd
+# rule, so that an up-to-date tree answers `make -q` with 0 and `make -n`
+# with nothing, while a new commit still rebuilds what its version reaches.
+$(shell mkdir -p $(BUILD) && { echo '$(VERSION)' | cmp -s - $(BUILD)/version.stamp || \
+    echo '$(VERSION)' > $(BUILD)/version.stamp; })
 
 $(BUILD)/core/version.o: solvers/core/version.c $(BUILD)/version.stamp
 	@mkdir -p $(@D)
@@ -87,6 +91,25 @@ data/pm1-%.dat: params/pm1-%.par $(BIN)/perturb-elliptic
 	@mkdir -p $(@D)
 	$(BIN)/perturb-elliptic -q -o $@ $<
 
+# LAUNCH: a command prefix for the integrations and matches, empty here
+# (e.g. LAUNCH='srun -n1 -c1 --quiet' inside a Slurm allocation).
+LAUNCH =
+
+# Convergence certificates: the recipe of a match file $@ of the history
+# $3, the run of the parameter file $1 with the arguments $2.  The same run
+# is repeated at a hundredth of its tolerances, and with CVODE Adams (the
+# independent second integrator) at a thousandth, since CVODE is the less
+# accurate of the two at equal tolerance; into temporary files beside $@;
+# sigma-match measures all three and certifies the match when the beat
+# period changes by less than tau_tolerance.  The temporaries go whatever
+# the outcome.
+comma := ,
+certified_match = $(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.tight $1 $2 tolerance_scale=0.01 && \
+	$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.second $1 $2 method=adams tolerance_scale=0.001 && \
+	$(LAUNCH) $(BIN)/sigma-match -q -o $@ $1 in=$3 certify=$@.tmp.tight$(comma)$@.tmp.second
+# $(call with_temporaries,COMMANDS): removes $@.tmp.* whatever the outcome.
+with_temporaries = { $1; }; status=$$?; rm -f $@.tmp.*; exit $$status
+
 # The time histories of Figures 2-5 and 14-17: one parameter file per case
 # feeds the numerical model, the beat-period match (Algorithm 4.1), the
 # perturbation solution at the matched sigma, and the spectra.
@@ -95,10 +118,10 @@ lookup = $$(awk -v column='\#$(1)' -v row=- -f tests/lookup.awk $(2))
 
 data/%-numerical.dat: params/%.par $(BIN)/galerkin-integrate
 	@mkdir -p $(@D)
-	$(BIN)/galerkin-integrate -q -o $@ $<
+	$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@ $<
 
-data/%-match.dat: params/%.par data/%-numerical.dat $(BIN)/sigma-match
-	$(BIN)/sigma-match -q -o $@ $< in=data/$*-numerical.dat
+data/%-match.dat: params/%.par data/%-numerical.dat $(BIN)/galerkin-integrate $(BIN)/sigma-match
+	$(call with_temporaries,$(call certified_match,$<,,data/$*-numerical.dat))
 
 data/%-perturbation.dat: params/%.par data/%-match.dat $(BIN)/perturb-elliptic tests/lookup.awk
 	$(BIN)/perturb-elliptic -q -o $@ $< sigma=$(call lookup,sigma,data/$*-match.dat)
@@ -116,22 +139,30 @@ data/%-psd-mass.dat: params/%.par data/%-numerical.dat $(BIN)/stft
 data/%-psd-tip.dat: params/%.par data/%-numerical.dat $(BIN)/stft
 	$(BIN)/stft -q -o $@ $< in=data/$*-numerical.dat column=tip mode=psd
 
-case_data = $(foreach k,numerical match perturbation perturbation-eq41 \
+case_data = $(foreach k,numerical match perturbation \
               spectrogram-mass spectrogram-tip psd-mass psd-tip,data/$1-$k.dat)
-histories: $(foreach c,$(CASES),$(call case_data,$c))
+# The eq. (41) phases only where a figure draws them (Figures 2-5).
+PHASE_CASES = fig02-03 fig04-05
+histories: $(foreach c,$(CASES),$(call case_data,$c)) \
+           $(foreach c,$(PHASE_CASES),data/$c-perturbation-eq41.dat)
 
 # Candidate readings of each matched sigma (the report): the case's run
-# with other models, over 5.5 of its measured beat periods.  The run the
-# figures use is the reading its parameter file names, and not repeated.
-READINGS = nm1 nm-1 nm-2 nm-4 nm-8 lagrangian-4
+# with other models, over 5.5 of its measured beat periods, certified like
+# the case; only the match is kept, not the history.  The run the figures
+# use is the reading its parameter file names, and not repeated.
+READINGS = nm1 nm-1 nm-2 nm-4 nm-8 lagrangian-1 lagrangian-2 lagrangian-4 lagrangian-8 \
+           arclength-1 arclength-2 arclength-4 arclength-8
 native = $(if $(filter nm1,$(shell sed -n 's/^model *= *//p' params/$1.par)),nm1,nm-4)
 readings_of = $(filter-out $(call native,$1),$(READINGS))
 reading_args = model=$(word 1,$(subst -, ,$1)) $(if $(word 2,$(subst -, ,$1)),modes=$(word 2,$(subst -, ,$1)))
+# A reading's beat may be longer than the case's: Figures 14-15 with the
+# energy-conserving model at N = 8 beat at about 1.6 times NM4's period.
+READING_PERIODS_fig14-15 = 9
+reading_span = t_end=$$$$(awk '$$$$2 == "result" && $$$$3 == "tau_measured" { print $(or $(READING_PERIODS_$1),5.5) * $$$$5 }' data/$1-match.dat)
 define reading_rule
-data/$1-reading-$2.dat: params/$1.par data/$1-match.dat $$(BIN)/galerkin-integrate
-	$$(BIN)/galerkin-integrate -q -o $$@ $$< $(call reading_args,$2) t_end=$$$$(awk '$$$$2 == "result" && $$$$3 == "tau_measured" { print 5.5 * $$$$5 }' data/$1-match.dat)
-data/$1-reading-$2-match.dat: params/$1.par data/$1-reading-$2.dat $$(BIN)/sigma-match
-	$$(BIN)/sigma-match -q -o $$@ $$< in=data/$1-reading-$2.dat
+data/$1-reading-$2-match.dat: params/$1.par data/$1-match.dat $$(BIN)/galerkin-integrate $$(BIN)/sigma-match
+	$$(call with_temporaries,$$(LAUNCH) $$(BIN)/galerkin-integrate -q -o $$@.tmp.run $$< $(call reading_args,$2) $(call reading_span,$1) && \
+	$$(call certified_match,$$<,$(call reading_args,$2) $(call reading_span,$1),$$@.tmp.run))
 endef
 $(foreach c,$(CASES),$(foreach r,$(call readings_of,$c),$(eval $(call reading_rule,$c,$r))))
 READING_DATA = $(foreach c,$(CASES),$(foreach r,$(call readings_of,$c),data/$c-reading-$r-match.dat))
@@ -145,6 +176,10 @@ report/table3.md: report/table3.sh report/lookup.sh tests/published.tsv tests/lo
 
 table3: report/table3.md
 
+report/table1.md: report/table1.sh
+	sh report/table1.sh > $@
+table1: report/table1.md
+
 report/table2.md: report/cases-table.sh report/lookup.sh tests/published.tsv tests/lookup.awk \
                   $(call case_data,fig02-03) $(call case_data,fig04-05)
 	sh report/cases-table.sh 2 "Comparison between perturbation and numerical solutions: parameter set 1" fig02-03 fig04-05 > $@
@@ -153,7 +188,7 @@ report/table4.md: report/cases-table.sh report/lookup.sh tests/published.tsv tes
 	sh report/cases-table.sh 4 "Comparison between perturbation and numerical solutions: parameter set 2" fig14-15 fig16-17 > $@
 report/report.md: report/make-report.sh report/lookup.sh report/figures.tsv tests/published.tsv \
                   tests/check-published.sh tests/lookup.awk \
-                  report/table2.md report/table3.md report/table4.md \
+                  report/table1.md report/table2.md report/table3.md report/table4.md \
                   $(foreach f,$(FIGURES),figures/$f.png) $(READING_DATA)
 	sh report/make-report.sh > $@
 # HTML beside the Markdown where pandoc is installed (make deps installs it)
@@ -183,15 +218,25 @@ $(FIGURES): %: figures/%.pdf figures/%.png
 figure_inputs = $(shell awk -F '\t' -v f=$1 '$$1 == f { print $$2 }' report/figures.tsv)
 $(foreach f,$(FIGURES),$(eval figures/$f.pdf figures/$f.png: $(call figure_inputs,$f) report/figures.tsv))
 $(foreach f,fig02 fig03 fig04 fig05 fig14 fig15 fig16 fig17,$(eval figures/$f.pdf figures/$f.png: figures/response.gp))
-figures: $(FIGURES) table2 table3 table4
+figures: $(FIGURES) table1 table2 table3 table4
 
 # ---------------------------------------------------------------- tests ---
-# Every output that tests/published.tsv compares against.
+# Every output that tests/published.tsv compares against, and every
+# certified match.
 PUBLISHED_DATA = $(sort $(shell awk -F '\t' 'NR > 1 { print $$8 }' tests/published.tsv))
-# One build's whole suite: unit, program, bad-input, robustness and
-# published-value tests.
-check-suite: all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(PUBLISHED_DATA)
+CERTIFIED_DATA = $(foreach c,$(CASES),data/$c-match.dat) $(READING_DATA)
+# One build's whole suite: unit, program, bad-input and robustness tests,
+# and in the release build the published values and the certificates of
+# the pipeline's outputs.  The sanitizer build tests its own programs and
+# never touches data/: the pipeline is the release build's.
+ifeq ($(SANITIZE),1)
+check-suite: all $(addprefix $(BUILD)/tests/,$(C_TESTS))
 	BIN=$(BIN) TESTBIN=$(BUILD)/tests sh tests/run.sh $(C_TESTS) $(SH_TESTS)
+else
+check-suite: all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(PUBLISHED_DATA) $(CERTIFIED_DATA)
+	BIN=$(BIN) TESTBIN=$(BUILD)/tests CERTIFIED='$(CERTIFIED_DATA)' \
+	    sh tests/run.sh $(C_TESTS) $(SH_TESTS) $(PIPELINE_TESTS)
+endif
 
 check-fuzz: $(addprefix build/fuzz/,$(FUZZERS))
 	FUZZ_SECONDS=$(FUZZ_SHORT) FUZZERS="$(FUZZERS)" sh tests/run.sh fuzz
@@ -203,20 +248,38 @@ FUZZ_SHORT = 15
 ifeq ($(SANITIZE),1)
 check: check-suite
 else
+# The pipeline's outputs are the release suite's prerequisites; after it,
+# nothing of make check may touch them (tests/outputs-unchanged.sh).
 check:
 	@mkdir -p build && rm -f build/check-counts
 	@$(MAKE) --no-print-directory check-suite COUNTS=$(CURDIR)/build/check-counts
+	@sh tests/outputs-unchanged.sh snapshot build/outputs.before
 	@$(MAKE) --no-print-directory check-suite SANITIZE=1 COUNTS=$(CURDIR)/build/check-counts
 	@$(MAKE) --no-print-directory check-fuzz COUNTS=$(CURDIR)/build/check-counts
+	@sh tests/outputs-unchanged.sh compare build/outputs.before >> build/check-counts
 	@awk '{ p += $$1; f += $$2 } END { print "total: " p " passed, " f " failed"; exit f > 0 }' build/check-counts
 endif
 
 # ---------------------------------------------------------------- bench ---
 # Performance is measured here, never in the tests: each benchmark times
-# its baseline in the same process and reports a ratio.
-BENCHES = bench-perturb bench-galerkin
-bench: $(addprefix $(BUILD)/tests/,$(BENCHES))
-	@for b in $(BENCHES); do $(BUILD)/tests/$$b || exit 1; done
+# its baseline in the same process and reports a ratio.  Every benchmark
+# runs and prints its ratio; the target fails after all of them if one
+# missed its goal.
+#   bench-quick     the per-program ratios, in under a minute
+#   bench           the same in full, with the work-precision table and
+#                   figure of the integrators (build/bench/)
+#   bench-pipeline  clones the repository twice and rebuilds the whole
+#                   pipeline in each (serial and -j2), minutes
+BENCH_BIN = $(addprefix $(BUILD)/tests/,bench-perturb bench-galerkin)
+run_benches = status=0; for b in $1; do $$b || status=1; done; exit $$status
+bench-quick: $(BENCH_BIN)
+	@$(call run_benches,$(BUILD)/tests/bench-perturb "$(BUILD)/tests/bench-galerkin quick")
+bench: $(BENCH_BIN)
+	@mkdir -p build/bench
+	@$(call run_benches,$(BUILD)/tests/bench-perturb "$(BUILD)/tests/bench-galerkin -o build/bench/work-precision.dat"); \
+	    status=$$?; $(GNUPLOT) -e "terminal='png'; output='build/bench/work-precision.png'" figures/work-precision.gp \
+	    && echo "bench: work-precision figure in build/bench/work-precision.png"; exit $$status
+bench-pipeline:
 	sh tests/bench-pipeline.sh
 
 # ----------------------------------------------------------------- fuzz ---
@@ -251,8 +314,8 @@ deps:
 	fi
 
 clean:
-	rm -rf build bin data/*.dat figures/*.pdf figures/*.png report/table*.md \
+	rm -rf build bin data/*.dat data/*.tmp.* figures/*.pdf figures/*.png report/table*.md \
 	    report/report.md report/report.html
 
-FORCE:
-.PHONY: all bench check check-suite check-fuzz deps fuzz clean figures histories readings report table2 table3 table4 $(FIGURES) FORCE
+
+.PHONY: all bench bench-quick bench-pipeline check check-suite check-fuzz deps fuzz clean figures histories readings report table1 table2 table3 table4 $(FIGURES)

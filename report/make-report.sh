@@ -14,7 +14,7 @@ Built by \`make report\` from commit \`$version\`. Every number below was
 computed by the programs in \`bin/\` from the parameter files in \`params/\`;
 the published values come only from \`tests/published.tsv\`, which
 \`make check\` checks at the precision the paper printed. Figure and table
-captions are the paper's, with the slips that NOTES.md records marked.
+captions are the paper's, with the slips that report/reading-notes.md records marked.
 
 EOF2
 total=$(tail -n +2 tests/published.tsv | wc -l)
@@ -23,15 +23,7 @@ echo "**Verdict:** of $total published numbers checked, $same are reproduced"
 echo "at their printed precision and $((total - same)) differ; each difference is"
 echo "explained, with evidence, under *Discrepancies*."
 echo
-echo "## Table 1. Model designations"
-echo
-echo "| Model | Description | Here |"
-echo "|---|---|---|"
-echo "| PM1 | Perturbation solution, first mode of a cantilever beam as basis function | \`perturb-elliptic\` (Algorithm 3.1) |"
-echo "| NM1 | Numerical solution of the one-mode equations (9) | \`galerkin-integrate model=nm1\` |"
-echo "| NM4 | Numerical solution of equations (3)-(4), four mode shapes of a cantilever beam as basis functions | \`galerkin-integrate model=nm modes=4\` |"
-echo
-for n in 2 3 4; do
+for n in 1 2 3 4; do
     echo "## $(head -n 1 report/table$n.md | sed 's/^# //')"
     body report/table$n.md
     echo
@@ -74,41 +66,51 @@ echo
 echo "### Candidate readings of the matched sigma"
 echo
 echo "Each case's run repeated with other models (same omega, initial values and"
-echo "tolerance, over 5.5 of its beat periods), every one matched by Algorithm"
-echo "4.1 against the same one-mode tau_b(sigma). *natural* is omega - 2 omega_1"
-echo "with the one-mode omega_1 of eq. (10). A published value *fits* a reading"
-echo "when it agrees with it at the printed precision."
+echo "tolerance, over at least 5.5 of its beat periods), every one matched by"
+echo "Algorithm 4.1 against the same one-mode tau_b(sigma) and certified: run"
+echo "again at a hundredth of its tolerances and with CVODE Adams at a"
+echo "thousandth, the beat period may change by at most 1e-4 of itself"
+echo "(*change*, the larger of the two). The interval of"
+echo "sigma covers the beat spread and the certificate's change of sigma."
+echo "*energy*: the drift of the exact invariant of nm1 (eq. 9) and of the"
+echo "energy-conserving model, or the variation of eqs. (3)-(4), which conserve"
+echo "none. *natural* is omega - 2 omega_1 with the one-mode omega_1 of eq. (10)."
+echo "A published value *fits* a reading when it agrees with it at the printed"
+echo "precision."
 echo
-echo "| case | published | reading | beat period | sigma | interval | fits |"
-echo "|---|---|---|---|---|---|---|"
+echo "| case | published | reading | beat period | change | energy | sigma | interval | fits |"
+echo "|---|---|---|---|---|---|---|---|---|"
 for c in fig02-03 fig04-05 fig14-15 fig16-17; do
     pub=$(published "data/$c-match.dat" '#sigma')
     native=$(sed -n 's/^model *= *//p' params/$c.par)
     [ "$native" = nm ] && native="nm-$(sed -n 's/^modes *= *//p' params/$c.par)"
     for m in data/$c-match.dat data/$c-reading-*-match.dat; do
-        r=$(echo "$m" | sed "s|data/$c-reading-||; s|-match.dat||; s|data/$c.dat|$native|")
+        r=$(echo "$m" | sed "s|data/$c-reading-||; s|-match.dat||")
         [ "$m" = "data/$c-match.dat" ] && r="$native (the figures' run)"
         s=$(value "$m" '#sigma'); lo=$(value "$m" '#sigma_low'); hi=$(value "$m" '#sigma_high')
         fits=$(awk -v s="$s" -v p="$pub" 'BEGIN { d = s - p; if (d < 0) d = -d; print (d <= 0.00005 ? "yes" : "") }')
-        printf '| %s | %s | %s | %.3f +- %.2g | %.5f | [%.5f, %.5f] | %s |\n' "$c" "$pub" "$r" \
-            "$(value "$m" '#tau_measured')" "$(value "$m" '#tau_spread')" "$s" "$lo" "$hi" "$fits"
+        cert=$(value "$m" '#certified')
+        change=$(printf '%.2g' "$(value "$m" '#tau_change')"); [ "$cert" = 1 ] || change="**$change: not certified**"
+        printf '| %s | %s | %s | %.6g +- %.2g | %s | %s | %.6f | [%.6f, %.6f] | %s |\n' "$c" "$pub" "$r" \
+            "$(value "$m" '#tau_measured')" "$(value "$m" '#tau_spread')" "$change" "$(energy "$m")" "$s" "$lo" "$hi" "$fits"
     done
     w=$(awk '/^# omega =/ { print $4; exit }' "data/$c-numerical.dat")
-    nat=$(awk -v w="$w" -v w1="$(value "data/$c-match.dat" '#omega1_onemode')" 'BEGIN { printf "%.5f", w - 2 * w1 }')
+    nat=$(awk -v w="$w" -v w1="$(value "data/$c-match.dat" '#omega1_onemode')" 'BEGIN { printf "%.6f", w - 2 * w1 }')
     fits=$(awk -v s="$nat" -v p="$pub" 'BEGIN { d = s - p; if (d < 0) d = -d; print (d <= 0.00005 ? "yes" : "") }')
-    echo "| $c | $pub | natural detuning | | $nat | | $fits |"
+    echo "| $c | $pub | natural detuning | | | | $nat | | $fits |"
 done
 cat <<'EOF2'
 
 Readings the published values fit: Figures 2-3 fit the paper's own
 procedure (NM1). Figures 14-15 (-0.0008) fit the energy-conserving model
-(`lagrangian`, the full acceleration of the mass in the s-equation), not
-eqs. (3)-(4) as printed: this suggests, but does not prove, that the
-computation behind the published value kept the terms that eq. (3) drops.
-Figures 16-17 (-0.0097) fit the natural detuning of the run, not any beat
-period we can measure. Figures 4-5 (-0.0085) fit none; their beat period is
-too sensitive to integration error for a printed value without a stated
-tolerance to be checked.
+(`lagrangian`, the full acceleration of the mass in the s-equation) at
+N = 4 only, at one printed digit: the model is not converged in the number
+of modes (compare its rows at N = 1, 2, 4 and 8), so the fit suggests, but
+does not prove, that the computation behind the published value kept the
+terms that eq. (3) drops. Figures 16-17 (-0.0097) equal the natural
+detuning of the run, a hypothesis for their origin: no reading we have run
+gives it as a matched sigma. Figures 4-5 (-0.0085) fit no certified
+reading.
 
 ## Beyond the paper
 
@@ -116,16 +118,22 @@ tolerance to be checked.
   equation of the beam with a point mass confirms every FEM value of
   Table 3 to 2e-10 or better (2e-12 for the fundamental), and so shows
   which published digits are slips.
-- **Exact phases beside eq. (41)** (Figures 2-5, panel b): NOTES.md shows
+- **Exact phases beside eq. (41)** (Figures 2-5, panel b): report/reading-notes.md shows
   that (41) is not an integral of (16); its phases (dashed) are singular
   wherever xi = 2/3, while the exact phases (solid), integrals of the third
   kind, agree with a direct integration of (16) to 3e-11.
-- **Convergence in the number of Galerkin modes** and **the
-  energy-conserving model**: the candidate-readings table above, rows
-  nm-1 ... nm-8 and lagrangian-4.
-- **Sensitivity of the mass-started beats**: the Figure 4-5 beat periods
-  range over 413-474 at rtol 1e-9 and settle at 437.4-437.5 by rtol 1e-12
-  (`params/fig04-05.par`).
+- **Convergence in the number of Galerkin modes** and **two
+  energy-conserving completions** (the mass's velocity vertical,
+  `lagrangian`, or along the beam's tangent, `arclength`; derived in
+  `report/reading-notes.md`): the candidate-readings table above, rows
+  nm-1 ... nm-8, lagrangian-1 ... lagrangian-8 and arclength-1 ...
+  arclength-8.
+- **Convergence certificates**: every matched beat period above is
+  repeated at a hundredth of its tolerances and with a second, independent
+  integrator (CVODE Adams, at a thousandth); `make check` fails if one
+  changes by more than it states. The Figure 4-5 orbit, which passes close to the separatrix, is
+  regular: its beats agree to a few 1e-6, and its period moves smoothly
+  with the initial values.
 
 ## Reproducing this report
 

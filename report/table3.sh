@@ -10,7 +10,7 @@ echo "Non-dimensional angular frequencies (eq. 1) of the cantilever carrying"
 echo "the mass m at s_e. *FEM*: $(awk '/^# elements =/ {print $4; exit}' "$1") C2 quintic elements"
 echo "(fem-frequencies). *Exact*: the frequency equation of the beam with a"
 echo "point mass. *Galerkin*: eq. (4) linearised with the modes of the"
-echo "parameter file. *Published*: Table 3 as read in NOTES.md. Differences"
+echo "parameter file. *Published*: Table 3 as read in report/reading-notes.md. Differences"
 echo "are FEM minus published; the verdicts are in the report's verdict table."
 for f in "$@"; do
     m=$(awk '/^# m =/ {print $4; exit}' "$f")

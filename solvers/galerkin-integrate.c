@@ -1,5 +1,6 @@
 /* galerkin-integrate: time histories of the Galerkin models of the beam
- * and the moving mass, integrated with SUNDIALS CVODE.
+ * and the moving mass, integrated with GSL's rk8pd (default) or SUNDIALS
+ * CVODE (method = adams | bdf), solvers/core/integrate.h.
  *
  *   model = nm1         the one-mode Taylor-expanded equations (9)
  *   model = nm          equations (3)-(4) with `modes` cantilever modes (5),
@@ -7,6 +8,9 @@
  *   model = lagrangian  (3)-(4) with the full transverse acceleration of the
  *                       mass in (3): the energy-conserving Euler-Lagrange
  *                       equations (solvers/core/galerkin.h)
+ *   model = arclength   (3) as printed and (4) with the term m s'^2 w' phi_i':
+ *                       the Euler-Lagrange equations when the mass moves
+ *                       along the deflected beam's tangent (galerkin.h)
  *
  * Initial values (6)-(8): s(0) = s0, alpha_1(0) = vt0 / 2, the rest and all
  * velocities zero.  omega is given, or omega_from derives omega = 2 omega_1
@@ -16,6 +20,7 @@
  * the data as `# result` lines; steps' mean is the "average delta t" of
  * Tables 2 and 4.
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -34,21 +39,23 @@ static const struct par_use use[] = {
     {"omega", PAR_OPTIONAL},  {"omega_from", PAR_OPTIONAL},
     {"elements", "20"},       {"t_end", PAR_REQUIRED},
     {"dt_out", "0.01"},       {"rtol", "1e-10"},
-    {"atol", "1e-12"},        {"method", "adams"},
-    {"max_steps", "1000000"},
+    {"atol", "1e-12"},        {"method", "rk8pd"},
+    {"max_steps", "1000000"}, {"tolerance_scale", "1"},
+    {"max_rows", "10000000"},
 };
 
 static const char synopsis[] =
     "Integrates the Galerkin equations of the cantilever with a sliding\n"
-    "spring-mass (model nm1: eq. 9; nm: eqs. 3-4 with N modes; lagrangian:\n"
-    "the energy-conserving equations) with SUNDIALS CVODE and writes the\n"
-    "state every dt_out.  Give omega, or omega_from = onemode|fem|galerkin\n"
-    "for omega = 2 omega_1.";
+    "spring-mass (model nm1: eq. 9; nm: eqs. 3-4 with N modes; lagrangian\n"
+    "and arclength: two energy-conserving completions) with GSL's rk8pd or SUNDIALS CVODE\n"
+    "(method) and writes the state every dt_out.  Give omega, or\n"
+    "omega_from = onemode|fem|galerkin for omega = 2 omega_1.";
 
 struct writer {
     struct out *o;
     struct galerkin *g;
     double *row;
+    double e0, e_low, e_high; /* the energy column's first value and range */
 };
 
 static void write_row(void *ctx, double t, const double *y)
@@ -61,7 +68,11 @@ static void write_row(void *ctx, double t, const double *y)
     for (int i = 1; i < 2 * n + 2; i++)
         w->row[k++] = y[i];
     w->row[k++] = galerkin_tip(g, y);
-    w->row[k++] = galerkin_energy(g, y);
+    double e = w->row[k++] = galerkin_energy(g, y);
+    if (t == 0)
+        w->e0 = w->e_low = w->e_high = e;
+    w->e_low = fmin(w->e_low, e);
+    w->e_high = fmax(w->e_high, e);
     out_row(w->o, k, w->row);
 }
 
@@ -104,7 +115,9 @@ int main(int argc, char **argv)
     const char *name = par_word(p, "model");
     enum galerkin_model model = strcmp(name, "nm1") == 0   ? MODEL_NM1
                                 : strcmp(name, "nm") == 0 ? MODEL_NM
-                                                          : MODEL_LAGRANGIAN;
+                                : strcmp(name, "lagrangian") == 0
+                                    ? MODEL_LAGRANGIAN
+                                    : MODEL_ARCLENGTH;
     double m = par_real(p, "m"), se = par_real(p, "se");
     double s0 = par_real(p, "s0"), vt0 = par_real(p, "vt0");
     if (se <= 0 || se >= 1)
@@ -116,21 +129,24 @@ int main(int argc, char **argv)
     struct integrate_opts o = {
         .t_end = par_real(p, "t_end"),
         .dt_out = par_real(p, "dt_out"),
-        .rtol = par_real(p, "rtol"),
-        .atol = par_real(p, "atol"),
+        .rtol = par_real(p, "rtol") * par_real(p, "tolerance_scale"),
+        .atol = par_real(p, "atol") * par_real(p, "tolerance_scale"),
         .max_steps = par_int(p, "max_steps"),
-        .bdf = strcmp(par_word(p, "method"), "bdf") == 0,
+        .method = integrate_method_named(par_word(p, "method")),
         .progress = !cli.quiet,
     };
-    if (o.dt_out > o.t_end)
-        par_die(p, "dt_out", "longer than t_end (%g)", o.t_end);
+    if (o.rtol < 1e-15)
+        par_die(p, "tolerance_scale", "rtol x tolerance_scale = %g is below "
+                                      "1e-15, near the rounding of doubles",
+                o.rtol);
+    par_output_rows(p);
     double omega = derived_omega(p, m, se);
 
     static struct galerkin g;
     galerkin_init(&g, model, (int)par_int(p, "modes"), m, se, omega);
     int n = g.n, size = galerkin_size(&g);
     double *y0 = malloc(size * sizeof *y0);
-    struct writer w = {NULL, &g, malloc((size + 3) * sizeof(double))};
+    struct writer w = {.g = &g, .row = malloc((size + 3) * sizeof(double))};
     if (!y0 || !w.row)
         die_runtime("out of memory");
     galerkin_initial(&g, s0, vt0, y0);
@@ -159,16 +175,28 @@ int main(int argc, char **argv)
     out_result(w.o, "steps", st.steps);
     out_result(w.o, "mean_step", st.mean_step);
     out_result(w.o, "rhs_evals", st.rhs);
-    out_result(w.o, "jac_evals", st.jac);
+    /* nm1, lagrangian and arclength conserve their energy column exactly,
+     * so its change measures the integration error; eqs. (3)-(4) conserve
+     * none. */
+    double variation = fmax(w.e_high - w.e0, w.e0 - w.e_low) / w.e0;
+    if (model == MODEL_NM) {
+        out_comment(w.o, "eqs. (3)-(4) conserve no energy: its variation "
+                         "is the model's, not an integration error");
+        out_result(w.o, "energy_variation", variation);
+    } else
+        out_result(w.o, "energy_drift", variation);
     out_result(w.o, "error_test_fails", st.error_fails);
-    out_result(w.o, "nonlinear_iters", st.nonlin_iters);
+    if (o.method != METHOD_RK8PD) {
+        out_result(w.o, "jac_evals", st.jac);
+        out_result(w.o, "nonlinear_iters", st.nonlin_iters);
+    }
     out_close(w.o);
     if (!cli.quiet)
         fprintf(stderr,
-                "%s: %ld steps (mean %.6g), %ld RHS and %ld Jacobian "
-                "evaluations, %ld error test failures\n",
-                err_program(), st.steps, st.mean_step, st.rhs, st.jac,
-                st.error_fails);
+                "%s: %s, %ld steps (mean %.6g), %ld RHS evaluations, %ld "
+                "error test failures\n",
+                err_program(), integrate_method_name[o.method], st.steps,
+                st.mean_step, st.rhs, st.error_fails);
     free(columns);
     free(y0);
     free(w.row);

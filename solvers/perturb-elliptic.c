@@ -35,6 +35,7 @@ static const struct par_use use[] = {
     {"phases", "exact"},       {"sweep", PAR_OPTIONAL},
     {"sweep_min", PAR_OPTIONAL}, {"sweep_max", PAR_OPTIONAL},
     {"sweep_points", "401"},   {"m_list", PAR_OPTIONAL},
+    {"max_rows", "10000000"},
 };
 
 static const char synopsis[] =
@@ -122,11 +123,10 @@ static void summary(struct out *o, const struct pm1 *s)
     }
 }
 
-static void history(struct out *o, const struct pm1 *s, double t_end,
-                    double dt, int eq41)
+static void history(struct out *o, const struct pm1 *s, long n, double dt,
+                    int eq41)
 {
     out_columns(o, "t xi p1 p2 gamma phi1 phi2 s1 u1 s tip");
-    long n = (long)floor(t_end / dt * (1 + 1e-12));
     for (long i = 0; i <= n; i++) {
         double t = i * dt;
         struct pm1_state st;
@@ -156,6 +156,10 @@ static void sweep(struct out *o, struct params *p, double p10, double p20)
                 "s_e must stay on the beam, in [0, 1]");
     if (n > 1 && !(hi > lo))
         par_die(p, "sweep_max", "must exceed sweep_min (%g)", lo);
+    if ((double)n * nm > par_real(p, "max_rows"))
+        par_die(p, "sweep_points", "%ld points for each of %d masses, more "
+                                   "than max_rows = %ld rows", n, nm,
+                par_int(p, "max_rows"));
     out_columns(o, sweep_columns);
     for (int k = 0; k < nm; k++) {
         struct pm1_coef c;
@@ -218,11 +222,13 @@ int main(int argc, char **argv)
         pm1_phases(&s);
         par_set_derived(p, "omega", s.omega, "2 omega1 + sigma, eq. (15)");
     }
+    int is_history = strcmp(run, "history") == 0;
+    long rows = is_history ? par_output_rows(p) : 0;
     struct out *o = out_open(cli.output);
     out_begin(o, "perturb-elliptic", p);
-    if (strcmp(run, "history") == 0) {
+    if (is_history) {
         summary(o, &s);
-        history(o, &s, par_real(p, "t_end"), par_real(p, "dt_out"),
+        history(o, &s, rows, par_real(p, "dt_out"),
                 strcmp(par_word(p, "phases"), "eq41") == 0);
     } else if (strcmp(run, "summary") == 0) {
         summary(o, &s);

@@ -11,6 +11,11 @@
  * crossing nearest sigma = 0 (the others are listed).  Beyond the paper:
  * the slope d tau_b / d sigma there and the interval of sigma that the
  * spread of the periods implies (linearised: spread / |slope|).
+ * Certificate (certify = the same case run at a tighter tolerance and with
+ * a second integrator): each history's period and sigma, found the same
+ * way; tau_change and sigma_change are the largest differences from this
+ * run's, the interval of sigma is widened to sigma_change, and the match
+ * is certified when tau_change <= tau_tolerance x tau.
  */
 #include <math.h>
 #include <stdio.h>
@@ -30,6 +35,7 @@ static const struct par_use use[] = {
     {"m", PAR_REQUIRED},      {"se", PAR_REQUIRED}, {"s0", PAR_REQUIRED},
     {"vt0", PAR_REQUIRED},    {"branch", "negative"},
     {"extremum", "max"},      {"edge", "0.05"},
+    {"certify", PAR_OPTIONAL}, {"tau_tolerance", "1e-4"},
 };
 
 static const char synopsis[] =
@@ -77,6 +83,96 @@ static int crossings(double sign, double target, double *roots, int found,
     return found;
 }
 
+/* The history's own energy diagnostic (galerkin-integrate), if any. */
+static const char *const energy_results[] = {"energy_drift",
+                                             "energy_variation"};
+static double energy[2] = {NAN, NAN};
+
+/* The beat periods of `column` in the history `path`; keep_energy takes
+ * its energy diagnostic. */
+static void measure(const struct params *p, const char *path, int keep_energy,
+                    struct beats *b)
+{
+    struct table *t = table_read(path);
+    int tc = table_column(t, par_word(p, "time"));
+    int xc = table_column(t, par_word(p, "column"));
+    table_uniform_step(t, tc);
+    double *tt = table_copy_column(t, tc), *x = table_copy_column(t, xc);
+    const char *why = beat_periods(tt, x, t->nrow, par_real(p, "edge"),
+                                   strcmp(par_word(p, "extremum"), "min") == 0,
+                                   b);
+    if (why)
+        die_input("%s: %s", t->path, why);
+    for (int i = 0; i < 2 && keep_energy; i++)
+        table_result(t, energy_results[i], &energy[i]);
+    free(tt);
+    free(x);
+    table_free(t);
+}
+
+/* Every sigma on the chosen branch with tau_b(sigma) = tau; returns how
+ * many, the one nearest zero first. */
+static int match(const struct params *p, double tau, double *roots)
+{
+    const char *branch = par_word(p, "branch");
+    double lo_tau = INFINITY, hi_tau = 0;
+    int n = 0;
+    if (strcmp(branch, "positive") != 0)
+        n = crossings(-1, tau, roots, n, &lo_tau, &hi_tau);
+    if (strcmp(branch, "negative") != 0)
+        n = crossings(+1, tau, roots, n, &lo_tau, &hi_tau);
+    if (n == 0)
+        die_input("no sigma on the %s branch gives tau_b = %.6g: there tau_b "
+                  "ranges over [%.6g, %.6g]", branch, tau, lo_tau, hi_tau);
+    for (int i = 1; i < n; i++)
+        if (fabs(roots[i]) < fabs(roots[0])) {
+            double nearest = roots[i];
+            roots[i] = roots[0];
+            roots[0] = nearest;
+        }
+    return n;
+}
+
+/* The certificate: each history of `certify` (the same case run at a
+ * tighter tolerance, and with a second integrator) measured and matched
+ * the same way; the largest changes of tau and sigma. */
+enum { CERTIFY_MAX = 8 };
+struct certificate {
+    int runs;
+    char *paths;                 /* the list, split in place */
+    const char *path[CERTIFY_MAX];
+    double tau[CERTIFY_MAX], sigma[CERTIFY_MAX];
+    int periods[CERTIFY_MAX];
+    double tau_change, sigma_change;
+};
+
+static void certify(const struct params *p, double tau, double sigma,
+                    struct certificate *c)
+{
+    *c = (struct certificate){0};
+    if (!par_has(p, "certify"))
+        return;
+    c->paths = strdup(par_word(p, "certify"));
+    if (!c->paths)
+        die_runtime("out of memory");
+    for (char *path = strtok(c->paths, ","); path; path = strtok(NULL, ",")) {
+        if (c->runs == CERTIFY_MAX)
+            par_die(p, "certify", "more than %d histories", CERTIFY_MAX);
+        struct beats b;
+        double roots[MAX_ROOTS];
+        measure(p, path, 0, &b);
+        match(p, b.mean, roots);
+        int k = c->runs++;
+        c->path[k] = path;
+        c->tau[k] = b.mean;
+        c->sigma[k] = roots[0];
+        c->periods[k] = b.peaks - 1;
+        c->tau_change = fmax(c->tau_change, fabs(b.mean - tau));
+        c->sigma_change = fmax(c->sigma_change, fabs(roots[0] - sigma));
+        beats_free(&b);
+    }
+}
+
 int main(int argc, char **argv)
 {
     struct cli cli;
@@ -93,64 +189,58 @@ int main(int argc, char **argv)
             die_input("the perturbation analysis does not apply: %s", why);
     }
 
-    struct table *t = table_read(par_word(p, "in"));
-    int tc = table_column(t, par_word(p, "time"));
-    int xc = table_column(t, par_word(p, "column"));
-    table_uniform_step(t, tc);
-    double *tt = table_copy_column(t, tc), *x = table_copy_column(t, xc);
     struct beats b;
-    const char *why = beat_periods(tt, x, t->nrow, par_real(p, "edge"),
-                                   strcmp(par_word(p, "extremum"), "min") == 0,
-                                   &b);
-    if (why)
-        die_input("%s: %s", t->path, why);
-
-    const char *branch = par_word(p, "branch");
-    double roots[MAX_ROOTS], lo_tau = INFINITY, hi_tau = 0;
-    int n = 0;
-    if (strcmp(branch, "positive") != 0)
-        n = crossings(-1, b.mean, roots, n, &lo_tau, &hi_tau);
-    if (strcmp(branch, "negative") != 0)
-        n = crossings(+1, b.mean, roots, n, &lo_tau, &hi_tau);
-    if (n == 0)
-        die_input("no sigma on the %s branch gives tau_b = %.6g: there tau_b "
-                  "ranges over [%.6g, %.6g]", branch, b.mean, lo_tau, hi_tau);
-    int best = 0;
-    for (int i = 1; i < n; i++)
-        if (fabs(roots[i]) < fabs(roots[best]))
-            best = i;
-    double sigma = roots[best];
+    double roots[MAX_ROOTS];
+    measure(p, par_word(p, "in"), 1, &b);
+    int n = match(p, b.mean, roots);
+    double sigma = roots[0];
     double h = 1e-6 * fmax(fabs(sigma), 1e-4);
     double slope = (tau_b(sigma + h) - tau_b(sigma - h)) / (2 * h);
-    double half = b.spread / fabs(slope);
+    double spread_half = b.spread / fabs(slope);
 
+    struct certificate c;
+    certify(p, b.mean, sigma, &c);
     struct out *o = out_open(cli.output);
     out_begin(o, "sigma-match", p);
     out_comment(o, "beats: peaks of the smoothed Hilbert envelope of '%s' "
                    "in t = [%.9g, %.9g], carrier period %.9g",
                 par_word(p, "column"), b.from, b.to, b.carrier);
+    for (int k = 0; k < c.runs; k++)
+        out_comment(o, "certificate run %s: tau = %.17g (%d periods), "
+                       "sigma = %.17g", c.path[k], c.tau[k], c.periods[k],
+                    c.sigma[k]);
+    /* The interval of sigma: the beat spread's, widened to the
+     * certificate's change. */
+    double half = fmax(spread_half, c.sigma_change);
     out_result(o, "tau_measured", b.mean);
     out_result(o, "tau_spread", b.spread);
     out_result(o, "periods", b.peaks - 1);
     out_result(o, "sigma", sigma);
     out_result(o, "tau_b_at_sigma", tau_b(sigma));
     out_result(o, "dtau_dsigma", slope);
+    out_result(o, "sigma_spread_half", spread_half);
+    if (c.runs) {
+        double allowed = par_real(p, "tau_tolerance") * b.mean;
+        out_result(o, "tau_change", c.tau_change);
+        out_result(o, "tau_allowed", allowed);
+        out_result(o, "sigma_change", c.sigma_change);
+        out_result(o, "certified", c.tau_change <= allowed);
+    }
     out_result(o, "sigma_low", sigma - half);
     out_result(o, "sigma_high", sigma + half);
     out_result(o, "omega1_onemode", coef.omega1);
-    for (int i = 0; i < n; i++)
-        if (i != best)
-            out_comment(o, "another sigma with the same tau_b: %.17g",
-                        roots[i]);
-    out_columns(o, "beat t_peak period");
-    for (int i = 0; i < b.peaks; i++)
-        out_row(o, 3, (double[]){i + 1, b.times[i],
-                                 i ? b.times[i] - b.times[i - 1] : 0});
+    for (int i = 0; i < 2; i++)
+        if (!isnan(energy[i]))
+            out_result(o, energy_results[i], energy[i]);
+    for (int i = 1; i < n; i++)
+        out_comment(o, "another sigma with the same tau_b: %.17g", roots[i]);
+    out_columns(o, "beat t_start t_end period");
+    for (int i = 1; i < b.peaks; i++)
+        out_row(o, 4, (double[]){i, b.times[i - 1], b.times[i],
+                                 b.times[i] - b.times[i - 1]});
     out_close(o);
     beats_free(&b);
-    free(tt);
-    free(x);
-    table_free(t);
+    free(c.paths);
     params_free(p);
     return 0;
 }

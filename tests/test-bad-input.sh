@@ -45,7 +45,7 @@ expect "malformed key" "case.par:1: 'M' is not a valid key" $F "$dir/case.par"
 for bad in '1e' 'nan' 'inf' '' '0.5x' '1e400' '1e-400' '0x'; do
     par "m = $bad" 'se = 0.5'
     case "$bad" in
-        1e|0.5x|0x) why="trailing characters";; nan|inf) why="not a finite number";;
+        1e|0.5x) why="trailing characters";; 0x) why="not a decimal number";; nan|inf) why="not a finite number";;
         '') why="empty value";; 1e400) why="overflows";; 1e-400) why="underflows";;
     esac
     expect "malformed number '$bad'" "case.par:1: key 'm' = '$bad': $why" $F "$dir/case.par"
@@ -92,7 +92,7 @@ expect "galerkin: s0 at the tip" "key 's0' = '1': the mass must start strictly i
 expect "galerkin: se at the clamp" "key 'se' = '0': the mass must rest strictly inside" $G "$dir/case.par" se=0
 expect "galerkin: omega and omega_from" "give omega or omega_from, not both" $G "$dir/case.par" omega=3
 expect "galerkin: dt_out beyond t_end" "key 'dt_out' = '2': longer than t_end" $G "$dir/case.par" dt_out=2
-expect "galerkin: unknown method" "key 'method' = 'rk4': must be one of adams\|bdf" $G "$dir/case.par" method=rk4
+expect "galerkin: unknown method" "key 'method' = 'rk4': must be one of rk8pd\|adams\|bdf" $G "$dir/case.par" method=rk4
 par 'm = 1' 'se = 0.9' 's0 = 0.90001' 'vt0 = 0.1' 't_end = 1'
 expect "galerkin: missing omega" "required key 'omega' \(or 'omega_from'\) is missing" $G "$dir/case.par"
 # Failures of the computation itself: exit status 1, a message, no file.
@@ -108,9 +108,10 @@ expect_runtime() {
     fi
     rm -f "$dir/out"*
 }
-expect_runtime "galerkin: the mass leaves the beam" "the mass left the beam \(s = 1\) at t = " model=nm m=1 se=0.95 s0=0.999 vt0=0.3 omega=1 t_end=50
+expect_runtime "galerkin: the mass leaves the beam" "the mass left the beam \(s = 1(\.[0-9]*)?\) at t = " model=nm m=1 se=0.95 s0=0.999 vt0=0.3 omega=1 t_end=50
 expect_runtime "galerkin: singular accelerations" "became singular .*reduce vt0" model=nm m=1 se=0.95 s0=0.999 vt0=0.9 omega=1 t_end=50
-expect_runtime "galerkin: too much work" "CV_TOO_MUCH_WORK: more than max_steps steps .*raise max_steps" model=nm m=1 se=0.5 s0=0.5 vt0=0.1 omega=5 t_end=10 dt_out=10 max_steps=10
+expect_runtime "galerkin: too much work (rk8pd)" "rk8pd stopped at t = .*more than max_steps steps .*raise max_steps" model=nm m=1 se=0.5 s0=0.5 vt0=0.1 omega=5 t_end=10 dt_out=10 max_steps=10
+expect_runtime "galerkin: too much work (CVODE)" "CV_TOO_MUCH_WORK: more than max_steps steps .*raise max_steps" model=nm m=1 se=0.5 s0=0.5 vt0=0.1 omega=5 t_end=10 dt_out=10 max_steps=10 method=adams
 
 # Data files for stft and sigma-match.
 S=stft M=sigma-match
@@ -127,7 +128,7 @@ expect "stft: missing input" "nosuch.dat: cannot open" $S in="$dir/nosuch.dat"
 expect "stft: unreadable input (a directory)" "read error: Is a directory" $S in="$dir"
 expect "stft: no data rows" "empty.dat: no data rows" $S in="$dir/empty.dat"
 expect "stft: a single row" "one.dat: a single row is not a time series" $S in="$dir/one.dat"
-expect "stft: non-uniform time step" "uneven.dat: row 3: non-uniform time step" $S in="$dir/uneven.dat" segment=8
+expect "stft: non-uniform time step" "uneven.dat: data row 3: t = 0.25 where the time step 0.1.* puts 0.2" $S in="$dir/uneven.dat" segment=8
 expect "stft: NaN in the data" "nan.dat:3: column 'tip': nan in the data" $S in="$dir/nan.dat"
 expect "stft: row too long" "wide.dat:3: more values than the 2 columns" $S in="$dir/wide.dat"
 expect "stft: row too short" "narrow.dat:3: 1 values where the column line names 2" $S in="$dir/narrow.dat"

@@ -2,7 +2,6 @@
  * integrate.c), checked against exact solutions, limits, invariants, an
  * independent integrator and each other. */
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_odeiv2.h>
 #include <lapacke.h>
 #include <string.h>
 
@@ -25,9 +24,10 @@ static void keep(void *ctx, double t, const double *y)
 }
 
 static void run(const double *y0, double t_end, double dt, double rtol,
-                int bdf)
+                enum integrate_method method)
 {
-    struct integrate_opts o = {t_end, dt, rtol, rtol * 1e-3, 1000000, bdf, 0};
+    struct integrate_opts o = {t_end, dt, rtol, rtol * 1e-3, 1000000, method,
+                               0};
     struct integrate_stats st;
     nhist = 0;
     nstate = galerkin_size(&g);
@@ -64,7 +64,7 @@ static void linear_limit(void)
             vmax = fmax(vmax, fabs(K[i * n + k]));
         }
         double period = 2 * M_PI / omega;
-        run(y0, 10 * period, period / 40, 1e-12, 0);
+        run(y0, 10 * period, period / 40, 1e-12, METHOD_RK8PD);
         double worst = 0;
         for (long j = 0; j < nhist; j++) {
             double c = cos(omega * j * period / 40);
@@ -87,7 +87,7 @@ static void decoupled(void)
     double omega = 5.8, y0[MAXS] = {0};
     galerkin_init(&g, MODEL_NM, 4, 1, 0.5, omega);
     y0[0] = 0.52;
-    run(y0, 20, 0.01, 1e-12, 0);
+    run(y0, 20, 0.01, 1e-12, METHOD_RK8PD);
     double worst = 0, beam = 0;
     for (long j = 0; j < nhist; j++) {
         worst = fmax(worst, fabs(hist[j][0] - 0.5 - 0.02 * cos(omega * j * 0.01)));
@@ -100,7 +100,7 @@ static void decoupled(void)
 
     galerkin_init(&g, MODEL_NM, 4, 0, 0.5, omega);
     galerkin_initial(&g, 0.5, 0.1, y0);
-    run(y0, 20, 0.01, 1e-12, 0);
+    run(y0, 20, 0.01, 1e-12, METHOD_RK8PD);
     double w1 = pow(g.mode[0].k, 2);
     worst = beam = 0;
     for (long j = 0; j < nhist; j++) {
@@ -113,13 +113,14 @@ static void decoupled(void)
     check_true(beam == 0, "m = 0: the other modes stay at rest");
 }
 
-/* lagrangian: E conserved; the drift follows the tolerance. */
-static double energy_drift(double rtol)
+/* lagrangian and arclength: E conserved; the drift follows the tolerance.
+ * nm1: the invariant of (9) (galerkin.h), likewise. */
+static double energy_drift(enum galerkin_model model, double rtol)
 {
     double y0[MAXS];
-    galerkin_init(&g, MODEL_LAGRANGIAN, 4, 1, 0.9, 3.52);
+    galerkin_init(&g, model, 4, 1, 0.9, 3.52);
     galerkin_initial(&g, 0.92, 0.1, y0);
-    run(y0, 300, 0.1, rtol, 0);
+    run(y0, 300, 0.1, rtol, METHOD_RK8PD);
     double e0 = galerkin_energy(&g, hist[0]), worst = 0;
     for (long j = 0; j < nhist; j++)
         worst = fmax(worst, fabs(galerkin_energy(&g, hist[j]) / e0 - 1));
@@ -128,70 +129,74 @@ static double energy_drift(double rtol)
 
 static void energy(void)
 {
-    double d8 = energy_drift(1e-8), d10 = energy_drift(1e-10);
-    check_true(d10 < 1e3 * 1e-10 && d8 < 1e3 * 1e-8,
-               "lagrangian: energy conserved over t = 300 to within 1000 rtol "
-               "(%.2g at 1e-8, %.2g at 1e-10)", d8, d10);
-    check_true(d10 < d8 / 10, "lagrangian: drift shrinks with rtol (%.2g -> "
-                              "%.2g for rtol / 100)", d8, d10);
-    /* the paper's truncated (3) does not conserve it (NOTES.md) */
+    static const char *const names[] = {"nm1 (invariant of eq. 9)", "",
+                                        "lagrangian", "arclength"};
+    enum galerkin_model conserving[] = {MODEL_NM1, MODEL_LAGRANGIAN,
+                                        MODEL_ARCLENGTH};
+    /* rtol 1e-8 and 1e-12: at 1e-8 the output step (0.1) already bounds
+     * rk8pd's steps of the nm1 run, so a factor of 100 in rtol need not
+     * show in its drift; 10^4 does. */
+    double drift = 0; /* the largest at rtol 1e-12 */
+    for (int k = 0; k < 3; k++) {
+        enum galerkin_model model = conserving[k];
+        double loose = energy_drift(model, 1e-8),
+               tight = energy_drift(model, 1e-12);
+        drift = fmax(drift, tight);
+        check_true(tight < 1e3 * 1e-12 && loose < 1e3 * 1e-8,
+                   "%s: energy conserved over t = 300 to within 1000 rtol "
+                   "(%.2g at 1e-8, %.2g at 1e-12)", names[model], loose,
+                   tight);
+        /* a drift already at rounding (1e-14) cannot shrink further */
+        check_true(tight < loose / 10 || tight < 1e-13,
+                   "%s: drift shrinks with rtol (%.2g -> %.2g for rtol / "
+                   "10^4)", names[model], loose, tight);
+    }
+    /* the paper's truncated (3) does not conserve it (report/reading-notes.md) */
     double y0[MAXS];
     galerkin_init(&g, MODEL_NM, 4, 1, 0.9, 3.52);
     galerkin_initial(&g, 0.92, 0.1, y0);
-    run(y0, 300, 0.1, 1e-10, 0);
+    run(y0, 300, 0.1, 1e-10, METHOD_RK8PD);
     double e0 = galerkin_energy(&g, hist[0]), worst = 0;
     for (long j = 0; j < nhist; j++)
         worst = fmax(worst, fabs(galerkin_energy(&g, hist[j]) / e0 - 1));
-    check_true(worst > 100 * d10, "nm (eqs. 3-4): energy varies by %.2g, "
-                                  "far above the integration drift", worst);
+    check_true(worst > 100 * drift, "nm (eqs. 3-4): energy varies by %.2g, "
+                                    "far above the integration drift", worst);
 }
 
-static int gsl_rhs(double t, const double y[], double f[], void *p)
-{
-    (void)t;
-    return galerkin_rhs(p, y, f) == 0 ? GSL_SUCCESS : GSL_EBADFUNC;
-}
-
-/* CVODE against GSL's rk8pd, and CVODE's own convergence in rtol. */
+/* rk8pd's convergence in rtol, and rk8pd against CVODE Adams, the second
+ * integrator of the convergence certificates. */
 static void independent(const char *name, enum galerkin_model model, int n,
                         double m, double se, double omega, double s0,
                         double vt0)
 {
-    static double tip[3][2001];
+    static double tip[4][2001];
     double y0[MAXS];
     galerkin_init(&g, model, n, m, se, omega);
     galerkin_initial(&g, s0, vt0, y0);
     const double rtols[3] = {1e-8, 1e-10, 1e-12};
-    for (int r = 0; r < 3; r++) {
-        run(y0, 200, 0.1, rtols[r], 0);
+    for (int r = 0; r < 4; r++) {
+        run(y0, 200, 0.1, r < 3 ? rtols[r] : 1e-12,
+            r < 3 ? METHOD_RK8PD : METHOD_ADAMS);
         for (long j = 0; j < nhist; j++)
             tip[r][j] = galerkin_tip(&g, hist[j]);
     }
-    double e8 = 0, e10 = 0, egsl = 0, y[MAXS], t = 0;
-    memcpy(y, y0, sizeof y);
-    gsl_odeiv2_system sys = {gsl_rhs, NULL, galerkin_size(&g), &g};
-    gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(
-        &sys, gsl_odeiv2_step_rk8pd, 1e-3, 1e-16, 1e-13);
+    double e8 = 0, e10 = 0, ecv = 0;
     for (long j = 0; j < nhist; j++) {
-        if (j)
-            gsl_odeiv2_driver_apply(d, &t, j * 0.1, y);
         e8 = fmax(e8, fabs(tip[0][j] - tip[2][j]));
         e10 = fmax(e10, fabs(tip[1][j] - tip[2][j]));
-        egsl = fmax(egsl, fabs(galerkin_tip(&g, y) - tip[2][j]));
+        ecv = fmax(ecv, fabs(tip[3][j] - tip[2][j]));
     }
-    gsl_odeiv2_driver_free(d);
     double scale = fabs(vt0) + fabs(s0 - se);
-    /* Two integrators at 1e-12 and 1e-13 per step; over t = 200 (about
-     * 190 periods of the mass) the global errors grow to 1e-9 of the
-     * amplitude (observed 7e-9 for nm1, 3e-10 for nm): bound 1e-8. */
-    check_abs(egsl / scale, 0, 1e-8, "%s: CVODE (rtol 1e-12) = GSL rk8pd "
-                                     "(rtol 1e-13) over t = 200 (%.2g)", name,
-              egsl / scale);
+    /* Two integrators at 1e-12 per step; over t = 200 (about 190 periods of
+     * the mass) the global errors grow to 1e-9 of the amplitude (CVODE's
+     * the larger: observed 7e-9 for nm1, 3e-10 for nm): bound 1e-8. */
+    check_abs(ecv / scale, 0, 1e-8, "%s: rk8pd = CVODE Adams (rtol 1e-12) "
+                                    "over t = 200 (%.2g)", name, ecv / scale);
     /* Global error follows the tolerance: tightening rtol by 100 cuts the
      * error by a factor between 10 and 1000. */
     check_true(e8 / e10 > 10 && e8 / e10 < 1000,
-               "%s: rtol 1e-8 -> 1e-10 shrinks the tip error %.2g -> %.2g",
-               name, e8, e10);
+               "%s: rk8pd rtol 1e-8 -> 1e-10 shrinks the tip error %.2g -> "
+               "%.2g", name, e8, e10);
 }
 
 /* nm with N = 1 keeps every nonlinear term that (9) expands to second
@@ -203,7 +208,7 @@ static double nm_vs_nm1(double scale)
         double y0[MAXS];
         galerkin_init(&g, k ? MODEL_NM1 : MODEL_NM, 1, 1, 0.5, 5.8);
         galerkin_initial(&g, 0.5 + 0.02 * scale, 0.1 * scale, y0);
-        run(y0, 20, 0.1, 1e-12, 0);
+        run(y0, 20, 0.1, 1e-12, METHOD_RK8PD);
         for (long j = 0; j < nhist; j++)
             tip[k][j] = galerkin_tip(&g, hist[j]);
     }
@@ -213,8 +218,33 @@ static double nm_vs_nm1(double scale)
     return e / (0.1 * scale);
 }
 
+/* arclength keeps (3) and adds m s'^2 w' phi_i' to (4): with the mass
+ * momentarily at rest (s' = 0) its accelerations are those of nm, to
+ * rounding, and with s' != 0 they differ. */
+static void arclength_terms(void)
+{
+    double y[MAXS] = {0.83, 0, 0.05, -0.01, 0.004, 0.001, 0.3, -0.2, 0.1,
+                      0.05};
+    double f_nm[MAXS], f_arc[MAXS], worst = 0, apart = 0;
+    for (int moving = 0; moving < 2; moving++) {
+        y[1] = moving ? 0.7 : 0;
+        galerkin_init(&g, MODEL_NM, 4, 1, 0.9, 3.52);
+        galerkin_rhs(&g, y, f_nm);
+        galerkin_init(&g, MODEL_ARCLENGTH, 4, 1, 0.9, 3.52);
+        galerkin_rhs(&g, y, f_arc);
+        for (int i = 0; i < 10; i++)
+            *(moving ? &apart : &worst) =
+                fmax(moving ? apart : worst, fabs(f_arc[i] - f_nm[i]));
+    }
+    check_abs(worst, 0, 1e-13, "arclength = nm when s' = 0 (largest "
+                               "difference %.2g)", worst);
+    check_true(apart > 1e-3, "arclength differs from nm when s' != 0 (%.2g)",
+               apart);
+}
+
 int main(void)
 {
+    arclength_terms();
     linear_limit();
     decoupled();
     energy();

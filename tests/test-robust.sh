@@ -5,7 +5,7 @@
 : "${BIN:=bin}"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-long="model=nm modes=8 m=1 se=0.9 s0=0.90001 vt0=0.1 omega=3.5 t_end=1e6 dt_out=0.01"
+long="model=nm modes=8 m=1 se=0.9 s0=0.90001 vt0=0.1 omega=3.5 t_end=1e6 dt_out=0.01 max_rows=1000000000"
 for sig in 2 15; do
     "$BIN/galerkin-integrate" -q -o "$dir/out" $long &
     pid=$!

@@ -31,3 +31,45 @@ if [ $rc -eq 2 ] && grep -q "no sigma on the negative branch gives tau_b = 600" 
 else
     echo "FAIL no-match case: status $rc: $(cat "$dir/err")"
 fi
+
+# Certificates, on closed-form histories whose beat period is exact
+# (tau_b of eq. 42 from run=summary).
+h() { "$BIN/perturb-elliptic" -o "$dir/$1" run=history m=1 se=0.5 s0=0.50001 vt0=0.1 t_end=1500 dt_out=$2 sigma=$3; }
+exact() { "$BIN/perturb-elliptic" -o "$dir/s.dat" run=summary m=1 se=0.5 s0=0.50001 vt0=0.1 sigma=$1 && awk -v column='#tau_b' -v row=- -f tests/lookup.awk "$dir/s.dat"; }
+r() { awk -v column="#$1" -v row=- -f tests/lookup.awk "$dir/c.dat"; }
+h a.dat 0.05 -0.0005; h fine.dat 0.025 -0.0005; h other.dat 0.05 -0.0006
+"$BIN/sigma-match" -o "$dir/c.dat" in="$dir/a.dat" certify="$dir/fine.dat" m=1 se=0.5 s0=0.50001 vt0=0.1
+# The same signal sampled twice as finely: the detector's own error, about
+# 1e-7 of the period on these signals, far below the default 1e-4.
+if [ "$(r certified)" = 1 ] && awk -v c="$(r tau_change)" -v t="$(r tau_measured)" 'BEGIN { exit !(c < 1e-6 * t) }'; then
+    echo "PASS certificate: the same closed form sampled at dt 0.025 certifies dt 0.05 (change $(r tau_change))"
+else
+    echo "FAIL certificate of a finer sampling: certified $(r certified), change $(r tau_change)"
+fi
+"$BIN/sigma-match" -o "$dir/c.dat" in="$dir/a.dat" certify="$dir/fine.dat,$dir/other.dat" m=1 se=0.5 s0=0.50001 vt0=0.1
+want=$(awk -v a="$(exact -0.0005)" -v b="$(exact -0.0006)" 'BEGIN { d = a - b; print d < 0 ? -d : d }')
+# The change is the larger of the two runs', here the other sigma's: the
+# difference of two exact tau_b, each measured to about 1e-7 of tau.
+if [ "$(r certified)" = 0 ] && awk -v c="$(r tau_change)" -v w="$want" -v s="$(r sigma_change)" 'BEGIN {
+        d = c - w; if (d < 0) d = -d; e = s - 0.0001; if (e < 0) e = -e; exit !(d < 1e-4 * w && e < 1e-3 * 0.0001) }'; then
+    echo "PASS certificate: a run at another sigma is caught: tau_change $(r tau_change) = |delta tau_b| $want, sigma_change $(r sigma_change)"
+else
+    echo "FAIL certificate at another sigma: certified $(r certified), tau_change $(r tau_change) (want $want), sigma_change $(r sigma_change)"
+fi
+lo=$(r sigma_low) hi=$(r sigma_high) s=$(r sigma)
+if awk -v lo="$lo" -v hi="$hi" -v s="$s" -v c="$(r sigma_change)" 'BEGIN { exit !(lo <= s - c * (1 - 1e-12) && hi >= s + c * (1 - 1e-12)) }'; then
+    echo "PASS certificate: the interval of sigma [$lo, $hi] covers the certificate's change"
+else
+    echo "FAIL certificate interval [$lo, $hi] does not cover sigma $s +- $(r sigma_change)"
+fi
+
+# A deliberately loose integration (rk8pd at rtol 1e-4 with few outputs)
+# certified by the default run and CVODE Adams at a hundredth of it: caught.
+G="$BIN/galerkin-integrate -q params/fig02-03.par t_end=800"
+$G -o "$dir/loose.dat" rtol=1e-4 atol=1e-6 dt_out=0.2 && $G -o "$dir/tight.dat" && $G -o "$dir/second.dat" method=adams tolerance_scale=0.01 &&
+"$BIN/sigma-match" -o "$dir/c.dat" params/fig02-03.par in="$dir/loose.dat" certify="$dir/tight.dat,$dir/second.dat"
+if [ "$(r certified)" = 0 ]; then
+    echo "PASS certificate: a loose run is caught (tau_change $(r tau_change) > allowed $(r tau_allowed))"
+else
+    echo "FAIL a loose run was certified: tau_change $(r tau_change), allowed $(r tau_allowed)"
+fi

@@ -13,7 +13,8 @@ static void usage(FILE *fp, const char *synopsis, const struct par_use *use,
     fprintf(fp,
             "usage: %s [-q] [-o FILE] [PARAMFILE] [key=value ...]\n\n%s\n\n"
             "Options:\n"
-            "  -o FILE    write the data to FILE (default: standard output)\n"
+            "  -o FILE    write the data to FILE (default, and -o -: standard\n"
+            "             output); a regular FILE is replaced only when complete\n"
             "  -q         no progress messages on standard error\n"
             "  -h, --help this text\n"
             "  --version  print the version\n",

@@ -36,6 +36,7 @@ void err_set_program(const char *name)
     signal(SIGTERM, on_signal);
     signal(SIGHUP, on_signal);
     signal(SIGPIPE, on_signal);
+    signal(SIGQUIT, on_signal);
 }
 
 const char *err_program(void) { return program; }

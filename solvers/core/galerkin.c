@@ -88,9 +88,12 @@ int galerkin_rhs(struct galerkin *g, const double *y, double *f)
     /* Everything of V' but the accelerations. */
     double vrest = 2 * sd * w1dot + sd * sd * w2;
     double rs = -g->omega * g->omega * (s - g->se) - lambda * w1 * vrest;
+    /* arclength: the term m s'^2 w' phi_i' of its (4) */
+    double tangent = g->model == MODEL_ARCLENGTH ? m * sd * sd * w1 : 0;
     double P = 0, phir = 0;
     for (int i = 0; i < n; i++) {
-        g->r[i] = -g->k4[i] * a[i] - m * g->phi[i] * vrest;
+        g->r[i] = -g->k4[i] * a[i] - m * g->phi[i] * vrest -
+                  tangent * g->dphi[i];
         P += g->phi[i] * g->phi[i];
         phir += g->phi[i] * g->r[i];
     }
@@ -122,9 +125,14 @@ double galerkin_energy(struct galerkin *g, const double *y)
 {
     int n = g->n;
     const double *a = y + 2, *ad = y + 2 + n;
-    if (g->model == MODEL_NM1)
-        return 0.5 * (y[1] * y[1] + g->omega * g->omega * y[0] * y[0] +
-                      a[0] * a[0] * g->omega1 * g->omega1 + ad[0] * ad[0]);
+    if (g->model == MODEL_NM1) { /* the invariant of (9): galerkin.h */
+        double x = y[0], xd = y[1];
+        double weight = g->m * g->omega1 * g->omega1 / g->k4[0]; /* m / M */
+        return 0.5 * ((1 + 2 * g->m * g->c2 * x) * ad[0] * ad[0] +
+                      g->omega1 * g->omega1 * a[0] * a[0]) +
+               weight * (0.5 * (xd * xd + g->omega * g->omega * x * x) +
+                         g->c1 * xd * a[0] * ad[0]);
+    }
     double w1, w2, w1dot, e = 0, V = 0;
     at_mass(g, y, &w1, &w2, &w1dot);
     for (int i = 0; i < n; i++) {
@@ -133,6 +141,8 @@ double galerkin_energy(struct galerkin *g, const double *y)
     }
     V += y[1] * w1;
     double ds = y[0] - g->se;
-    return e + 0.5 * g->m * (y[1] * y[1] + V * V +
+    /* arclength: the mass moves along the tangent, not the vertical */
+    double along = g->model == MODEL_ARCLENGTH ? y[1] * y[1] * w1 * w1 : 0;
+    return e + 0.5 * g->m * (y[1] * y[1] + V * V - along +
                              g->omega * g->omega * ds * ds);
 }

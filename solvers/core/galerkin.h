@@ -11,13 +11,24 @@
  *   E = |a'|^2/2 + sum k_i^4 a_i^2/2 + m (s'^2 + V^2)/2
  *       + m omega^2 (s - s_e)^2/2,
  * which conserve E exactly.  The paper's (3) keeps only the quadratic
- * coupling, so E is not conserved by nm (NOTES.md).
+ * coupling, so E is not conserved by nm (report/reading-notes.md).
+ * arclength (beyond the paper) takes the mass's velocity along the
+ * deflected beam's tangent, T = |a'|^2/2 + m (s'^2 + V^2 - s'^2 w'^2)/2:
+ * its Euler-Lagrange equations are (3) exactly and (4) with the added term
+ *   a_i'' + k_i^4 a_i + m phi_i V' + m s'^2 w' phi_i' = 0,
+ * and they conserve E = T + sum k_i^4 a_i^2/2 + m omega^2 (s - s_e)^2/2
+ * (derivation: report/reading-notes.md).
  *
  * nm1 (eq. 9, one mode, y = s - s_e):
  *   y'' + omega^2 y + c1 a'' a = 0,
  *   a'' + omega1^2 a + m c2 (y'' a + 2 y' a' + 2 y a'') = 0;
- * its "energy" column is the quadratic part (y'^2 + omega^2 y^2 + a'^2 +
- * omega1^2 a^2)/2.
+ * (9) is the Euler-Lagrange system of
+ *   L = y'^2/2 - omega^2 y^2/2 + beta ((1 + 2 m c2 y) a'^2 - omega1^2 a^2)/2
+ *       + c1 y' a a',   beta = c1 / (m c2) = M / m,  M = 1 + m phi1(s_e)^2
+ * (the a-equation times beta), so its "energy" column is the exact
+ * invariant, divided by beta so that m = 0 leaves the beam's energy:
+ *   E = ((1 + 2 m c2 y) a'^2 + omega1^2 a^2)/2
+ *       + (m / M) (y'^2/2 + omega^2 y^2/2 + c1 y' a a').
  *
  * The accelerations solve an identity-plus-rank-two system in O(N), with
  * no allocation; the state is (s, s', a_1..a_N, a_1'..a_N'). */
@@ -26,7 +37,7 @@
 
 #include "modes.h"
 
-enum galerkin_model { MODEL_NM1, MODEL_NM, MODEL_LAGRANGIAN };
+enum galerkin_model { MODEL_NM1, MODEL_NM, MODEL_LAGRANGIAN, MODEL_ARCLENGTH };
 
 struct galerkin {
     enum galerkin_model model;

@@ -1,6 +1,8 @@
 #include "integrate.h"
 
 #include <cvode/cvode.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
 #include <math.h>
 #include <nvector/nvector_serial.h>
 #include <stdio.h>
@@ -12,16 +14,138 @@
 
 #include "err.h"
 
-static int rhs(realtype t, N_Vector y, N_Vector ydot, void *data)
+const char *const integrate_method_name[3] = {"rk8pd", "adams", "bdf"};
+
+enum integrate_method integrate_method_named(const char *name)
 {
-    (void)t;
-    return galerkin_rhs(data, NV_DATA_S(y), NV_DATA_S(ydot)) == 0 ? 0 : -1;
+    for (int i = 0; i < 3; i++)
+        if (strcmp(name, integrate_method_name[i]) == 0)
+            return (enum integrate_method)i;
+    return METHOD_RK8PD;
+}
+
+long integrate_outputs(double t_end, double dt_out)
+{
+    return (long)floor(t_end / dt_out * (1 + 1e-12));
 }
 
 /* The position of the mass in absolute terms (nm1 integrates s - s_e). */
 static double position(const struct galerkin *g, const double *y)
 {
     return g->model == MODEL_NM1 ? g->se + y[0] : y[0];
+}
+
+static double seconds(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+static char why[1024];
+
+static const char *left_beam(const struct galerkin *g, const double *y,
+                             double t)
+{
+    snprintf(why, sizeof why,
+             "the mass left the beam (s = %.6g) at t = %.9g: the motion is "
+             "too large for the model; reduce s0 or vt0",
+             position(g, y), t);
+    return why;
+}
+
+static const char singular[] =
+    ": the equations for the accelerations became singular (the beam's "
+    "slope at the mass is too large for the model); reduce vt0 or s0 - se";
+static const char too_much_work[] =
+    ": more than max_steps steps in one output interval; raise max_steps, "
+    "reduce dt_out or loosen rtol";
+
+/* One integrator behind the output loop: advance y to tout. */
+struct solver {
+    struct galerkin *g;
+    const struct integrate_opts *o;
+    struct integrate_stats *st;
+    double *y; /* the state the solver advances */
+    /* rk8pd */
+    gsl_odeiv2_system sys;
+    gsl_odeiv2_driver *driver; /* its step, control and evolve objects */
+    double t, h;
+    /* CVODE */
+    SUNContext sun;
+    N_Vector ny;
+    SUNMatrix A;
+    SUNLinearSolver LS;
+    void *mem;
+};
+
+/* ---------------------------------------------------------------- rk8pd */
+static int gsl_rhs(double t, const double y[], double f[], void *data)
+{
+    (void)t;
+    struct solver *s = data;
+    s->st->rhs++;
+    return galerkin_rhs(s->g, y, f) == 0 ? GSL_SUCCESS : GSL_EBADFUNC;
+}
+
+static const char *rk8pd_open(struct solver *s, const double *y0, double *y)
+{
+    int n = galerkin_size(s->g);
+    gsl_set_error_handler_off();
+    s->sys = (gsl_odeiv2_system){gsl_rhs, NULL, (size_t)n, s};
+    s->h = fmin(1e-3, s->o->dt_out);
+    s->driver = gsl_odeiv2_driver_alloc_standard_new(
+        &s->sys, gsl_odeiv2_step_rk8pd, s->h, s->o->atol, s->o->rtol, 1, 0);
+    if (!s->driver)
+        return "GSL allocation failed";
+    memcpy(y, y0, n * sizeof *y0);
+    s->y = y;
+    s->t = 0;
+    return NULL;
+}
+
+static const char *rk8pd_advance(struct solver *s, double tout)
+{
+    for (long k = 0; s->t < tout; k++) {
+        if (s->o->max_steps && k >= s->o->max_steps) {
+            snprintf(why, sizeof why, "rk8pd stopped at t = %.9g%s", s->t,
+                     too_much_work);
+            return why;
+        }
+        gsl_odeiv2_driver *d = s->driver;
+        int status = gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &s->sys, &s->t,
+                                             tout, &s->h, s->y);
+        if (status != GSL_SUCCESS) {
+            snprintf(why, sizeof why, "rk8pd failed at t = %.9g with %s%s",
+                     s->t, gsl_strerror(status),
+                     status == GSL_EBADFUNC ? singular
+                                            : ": loosen rtol or atol");
+            return why;
+        }
+        double x = position(s->g, s->y);
+        if (!(x > 0 && x < 1))
+            return left_beam(s->g, s->y, s->t);
+    }
+    return NULL;
+}
+
+static void rk8pd_stats(struct solver *s)
+{
+    s->st->steps = (long)s->driver->e->count;
+    s->st->error_fails = (long)s->driver->e->failed_steps;
+}
+
+static void rk8pd_close(struct solver *s)
+{
+    if (s->driver)
+        gsl_odeiv2_driver_free(s->driver);
+}
+
+/* ---------------------------------------------------------------- CVODE */
+static int cvode_rhs(realtype t, N_Vector y, N_Vector ydot, void *data)
+{
+    (void)t;
+    return galerkin_rhs(data, NV_DATA_S(y), NV_DATA_S(ydot)) == 0 ? 0 : -1;
 }
 
 static int ends_of_beam(realtype t, N_Vector y, realtype *out, void *data)
@@ -44,13 +168,6 @@ static void keep_message(int code, const char *module, const char *function,
              module, msg);
 }
 
-static double seconds(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
 /* The check_retval idiom of the SUNDIALS examples: every call checked,
  * one message naming it. */
 #define CHECK(call)                                                          \
@@ -59,78 +176,106 @@ static double seconds(void)
         if (retval_ < 0) {                                                   \
             snprintf(why, sizeof why, "%s failed: %s", #call,                \
                      CVodeGetReturnFlagName(retval_));                       \
-            goto done;                                                       \
+            return why;                                                      \
         }                                                                    \
     } while (0)
 #define CHECK_PTR(p)                                                         \
     do {                                                                     \
         if (!(p)) {                                                          \
             snprintf(why, sizeof why, "SUNDIALS allocation failed: %s", #p); \
-            goto done;                                                       \
+            return why;                                                      \
         }                                                                    \
     } while (0)
 
+static const char *cvode_open(struct solver *s, const double *y0)
+{
+    int n = galerkin_size(s->g);
+    const struct integrate_opts *o = s->o;
+    cvode_message[0] = '\0';
+    CHECK(SUNContext_Create(NULL, &s->sun));
+    CHECK_PTR(s->ny = N_VNew_Serial(n, s->sun));
+    s->y = NV_DATA_S(s->ny);
+    memcpy(s->y, y0, n * sizeof *y0);
+    CHECK_PTR(s->mem = CVodeCreate(o->method == METHOD_BDF ? CV_BDF : CV_ADAMS,
+                                   s->sun));
+    CHECK(CVodeSetErrHandlerFn(s->mem, keep_message, NULL));
+    CHECK(CVodeInit(s->mem, cvode_rhs, 0, s->ny));
+    CHECK(CVodeSStolerances(s->mem, o->rtol, o->atol));
+    CHECK(CVodeSetUserData(s->mem, s->g));
+    CHECK(CVodeSetMaxNumSteps(s->mem, o->max_steps));
+    CHECK(CVodeRootInit(s->mem, 2, ends_of_beam));
+    CHECK_PTR(s->A = SUNDenseMatrix(n, n, s->sun));
+    CHECK_PTR(s->LS = SUNLinSol_Dense(s->ny, s->A, s->sun));
+    CHECK(CVodeSetLinearSolver(s->mem, s->LS, s->A));
+    return NULL;
+}
+
+static const char *cvode_advance(struct solver *s, double tout)
+{
+    double t;
+    int flag = CVode(s->mem, tout, s->ny, &t, CV_NORMAL);
+    if (flag == CV_ROOT_RETURN)
+        return left_beam(s->g, s->y, t);
+    if (flag < 0) {
+        snprintf(why, sizeof why, "CVODE failed at t = %.9g with %s%s%s%s", t,
+                 CVodeGetReturnFlagName(flag),
+                 flag == CV_TOO_MUCH_WORK ? too_much_work
+                 : flag == CV_ERR_FAILURE || flag == CV_CONV_FAILURE
+                     ? ": repeated step failures; loosen rtol or atol"
+                 : flag == CV_RHSFUNC_FAIL || flag == CV_FIRST_RHSFUNC_ERR
+                     ? singular
+                     : "",
+                 cvode_message[0] ? "; CVODE says: " : "", cvode_message);
+        return why;
+    }
+    return NULL;
+}
+
+static const char *cvode_stats(struct solver *s)
+{
+    struct integrate_stats *st = s->st;
+    CHECK(CVodeGetNumSteps(s->mem, &st->steps));
+    CHECK(CVodeGetNumRhsEvals(s->mem, &st->rhs));
+    CHECK(CVodeGetNumJacEvals(s->mem, &st->jac));
+    CHECK(CVodeGetNumLinSolvSetups(s->mem, &st->setups));
+    CHECK(CVodeGetNumErrTestFails(s->mem, &st->error_fails));
+    CHECK(CVodeGetNumNonlinSolvIters(s->mem, &st->nonlin_iters));
+    CHECK(CVodeGetNumNonlinSolvConvFails(s->mem, &st->nonlin_fails));
+    CHECK(CVodeGetLastOrder(s->mem, &st->order));
+    return NULL;
+}
+
+static void cvode_close(struct solver *s)
+{
+    CVodeFree(&s->mem);
+    SUNLinSolFree(s->LS);
+    SUNMatDestroy(s->A);
+    N_VDestroy(s->ny);
+    SUNContext_Free(&s->sun);
+}
+
+/* --------------------------------------------------------------- driver */
 const char *galerkin_integrate(struct galerkin *g, const double *y0,
                                const struct integrate_opts *o,
                                integrate_row_fn *row, void *ctx,
                                struct integrate_stats *st)
 {
-    static char why[1024];
-    why[0] = '\0';
-    cvode_message[0] = '\0';
-    int n = galerkin_size(g);
-    SUNContext sun = NULL;
-    N_Vector y = NULL;
-    SUNMatrix A = NULL;
-    SUNLinearSolver LS = NULL;
-    void *mem = NULL;
+    double y_rk[2 * MODES_MAX + 2];
+    struct solver s = {.g = g, .o = o, .st = st};
+    int rk = o->method == METHOD_RK8PD;
     memset(st, 0, sizeof *st);
+    const char *failed = rk ? rk8pd_open(&s, y0, y_rk) : cvode_open(&s, y0);
 
-    CHECK(SUNContext_Create(NULL, &sun));
-    CHECK_PTR(y = N_VNew_Serial(n, sun));
-    memcpy(NV_DATA_S(y), y0, n * sizeof *y0);
-    CHECK_PTR(mem = CVodeCreate(o->bdf ? CV_BDF : CV_ADAMS, sun));
-    CHECK(CVodeSetErrHandlerFn(mem, keep_message, NULL));
-    CHECK(CVodeInit(mem, rhs, 0, y));
-    CHECK(CVodeSStolerances(mem, o->rtol, o->atol));
-    CHECK(CVodeSetUserData(mem, g));
-    CHECK(CVodeSetMaxNumSteps(mem, o->max_steps));
-    CHECK(CVodeRootInit(mem, 2, ends_of_beam));
-    CHECK_PTR(A = SUNDenseMatrix(n, n, sun));
-    CHECK_PTR(LS = SUNLinSol_Dense(y, A, sun));
-    CHECK(CVodeSetLinearSolver(mem, LS, A));
-
-    row(ctx, 0, y0);
-    long outputs = (long)floor(o->t_end / o->dt_out * (1 + 1e-12));
+    if (!failed)
+        row(ctx, 0, y0);
+    long outputs = integrate_outputs(o->t_end, o->dt_out);
     double started = seconds(), reported = started;
-    for (long i = 1; i <= outputs; i++) {
-        double tout = i * o->dt_out, t;
-        int flag = CVode(mem, tout, y, &t, CV_NORMAL);
-        if (flag == CV_ROOT_RETURN) {
-            snprintf(why, sizeof why,
-                     "the mass left the beam (s = %.6g) at t = %.9g: the "
-                     "motion is too large for the model; reduce s0 or vt0",
-                     position(g, NV_DATA_S(y)), t);
-            goto done;
-        }
-        if (flag < 0) {
-            snprintf(why, sizeof why, "CVODE failed at t = %.9g with %s%s%s%s",
-                     t, CVodeGetReturnFlagName(flag),
-                     flag == CV_TOO_MUCH_WORK
-                         ? ": more than max_steps steps in one output "
-                           "interval; raise max_steps, reduce dt_out or "
-                           "loosen rtol"
-                     : flag == CV_ERR_FAILURE || flag == CV_CONV_FAILURE
-                         ? ": repeated step failures; loosen rtol or atol"
-                     : flag == CV_RHSFUNC_FAIL || flag == CV_FIRST_RHSFUNC_ERR
-                         ? ": the equations for the accelerations became "
-                           "singular (the beam's slope at the mass is too "
-                           "large for the model); reduce vt0 or s0 - se"
-                         : "",
-                     cvode_message[0] ? "; CVODE says: " : "", cvode_message);
-            goto done;
-        }
-        row(ctx, tout, NV_DATA_S(y));
+    for (long i = 1; i <= outputs && !failed; i++) {
+        double tout = i * o->dt_out;
+        failed = rk ? rk8pd_advance(&s, tout) : cvode_advance(&s, tout);
+        if (failed)
+            break;
+        row(ctx, tout, s.y);
         if (o->progress && seconds() - reported > 2) {
             reported = seconds();
             fprintf(stderr, "%s: t = %.6g of %.6g (%.0f%%), %.0f s\n",
@@ -138,23 +283,16 @@ const char *galerkin_integrate(struct galerkin *g, const double *y0,
                     reported - started);
         }
     }
-
-    CHECK(CVodeGetNumSteps(mem, &st->steps));
-    CHECK(CVodeGetNumRhsEvals(mem, &st->rhs));
-    CHECK(CVodeGetNumJacEvals(mem, &st->jac));
-    CHECK(CVodeGetNumLinSolvSetups(mem, &st->setups));
-    CHECK(CVodeGetNumErrTestFails(mem, &st->error_fails));
-    CHECK(CVodeGetNumNonlinSolvIters(mem, &st->nonlin_iters));
-    CHECK(CVodeGetNumNonlinSolvConvFails(mem, &st->nonlin_fails));
-    CHECK(CVodeGetLastStep(mem, &st->last_step));
-    CHECK(CVodeGetLastOrder(mem, &st->order));
-    st->mean_step = st->steps ? outputs * o->dt_out / st->steps : 0;
-
-done:
-    CVodeFree(&mem);
-    SUNLinSolFree(LS);
-    SUNMatDestroy(A);
-    N_VDestroy(y);
-    SUNContext_Free(&sun);
-    return why[0] ? why : NULL;
+    if (!failed) {
+        if (rk)
+            rk8pd_stats(&s);
+        else
+            failed = cvode_stats(&s);
+        st->mean_step = st->steps ? outputs * o->dt_out / st->steps : 0;
+    }
+    if (rk)
+        rk8pd_close(&s);
+    else
+        cvode_close(&s);
+    return failed;
 }

@@ -1,32 +1,49 @@
-/* Time integration of the Galerkin equations with SUNDIALS CVODE.
+/* Time integration of the Galerkin equations, by one of three methods:
  *
- * Adams (nonstiff, orders 1-12) or BDF (orders 1-5), Newton iteration with
- * a dense difference-quotient Jacobian, scalar relative and absolute
- * tolerances.  Output every dt_out in CV_NORMAL mode (CVODE steps past each
- * output time and interpolates; no stop time truncates its steps).  Root
- * functions s and 1 - s stop the run when the mass reaches either end of
- * the beam; both are of order one, as Debian's 6.4.1 misses roots of tiny
- * functions. */
+ *   rk8pd  GSL's explicit Prince-Dormand 8(9) with its standard error
+ *          control (per component, atol + rtol |y_i|); the fastest at equal
+ *          accuracy on these small nonstiff systems (make bench).
+ *   adams  SUNDIALS CVODE, Adams-Moulton (orders 1-12), Newton iteration
+ *          with a dense difference-quotient Jacobian.
+ *   bdf    CVODE, BDF (orders 1-5), likewise.
+ *
+ * CVODE is the independent second integrator of the convergence
+ * certificates.  Output every dt_out: rk8pd ends a step on each output time
+ * (the step size it would have taken is kept for the next step); CVODE
+ * steps past it and interpolates.  The mass must stay on the beam: rk8pd
+ * checks 0 < s < 1 after every accepted step, CVODE finds the roots of s
+ * and 1 - s (both of order one, as Debian's 6.4.1 misses roots of tiny
+ * functions). */
 #ifndef CORE_INTEGRATE_H
 #define CORE_INTEGRATE_H
 
 #include "galerkin.h"
 
+enum integrate_method { METHOD_RK8PD, METHOD_ADAMS, METHOD_BDF };
+
+/* The names, in the order of the enum, as params.c lists the words. */
+extern const char *const integrate_method_name[3];
+enum integrate_method integrate_method_named(const char *name);
+
 struct integrate_opts {
     double t_end, dt_out, rtol, atol;
     long max_steps; /* per output interval; 0: CVODE's default 500 */
-    int bdf;
+    enum integrate_method method;
     int progress; /* percent on stderr every few seconds */
 };
 
+/* jac, setups, nonlin_iters, nonlin_fails and order are CVODE's alone. */
 struct integrate_stats {
     long steps, rhs, jac, setups, error_fails, nonlin_iters, nonlin_fails;
-    double mean_step, last_step;
+    double mean_step;
     int order;
 };
 
 /* Called at t = 0, dt_out, 2 dt_out, ... with the state. */
 typedef void integrate_row_fn(void *ctx, double t, const double *y);
+
+/* Number of output intervals: t_end / dt_out, with rounding slack. */
+long integrate_outputs(double t_end, double dt_out);
 
 /* Returns NULL, or a message saying what failed and what to change. */
 const char *galerkin_integrate(struct galerkin *g, const double *y0,

@@ -1,3 +1,6 @@
+/* sincos: one call for both, where sin and cos apart cost twice (the RHS
+ * spends most of its time here). */
+#define _GNU_SOURCE
 #include "modes.h"
 
 #include <math.h>
@@ -36,7 +39,8 @@ void mode_eval(const struct mode *md, double x, double d[4])
     double k = md->k;
     double decay = exp(-k * x);
     double grow = md->e_minus_k / decay; /* e^{k(x-1)} */
-    double s = sin(k * x), c = cos(k * x);
+    double s, c;
+    sincos(k * x, &s, &c);
     double ad = md->a * decay, bg = md->b * grow, r = md->r;
     d[0] = ad + bg - c + r * s;
     d[1] = k * (-ad + bg + s + r * c);

@@ -2,6 +2,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <limits.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -14,40 +15,92 @@
 
 struct out {
     FILE *fp;
-    char *path; /* NULL for standard output */
+    char *path; /* where the file is renamed into place; NULL: written
+                   directly (standard output, a device, a pipe) */
     char *tmp;
     int ncolumns;
     long rows;
 };
 
+/* The files this run reads, by identity, so that no output replaces one
+ * however it is spelt (a link, another path, "./x"). */
+enum { INPUTS_MAX = 64 };
+static struct input {
+    dev_t dev;
+    ino_t ino;
+    const char *name;
+} inputs[INPUTS_MAX];
+static int ninputs;
+
+void out_note_input(const char *path, int fd)
+{
+    struct stat st;
+    if (ninputs < INPUTS_MAX && fstat(fd, &st) == 0)
+        inputs[ninputs++] = (struct input){st.st_dev, st.st_ino, path};
+}
+
+static void *xmalloc(size_t n)
+{
+    void *p = malloc(n);
+    if (!p)
+        die_runtime("out of memory");
+    return p;
+}
+
+/* Everything that can refuse the path is checked before anything is
+ * allocated, so that an error leaves nothing behind (nor a leak report). */
 struct out *out_open(const char *path)
 {
-    struct out *o = calloc(1, sizeof *o);
-    if (!o)
-        die_runtime("out of memory");
+    FILE *fp = NULL;
+    char *target = NULL, *tmp = NULL;
     if (!path || strcmp(path, "-") == 0) {
-        o->fp = stdout;
-        return o;
+        fp = stdout;
+        path = NULL;
     }
-    size_t n = strlen(path);
-    o->path = malloc(n + 1);
-    o->tmp = malloc(n + 16);
-    if (!o->path || !o->tmp)
-        die_runtime("out of memory");
-    strcpy(o->path, path);
-    snprintf(o->tmp, n + 16, "%s.tmp.XXXXXX", path);
-    int fd = mkstemp(o->tmp);
-    if (fd < 0)
-        die_input("%s: cannot create: %s", path, strerror(errno));
-    /* mkstemp makes the file private; the output is an ordinary file */
-    mode_t mask = umask(0);
-    umask(mask);
-    if (fchmod(fd, 0666 & ~mask) != 0)
-        die_runtime("%s: %s", path, strerror(errno));
-    err_guard_file(o->tmp);
-    o->fp = fdopen(fd, "w");
-    if (!o->fp)
-        die_runtime("%s: %s", path, strerror(errno));
+    struct stat st;
+    if (path && stat(path, &st) == 0) {
+        if (S_ISDIR(st.st_mode))
+            die_input("%s: is a directory: -o names the file to write",
+                      path);
+        for (int i = 0; i < ninputs; i++)
+            if (inputs[i].dev == st.st_dev && inputs[i].ino == st.st_ino)
+                die_input("%s: is the input %s: an output never replaces an "
+                          "input", path, inputs[i].name);
+        if (!S_ISREG(st.st_mode)) { /* a device or a pipe: write through */
+            fp = fopen(path, "w");
+            if (!fp)
+                die_input("%s: cannot write: %s", path, strerror(errno));
+            path = NULL;
+        }
+    }
+    if (path) {
+        /* A regular file, or a link to one, is replaced by renaming a
+         * complete temporary file over it, in the target's own directory. */
+        char resolved[PATH_MAX];
+        if (!realpath(path, resolved)) {
+            if (errno != ENOENT)
+                die_input("%s: %s", path, strerror(errno));
+            if (strlen(path) >= sizeof resolved)
+                die_input("%s: path too long", path);
+            strcpy(resolved, path);
+        }
+        size_t n = strlen(resolved) + 16; /* with room for ".tmp.XXXXXX" */
+        char pattern[PATH_MAX + 16];
+        snprintf(pattern, sizeof pattern, "%s.tmp.XXXXXX", resolved);
+        int fd = mkstemp(pattern);
+        if (fd < 0)
+            die_input("%s: cannot create: %s", path, strerror(errno));
+        err_guard_file(pattern);
+        /* mkstemp makes the file private; the output is an ordinary file */
+        mode_t mask = umask(0);
+        umask(mask);
+        if (fchmod(fd, 0666 & ~mask) != 0 || !(fp = fdopen(fd, "w")))
+            die_runtime("%s: %s", path, strerror(errno));
+        target = strcpy(xmalloc(n), resolved);
+        tmp = strcpy(xmalloc(n), pattern);
+    }
+    struct out *o = xmalloc(sizeof *o);
+    *o = (struct out){.fp = fp, .path = target, .tmp = tmp};
     return o;
 }
 
@@ -103,12 +156,12 @@ void out_break(struct out *o) { fputc('\n', o->fp); }
 
 void out_close(struct out *o)
 {
-    const char *name = o->path ? o->path : "standard output";
+    const char *name = o->path ? o->path : "the output";
     if (fflush(o->fp) != 0 || ferror(o->fp))
         die_runtime("%s: write error: %s", name, strerror(errno));
+    if (o->fp != stdout && fclose(o->fp) != 0)
+        die_runtime("%s: write error: %s", name, strerror(errno));
     if (o->path) {
-        if (fclose(o->fp) != 0)
-            die_runtime("%s: write error: %s", name, strerror(errno));
         if (rename(o->tmp, o->path) != 0)
             die_runtime("%s: cannot rename into place: %s", name,
                         strerror(errno));

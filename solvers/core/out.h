@@ -11,8 +11,13 @@
 struct params;
 struct out;
 
-/* path NULL or "-": standard output. */
+/* path NULL or "-": standard output.  An existing directory, or a file
+ * that this run reads (out_note_input), is refused (exit 2) before any
+ * work; a device or pipe (/dev/null, /dev/stdout) is written directly; a
+ * link to a regular file is written through, the link kept. */
 struct out *out_open(const char *path);
+/* Records an input file, open as fd, that no output may replace. */
+void out_note_input(const char *path, int fd);
 FILE *out_file(struct out *o);
 
 /* `# program version` and the parameter header. */

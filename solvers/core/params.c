@@ -10,6 +10,7 @@
 
 #include "err.h"
 #include "modes.h"
+#include "out.h"
 
 const char PAR_OPTIONAL[] = "(optional)";
 
@@ -28,7 +29,11 @@ struct par_def {
 /* The one vocabulary of the project.  Ranges are the physical or numerical
  * limits of the models; a program narrows them with par_die where needed. */
 static const struct par_def vocabulary[] = {
-    {"m", PAR_REAL, 0, INFINITY, 0, NULL,
+    /* Ranges are what the programs honour: past m = 1e4 the FEM loses
+     * digits against the exact solution and the one-mode omega_1 falls
+     * below any detuning; 400 elements take about a second (and rounding
+     * grows past 80); CVODE's error weights overflow below atol = 1e-100. */
+    {"m", PAR_REAL, 0, 1e4, 0, NULL,
      "mass ratio m / (rho A l) of the moving mass"},
     {"se", PAR_REAL, 0, 1, 0, NULL, "equilibrium position s_e / l"},
     {"s0", PAR_REAL, 0, 1, 0, NULL, "initial absolute position of the mass"},
@@ -39,14 +44,15 @@ static const struct par_def vocabulary[] = {
      "detuning, omega = 2 omega_1 + sigma, eq. (15)"},
     {"p10", PAR_REAL, -1, 1, 0, NULL, "initial mass amplitude, eq. (19)"},
     {"p20", PAR_REAL, -1, 1, 0, NULL, "initial beam amplitude, eq. (19)"},
-    {"model", PAR_WORD, 0, 0, 0, "nm1|nm|lagrangian", "Galerkin model"},
+    {"model", PAR_WORD, 0, 0, 0, "nm1|nm|lagrangian|arclength",
+     "Galerkin model"},
     {"omega_from", PAR_WORD, 0, 0, 0, "onemode|fem|galerkin",
      "omega = 2 omega_1 with omega_1 from eq. (10), the FEM or the Galerkin "
      "model (instead of omega)"},
-    {"method", PAR_WORD, 0, 0, 0, "adams|bdf", "CVODE's linear multistep "
-     "method"},
+    {"method", PAR_WORD, 0, 0, 0, "rk8pd|adams|bdf", "integrator: GSL's "
+     "Prince-Dormand 8(9), or CVODE's Adams or BDF"},
     {"modes", PAR_INT, 1, MODES_MAX, 0, NULL, "number of cantilever modes"},
-    {"elements", PAR_INT, 1, 2000, 0, NULL, "number of finite elements"},
+    {"elements", PAR_INT, 1, 400, 0, NULL, "number of finite elements"},
     {"frequencies", PAR_INT, 1, MODES_MAX, 0, NULL,
      "number of natural frequencies"},
     {"t_end", PAR_REAL, 0, INFINITY, MIN_OPEN, NULL, "final time"},
@@ -85,8 +91,17 @@ static const struct par_def vocabulary[] = {
     {"edge", PAR_REAL, 0, 0.4, 0, NULL,
      "fraction of the record left out at each end (Hilbert transform "
      "edge effects)"},
+    {"max_rows", PAR_INT, 1, 1e12, 0, NULL,
+     "most rows an output may have (a guard against a mistyped dt_out)"},
+    {"certify", PAR_WORD, 0, 0, 0, NULL,
+     "comma-separated histories of the same case, run tighter and with "
+     "another integrator, whose beat periods certify the match"},
+    {"tau_tolerance", PAR_REAL, 0, 0.1, MIN_OPEN, NULL,
+     "relative change of the beat period a certificate accepts"},
+    {"tolerance_scale", PAR_REAL, 1e-6, 1e6, 0, NULL,
+     "factor on rtol and atol (a certificate's tighter run)"},
     {"rtol", PAR_REAL, 1e-15, 0.1, 0, NULL, "relative tolerance"},
-    {"atol", PAR_REAL, 0, 1, MIN_OPEN, NULL, "absolute tolerance"},
+    {"atol", PAR_REAL, 1e-100, 1, 0, NULL, "absolute tolerance"},
 };
 enum { NVOCAB = sizeof vocabulary / sizeof vocabulary[0] };
 
@@ -169,6 +184,10 @@ static const char *parse_real(const char *text, double *out)
     char *end;
     if (!*text)
         return "empty value";
+    /* strtod reads hexadecimal; the vocabulary is decimal, for every key */
+    const char *digits = text + (*text == '+' || *text == '-');
+    if (digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X'))
+        return "not a decimal number";
     errno = 0;
     double v = strtod(text, &end);
     if (end == text)
@@ -201,12 +220,8 @@ static const char *word_allowed(const struct par_def *d, const char *text,
 {
     if (!*text)
         return "empty value";
-    if (!d->words) {
-        for (const char *c = text; *c; c++)
-            if (isspace((unsigned char)*c))
-                return "a single word is expected";
+    if (!d->words) /* a name or a path: blanks inside are the user's */
         return NULL;
-    }
     size_t len = strlen(text);
     for (const char *w = d->words; *w;) {
         const char *bar = strchr(w, '|');
@@ -256,7 +271,7 @@ static const char *set_value(struct entry *e, const char *text, char *buf,
         break;
     case PAR_INT:
         if (!(why = parse_real(text, &v))) {
-            if (v != floor(v) || strpbrk(text, ".eExX"))
+            if (v != floor(v) || strpbrk(text, ".eE"))
                 why = "not a whole number";
             else
                 why = check_range(d, v, buf, n);
@@ -326,9 +341,15 @@ static void assign(struct params *p, char *item, enum origin origin, int line)
     if (e->given && e->origin == origin)
         die_input("%s: key '%s': given twice (first at line %d)", loc, key,
                   e->line);
-    const char *why = set_value(e, text, buf, sizeof buf);
-    if (why)
-        die_input("%s: key '%s' = '%s': %s", loc, key, text, why);
+    if (!e->used) { /* another program's key in a shared file: kept, as
+                       text, for nothing here reads it */
+        free(e->text);
+        e->text = xstrdup(text);
+    } else {
+        const char *why = set_value(e, text, buf, sizeof buf);
+        if (why)
+            die_input("%s: key '%s' = '%s': %s", loc, key, text, why);
+    }
     e->given = 1;
     e->origin = origin;
     e->line = line;
@@ -342,11 +363,18 @@ static uint64_t fnv1a64(uint64_t h, const char *s, size_t n)
     return h;
 }
 
+/* A UTF-8 byte-order mark, which some editors put first in a file. */
+char *skip_bom(char *line)
+{
+    return strncmp(line, "\xEF\xBB\xBF", 3) == 0 ? line + 3 : line;
+}
+
 static void read_file(struct params *p, const char *file)
 {
     FILE *fp = reading = fopen(file, "r");
     if (!fp)
         die_input("%s: cannot open: %s", file, strerror(errno));
+    out_note_input(file, fileno(fp));
     p->file = xstrdup(file);
     p->hash = 14695981039346656037u;
     ssize_t len;
@@ -357,7 +385,7 @@ static void read_file(struct params *p, const char *file)
         char *hash_mark = strchr(line, '#');
         if (hash_mark)
             *hash_mark = '\0';
-        char *item = trim(line);
+        char *item = trim(n == 1 ? skip_bom(line) : line);
         if (*item)
             assign(p, item, FROM_FILE, n);
     }
@@ -494,6 +522,20 @@ void par_die(const struct params *p, const char *key, const char *fmt, ...)
               msg);
 }
 
+long par_output_rows(const struct params *p)
+{
+    double t_end = par_real(p, "t_end"), dt = par_real(p, "dt_out");
+    if (dt > t_end)
+        par_die(p, "dt_out", "longer than t_end (%g)", t_end);
+    /* the count as a double first: t_end / dt_out can pass any long */
+    double intervals = floor(t_end / dt * (1 + 1e-12));
+    if (intervals + 1 > par_real(p, "max_rows"))
+        par_die(p, "dt_out", "t_end / dt_out gives %.3g rows, more than "
+                             "max_rows = %ld: raise dt_out, or max_rows",
+                intervals + 1, par_int(p, "max_rows"));
+    return (long)intervals;
+}
+
 void par_write_header(FILE *fp, const struct params *p)
 {
     if (p->file)
@@ -522,10 +564,12 @@ void par_print_usage(FILE *fp, const struct par_use *use, int nuse)
         const char *dflt = use[i].fallback == PAR_REQUIRED   ? "required"
                            : use[i].fallback == PAR_OPTIONAL ? "optional"
                                                              : NULL;
+        fprintf(fp, "  %-15s %s", d->key, d->doc);
+        if (d->words)
+            fprintf(fp, ": %s", d->words);
         if (dflt)
-            fprintf(fp, "  %-12s %s [%s]\n", d->key, d->doc, dflt);
+            fprintf(fp, " [%s]\n", dflt);
         else
-            fprintf(fp, "  %-12s %s [default %s]\n", d->key, d->doc,
-                    use[i].fallback);
+            fprintf(fp, " [default %s]\n", use[i].fallback);
     }
 }

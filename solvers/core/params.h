@@ -5,8 +5,8 @@
  * All programs share one vocabulary (params.c): a key from the vocabulary
  * that a program does not use is ignored in a file (one file can describe a
  * whole case for several programs) but rejected on the command line, where
- * it can only be a mistake.  Every value is checked for type and range
- * whether or not it is used.  Errors name file, line, key and reason, and
+ * it can only be a mistake.  Every value a program uses is checked for type
+ * and range; numbers are decimal.  Errors name file, line, key and reason, and
  * exit with status 2.
  */
 #ifndef CORE_PARAMS_H
@@ -48,9 +48,17 @@ noreturn void par_die(const struct params *p, const char *key,
                       const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
+/* The output intervals of t = 0, dt_out, ..., t_end (the keys t_end,
+ * dt_out and max_rows): dt_out > t_end or more than max_rows rows exit with
+ * status 2 naming dt_out. */
+long par_output_rows(const struct params *p);
+
 /* `# ` header lines: the parameter file and its hash, then every effective
  * parameter with its origin. */
 void par_write_header(FILE *fp, const struct params *p);
+
+/* line past a leading UTF-8 byte-order mark (the data reader's too). */
+char *skip_bom(char *line);
 
 /* Usage text lines for the keys a program uses. */
 void par_print_usage(FILE *fp, const struct par_use *use, int nuse);

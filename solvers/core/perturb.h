@@ -24,7 +24,7 @@
  *   phi1' = -sigma/2 + nu2 L / (2 G (1 - xi)),
  *   phi2' =  sigma/2 + (nu2 L - sigma G) / (2 G xi),
  * in elliptic integrals of the third kind; gamma = 2 phi2 - phi1 - sigma T.
- * The paper's (41) (not an exact integral: NOTES.md) is kept as an option. */
+ * The paper's (41) (not an exact integral: report/reading-notes.md) is kept as an option. */
 #ifndef CORE_PERTURB_H
 #define CORE_PERTURB_H
 

@@ -8,6 +8,8 @@
 #include <string.h>
 
 #include "err.h"
+#include "out.h"
+#include "params.h"
 
 static void *xrealloc(void *p, size_t n)
 {
@@ -33,6 +35,32 @@ static char *next_token(char **cursor)
     return start;
 }
 
+/* "# result NAME = VALUE" (out.h), kept for table_result; other comment
+ * lines, and results past TABLE_RESULTS, are passed over. */
+static void keep_result(struct table *t, char *cursor)
+{
+    char *word = next_token(&cursor), *name = next_token(&cursor);
+    char *eq = next_token(&cursor), *value = next_token(&cursor), *end;
+    if (!word || strcmp(word, "result") || !name || !eq || strcmp(eq, "=") ||
+        !value || t->nresult == TABLE_RESULTS || strlen(name) >= 32)
+        return;
+    double v = strtod(value, &end);
+    if (*end || !isfinite(v))
+        return;
+    strcpy(t->result_name[t->nresult], name);
+    t->result[t->nresult++] = v;
+}
+
+int table_result(const struct table *t, const char *name, double *value)
+{
+    for (int i = 0; i < t->nresult; i++)
+        if (strcmp(t->result_name[i], name) == 0) {
+            *value = t->result[i];
+            return 1;
+        }
+    return 0;
+}
+
 /* A read that an error abandoned (only the fuzz targets survive one, by
  * err_recover_at) is released when the next one begins. */
 static struct table *building;
@@ -48,6 +76,7 @@ struct table *table_read(const char *path)
     FILE *fp = reading = fopen(path, "r");
     if (!fp)
         die_input("%s: cannot open: %s", path, strerror(errno));
+    out_note_input(path, fileno(fp));
     struct table *t = building = calloc(1, sizeof *t);
     if (!t)
         die_runtime("out of memory");
@@ -59,11 +88,18 @@ struct table *table_read(const char *path)
         lineno++;
         if (memchr(line, '\0', (size_t)len))
             die_input("%s:%ld: binary data in a data file", path, lineno);
-        char *cursor = line, *tok = next_token(&cursor);
+        char *cursor = lineno == 1 ? skip_bom(line) : line;
+        char *tok = next_token(&cursor);
+        if (tok && strcmp(tok, "#") == 0)
+            keep_result(t, cursor);
         if (!tok || tok[0] == '#')
             continue;
         if (!t->names) { /* the column line */
             do {
+                for (int c = 0; c < t->ncol; c++)
+                    if (strcmp(t->names[c], tok) == 0)
+                        die_input("%s:%ld: column '%s' is named twice", path,
+                                  lineno, tok);
                 t->names = xrealloc(t->names, (t->ncol + 1) * sizeof *t->names);
                 t->names[t->ncol] = strcpy(xrealloc(NULL, strlen(tok) + 1), tok);
                 t->ncol++;
@@ -135,19 +171,21 @@ double table_uniform_step(const struct table *t, int col)
 {
     if (t->nrow < 2)
         die_input("%s: a single row is not a time series", t->path);
-    double t0 = table_at(t, 0, col);
-    double dt = (table_at(t, t->nrow - 1, col) - t0) / (t->nrow - 1);
+    /* Each step against the first, so that the row named is the first
+     * one out of step (a mean over the record would blame the first). */
+    double t0 = table_at(t, 0, col), dt = table_at(t, 1, col) - t0;
     if (!(dt > 0))
         die_input("%s: column '%s' does not increase", t->path,
                   t->names[col]);
     for (long i = 1; i < t->nrow; i++) {
-        double step = table_at(t, i, col) - table_at(t, i - 1, col);
-        if (fabs(step - dt) > 1e-9 * dt + 1e-12 * fabs(t0))
-            die_input("%s: row %ld: non-uniform time step %.17g in column "
-                      "'%s' (expected %.17g)", t->path, i + 1, step,
-                      t->names[col], dt);
+        double expected = t0 + i * dt, got = table_at(t, i, col);
+        if (fabs(got - expected) > 1e-9 * dt + 1e-12 * fabs(expected))
+            die_input("%s: data row %ld: %s = %.17g where the time step "
+                      "%.17g of the first rows puts %.17g (a missing or "
+                      "extra row?)", t->path, i + 1, t->names[col], got, dt,
+                      expected);
     }
-    return dt;
+    return (table_at(t, t->nrow - 1, col) - t0) / (t->nrow - 1);
 }
 
 void table_free(struct table *t)

@@ -5,8 +5,13 @@
 #ifndef CORE_TABLE_H
 #define CORE_TABLE_H
 
+enum { TABLE_RESULTS = 32 };
+
 struct table {
     char *path;
+    int nresult; /* the file's "# result NAME = VALUE" lines */
+    char result_name[TABLE_RESULTS][32];
+    double result[TABLE_RESULTS];
     int ncol;
     char **names;
     long nrow;
@@ -21,6 +26,8 @@ static inline double table_at(const struct table *t, long row, int col)
 {
     return t->v[row * t->ncol + col];
 }
+/* The value of a "# result" line: 1 and *value, or 0 if there is none. */
+int table_result(const struct table *t, const char *name, double *value);
 /* A fresh copy of column col (free it). */
 double *table_copy_column(const struct table *t, int col);
 /* Checks that column col (time) is increasing with a constant step, to a
