@@ -35,15 +35,16 @@ VERSION := $(shell git describe --always --tags 2>/dev/null || echo unknown)
 # them: make expands prerequisites as it reads.
 FIGURES = fig01 fig02 fig03 fig04 fig05 fig06 fig07 fig08 fig09 fig10 \
           fig11 fig12 fig13 fig14 fig15 fig16 fig17
-PROGRAMS = fem-frequencies perturb-elliptic galerkin-integrate stft sigma-match
+PROGRAMS = fem-frequencies perturb-elliptic galerkin-integrate stft sigma-match \
+           envelope
 CORE_OBJ = $(patsubst solvers/core/%.c,$(BUILD)/core/%.o,\
              $(wildcard solvers/core/*.c))
 # C unit tests (tests/NAME.c) and shell tests (tests/NAME.sh), in run order.
 C_TESTS = test-modes test-frequencies test-perturb test-galerkin test-spectrum \
           test-beats test-out
 FUZZERS = fuzz-params fuzz-table
-SH_TESTS = test-stft test-sigma-match test-bad-input test-hardening test-robust \
-           test-repeat
+SH_TESTS = test-stft test-sigma-match test-envelope test-bad-input test-hardening \
+           test-robust test-repeat
 # Tests of the pipeline's outputs in data/ (release build only).
 PIPELINE_TESTS = check-published check-certificates
 
@@ -123,11 +124,21 @@ data/%-numerical.dat: params/%.par $(BIN)/galerkin-integrate
 data/%-match.dat: params/%.par data/%-numerical.dat $(BIN)/galerkin-integrate $(BIN)/sigma-match
 	$(call with_temporaries,$(call certified_match,$<,,data/$*-numerical.dat))
 
-data/%-perturbation.dat: params/%.par data/%-match.dat $(BIN)/perturb-elliptic tests/lookup.awk
-	$(BIN)/perturb-elliptic -q -o $@ $< sigma=$(call lookup,sigma,data/$*-match.dat)
+# What the figures draw of a history is its envelope (solvers/envelope.c):
+# least and greatest sample in each of 1000 time bins, about one a pixel
+# column of a figure's panel, which keeps every extremum and draws what the
+# dense line draws there.  The perturbation histories are kept only as
+# envelopes.
+data/%-numerical-envelope.dat: params/%.par data/%-numerical.dat $(BIN)/envelope
+	$(BIN)/envelope -q -o $@ $< in=data/$*-numerical.dat columns='s tip'
 
-data/%-perturbation-eq41.dat: params/%.par data/%-match.dat $(BIN)/perturb-elliptic tests/lookup.awk
-	$(BIN)/perturb-elliptic -q -o $@ $< phases=eq41 sigma=$(call lookup,sigma,data/$*-match.dat)
+data/%-perturbation-envelope.dat: params/%.par data/%-match.dat $(BIN)/perturb-elliptic $(BIN)/envelope tests/lookup.awk
+	$(call with_temporaries,$(BIN)/perturb-elliptic -q -o $@.tmp.history $< sigma=$(call lookup,sigma,data/$*-match.dat) && \
+	    $(BIN)/envelope -q -o $@ $< in=$@.tmp.history columns='s1 tip phi1 phi2')
+
+data/%-eq41-envelope.dat: params/%.par data/%-match.dat $(BIN)/perturb-elliptic $(BIN)/envelope tests/lookup.awk
+	$(call with_temporaries,$(BIN)/perturb-elliptic -q -o $@.tmp.history $< phases=eq41 sigma=$(call lookup,sigma,data/$*-match.dat) && \
+	    $(BIN)/envelope -q -o $@ $< in=$@.tmp.history columns='phi1 phi2')
 
 # Spectrogram and power spectrum of the mass (column s) and of the tip.
 data/%-spectrogram-mass.dat: params/%.par data/%-numerical.dat $(BIN)/stft
@@ -139,12 +150,12 @@ data/%-psd-mass.dat: params/%.par data/%-numerical.dat $(BIN)/stft
 data/%-psd-tip.dat: params/%.par data/%-numerical.dat $(BIN)/stft
 	$(BIN)/stft -q -o $@ $< in=data/$*-numerical.dat column=tip mode=psd
 
-case_data = $(foreach k,numerical match perturbation \
+case_data = $(foreach k,numerical numerical-envelope match perturbation-envelope \
               spectrogram-mass spectrogram-tip psd-mass psd-tip,data/$1-$k.dat)
 # The eq. (41) phases only where a figure draws them (Figures 2-5).
 PHASE_CASES = fig02-03 fig04-05
 histories: $(foreach c,$(CASES),$(call case_data,$c)) \
-           $(foreach c,$(PHASE_CASES),data/$c-perturbation-eq41.dat)
+           $(foreach c,$(PHASE_CASES),data/$c-eq41-envelope.dat)
 
 # Candidate readings of each matched sigma (the report): the case's run
 # with other models, over 5.5 of its measured beat periods, certified like
@@ -271,14 +282,14 @@ endif
 #   bench-pipeline  clones the repository twice and rebuilds the whole
 #                   pipeline in each (serial and -j2), minutes
 BENCH_BIN = $(addprefix $(BUILD)/tests/,bench-perturb bench-galerkin)
-run_benches = status=0; for b in $1; do $$b || status=1; done; exit $$status
+run_benches = status=0; for b in $1; do $$b || status=1; done
 bench-quick: $(BENCH_BIN)
-	@$(call run_benches,$(BUILD)/tests/bench-perturb "$(BUILD)/tests/bench-galerkin quick")
+	@$(call run_benches,$(BUILD)/tests/bench-perturb "$(BUILD)/tests/bench-galerkin quick"); exit $$status
 bench: $(BENCH_BIN)
 	@mkdir -p build/bench
 	@$(call run_benches,$(BUILD)/tests/bench-perturb "$(BUILD)/tests/bench-galerkin -o build/bench/work-precision.dat"); \
-	    status=$$?; $(GNUPLOT) -e "terminal='png'; output='build/bench/work-precision.png'" figures/work-precision.gp \
-	    && echo "bench: work-precision figure in build/bench/work-precision.png"; exit $$status
+	    $(GNUPLOT) -e "terminal='png'; output='build/bench/work-precision.png'" figures/work-precision.gp \
+	    && echo "bench: work-precision figure in build/bench/work-precision.png" || status=1; exit $$status
 bench-pipeline:
 	sh tests/bench-pipeline.sh
 

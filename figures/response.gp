@@ -7,9 +7,13 @@
 #   spectrum 1 to add the power-spectrum panel (Figures 14-17)
 #   phases   1 to add the phase panel (Figures 2-5)
 load "figures/style.gp"
-num = "data/".case."-numerical.dat"
-pert = "data/".case."-perturbation.dat"
-eq41 = "data/".case."-perturbation-eq41.dat"
+# Histories are drawn from their envelopes (solvers/envelope.c): the band
+# between the least and greatest sample of each time bin, which is what a
+# dense oscillating line fills at this resolution.
+run = "data/".case."-numerical.dat"
+num = "data/".case."-numerical-envelope.dat"
+pert = "data/".case."-perturbation-envelope.dat"
+eq41 = "data/".case."-eq41-envelope.dat"
 spec = "data/".case."-spectrogram-".part.".dat"
 psd = "data/".case."-psd-".part.".dat"
 parfile = "params/".case.".par"
@@ -17,7 +21,7 @@ se = real(param(parfile, "se"))
 published = param(parfile, "sigma")
 header(file, key) = real(system(sprintf("awk '$1 == \"#\" && $2 == \"%s\" && $3 == \"=\" {print $4; exit}' %s", key, file)))
 result(file, key) = real(system(sprintf("awk '$2 == \"result\" && $3 == \"%s\" {print $5; exit}' %s", key, file)))
-w1 = header(num, "omega") / 2
+w1 = header(run, "omega") / 2
 sigma = result("data/".case."-match.dat", "sigma")
 nb = words(bands)
 rows = 2 + phases + (nb > 0 ? nb : 1) + spectrum
@@ -28,27 +32,35 @@ label = 0
 panel(k) = "(".substr("abcdefgh", k, k).")"
 set style textbox opaque noborder
 set label 1 panel(label = label + 1) at graph 0.01, 0.85 front boxed
-plot pert using "t":(column(part eq "mass" ? "s1" : "tip")) with lines ls 1 lw 0.3
+band = (part eq "mass" ? "s1" : "tip")
+plot pert using "t":(column(band."_min")):(column(band."_max")) with filledcurves ls 1 fs solid 0.7 noborder
 if (phases) {
     set label 1 panel(label = label + 1)
     # scaled to the exact phases; eq. (41) is singular where xi = 2/3
     # and its spikes are clipped
-    stats pert using "phi1" name "P1" nooutput
-    stats pert using "phi2" name "P2" nooutput
+    stats pert using "phi1_min" name "P1" nooutput
+    stats pert using "phi2_min" name "P2" nooutput
     plo = P1_min < P2_min ? P1_min : P2_min
     phi = P1_max > P2_max ? P1_max : P2_max
     set yrange [plo - 0.2 * (phi - plo) - 0.1 : phi + 0.4 * (phi - plo) + 0.1]
     set ylabel "phase"; set key right top horizontal font ",8"
-    plot pert using "t":"phi1" with lines ls 2 title "{/Symbol j}_1 exact", \
-         pert using "t":"phi2" with lines ls 3 title "{/Symbol j}_2 exact", \
-         eq41 using "t":"phi1" with lines ls 2 dt 2 title "{/Symbol j}_1 eq. (41)", \
-         eq41 using "t":"phi2" with lines ls 3 dt 2 title "{/Symbol j}_2 eq. (41)"
+    # a phase is slow beside a bin except at the spikes of (41): its band
+    # is a line, drawn as its two edges
+    plot pert using "t":"phi1_min" with lines ls 2 title "{/Symbol j}_1 exact", \
+         pert using "t":"phi1_max" with lines ls 2, \
+         pert using "t":"phi2_min" with lines ls 3 title "{/Symbol j}_2 exact", \
+         pert using "t":"phi2_max" with lines ls 3, \
+         eq41 using "t":"phi1_min" with lines ls 2 dt 2 title "{/Symbol j}_1 eq. (41)", \
+         eq41 using "t":"phi1_max" with lines ls 2 dt 2, \
+         eq41 using "t":"phi2_min" with lines ls 3 dt 2 title "{/Symbol j}_2 eq. (41)", \
+         eq41 using "t":"phi2_max" with lines ls 3 dt 2
     unset key
     set autoscale y
 }
 set label 1 panel(label = label + 1)
 set ylabel (part eq "mass" ? "s - s_e" : "v(1,t)")
-plot num using "t":(part eq "mass" ? column("s") - se : column("tip")) with lines ls 1 lw 0.3
+plot num using "t":(part eq "mass" ? column("s_min") - se : column("tip_min")):(part eq "mass" ? column("s_max") - se : column("tip_max")) \
+     with filledcurves ls 1 fs solid 0.7 noborder
 # spectrograms: grey scale, darker is more power, logarithmic over four
 # decades below each panel's own maximum (the harmonics are weak)
 unset colorbox

@@ -29,7 +29,10 @@ for n in 1 2 3 4; do
     echo
 done
 echo "## Figures"
-tail -n +2 report/figures.tsv | while IFS='	' read -r fig inputs caption; do
+# Fields split on a non-blank separator: a tab in IFS would merge the
+# empty inputs field of Figure 1 with its caption.
+us=$(printf '\037')
+tail -n +2 report/figures.tsv | tr '\t' "$us" | while IFS=$us read -r fig inputs caption; do
     n=$(echo "$fig" | sed 's/fig0*//')
     echo
     echo "### Figure $n"
@@ -38,7 +41,11 @@ tail -n +2 report/figures.tsv | while IFS='	' read -r fig inputs caption; do
     echo
     echo "![Figure $n](../figures/$fig.png)"
     echo
-    echo "Drawn by \`figures/$fig.gp\`$( [ -z "$inputs" ] && echo '.' || echo ' from:')"
+    if [ -z "$inputs" ]; then
+        echo "Drawn by \`figures/$fig.gp\`."
+    else # a blank line, or Markdown runs the list into the sentence
+        printf 'Drawn by `figures/%s.gp` from:\n\n' "$fig"
+    fi
     for f in $inputs; do
         case "$f" in
         params/*) echo "- \`$f\`, the parameter file";;

@@ -23,6 +23,7 @@ twice perturb-history '"$BIN/perturb-elliptic" -o "$out" params/fig04-05.par t_e
 twice galerkin-integrate '"$BIN/galerkin-integrate" -q -o "$out" params/fig14-15.par t_end=50'
 "$BIN/perturb-elliptic" -o "$dir/h.dat" params/fig02-03.par
 twice stft '"$BIN/stft" -o "$out" in="$dir/h.dat" mode=spectrogram'
+twice envelope '"$BIN/envelope" -o "$out" in="$dir/h.dat" columns="s1 tip"'
 twice sigma-match '"$BIN/sigma-match" -o "$out" params/fig02-03.par in="$dir/h.dat"'
 for term in pdf png; do
     twice "figure-1-$term" 'SOURCE_DATE_EPOCH=0 gnuplot -e "terminal='"'$term'"'; output='"'"'$out'"'"'" figures/fig01.gp && { [ '"$term"' = png ] || sh figures/pin-pdf-date.sh "$out"; }'

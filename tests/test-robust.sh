@@ -40,5 +40,6 @@ vg "perturb-elliptic history" 0 "$BIN/perturb-elliptic" -o "$dir/h.dat" run=hist
 vg "perturb-elliptic sweep" 0 "$BIN/perturb-elliptic" -o "$dir/s.dat" run=sweep sweep=se sweep_min=0.1 sweep_max=0.9 sweep_points=9 "m_list=0.5, 1" sigma=-0.01 p10=1e-5 p20=0.05
 vg galerkin-integrate 0 "$BIN/galerkin-integrate" -q -o "$dir/g.dat" m=1 se=0.9 s0=0.90001 vt0=0.1 omega_from=fem t_end=2 modes=3
 vg "stft spectrogram" 0 "$BIN/stft" -o "$dir/st.dat" in="$dir/h.dat" column=tip mode=spectrogram segment=64 segments=4
+vg envelope 0 "$BIN/envelope" -o "$dir/e.dat" in="$dir/h.dat" columns="s1 tip" bins=100
 vg sigma-match 0 "$BIN/sigma-match" -o "$dir/m.dat" in="$dir/h.dat" m=1 se=0.5 s0=0.50001 vt0=0.1
 vg "an input error" 2 "$BIN/stft" -o "$dir/x.dat" in="$dir/h.dat" column=nosuch

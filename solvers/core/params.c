@@ -91,6 +91,8 @@ static const struct par_def vocabulary[] = {
     {"edge", PAR_REAL, 0, 0.4, 0, NULL,
      "fraction of the record left out at each end (Hilbert transform "
      "edge effects)"},
+    {"columns", PAR_WORD, 0, 0, 0, NULL, "names of columns, blank-separated"},
+    {"bins", PAR_INT, 1, 1e8, 0, NULL, "number of equal time bins"},
     {"max_rows", PAR_INT, 1, 1e12, 0, NULL,
      "most rows an output may have (a guard against a mistyped dt_out)"},
     {"certify", PAR_WORD, 0, 0, 0, NULL,

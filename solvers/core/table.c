@@ -89,6 +89,9 @@ struct table *table_read(const char *path)
         if (memchr(line, '\0', (size_t)len))
             die_input("%s:%ld: binary data in a data file", path, lineno);
         char *cursor = lineno == 1 ? skip_bom(line) : line;
+        if (lineno == 1 && strncmp(cursor, "# ", 2) == 0)
+            snprintf(t->origin, sizeof t->origin, "%.*s",
+                     (int)strcspn(cursor + 2, "\r\n"), cursor + 2);
         char *tok = next_token(&cursor);
         if (tok && strcmp(tok, "#") == 0)
             keep_result(t, cursor);

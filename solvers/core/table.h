@@ -9,6 +9,8 @@ enum { TABLE_RESULTS = 32 };
 
 struct table {
     char *path;
+    char origin[128]; /* the file's first line without "# ": its program
+                         and version, for out.h's files */
     int nresult; /* the file's "# result NAME = VALUE" lines */
     char result_name[TABLE_RESULTS][32];
     double result[TABLE_RESULTS];
