@@ -108,8 +108,10 @@ comma := ,
 certified_match = $(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.tight $1 $2 tolerance_scale=0.01 && \
 	$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.second $1 $2 method=adams tolerance_scale=0.001 && \
 	$(LAUNCH) $(BIN)/sigma-match -q -o $@ $1 in=$3 certify=$@.tmp.tight$(comma)$@.tmp.second
-# $(call with_temporaries,COMMANDS): removes $@.tmp.* whatever the outcome.
-with_temporaries = { $1; }; status=$$?; rm -f $@.tmp.*; exit $$status
+# $(call with_temporaries,COMMANDS): removes $@.tmp.* whatever the outcome,
+# an interruption included; the status is the commands'.
+with_temporaries = trap 'rm -f $@.tmp.*' EXIT; trap 'exit 129' HUP; \
+	trap 'exit 130' INT; trap 'exit 143' TERM; $1
 
 # The time histories of Figures 2-5 and 14-17: one parameter file per case
 # feeds the numerical model, the beat-period match (Algorithm 4.1), the
@@ -203,9 +205,12 @@ report/report.md: report/make-report.sh report/lookup.sh report/figures.tsv test
                   $(foreach f,$(FIGURES),figures/$f.png) $(READING_DATA)
 	sh report/make-report.sh > $@
 # HTML beside the Markdown where pandoc is installed (make deps installs it)
-report/report.html: report/report.md
+# One title (the Markdown's own), a contents list, images without pandoc's
+# repeated "Figure N" captions, and report/report.css.
+report/report.html: report/report.md report/report.css
 	if command -v pandoc >/dev/null; then \
-	    pandoc -s --metadata title="Reproduction report" -o $@ $<; \
+	    pandoc -s --toc --toc-depth=2 -f markdown-implicit_figures \
+	        --metadata pagetitle="Reproduction report" --css report.css -o $@ $<; \
 	else echo "pandoc not installed: no HTML report"; fi
 report: report/report.md report/report.html
 

@@ -23,6 +23,13 @@ echo "**Verdict:** of $total published numbers checked, $same are reproduced"
 echo "at their printed precision and $((total - same)) differ; each difference is"
 echo "explained, with evidence, under *Discrepancies*."
 echo
+echo "## Verdict table"
+echo
+echo "Each published number, ours, the difference, the tolerance (half a unit"
+echo "of the last printed digit) and the status, as \`make check\` checks them."
+echo
+sh tests/check-published.sh -t
+echo
 for n in 1 2 3 4; do
     echo "## $(head -n 1 report/table$n.md | sed 's/^# //')"
     body report/table$n.md
@@ -39,7 +46,9 @@ tail -n +2 report/figures.tsv | tr '\t' "$us" | while IFS=$us read -r fig inputs
     echo
     echo "*$caption*"
     echo
-    echo "![Figure $n](../figures/$fig.png)"
+    echo "[![Figure $n](../figures/$fig.png)](../figures/$fig.pdf)"
+    echo
+    echo "[Figure $n as PDF](../figures/$fig.pdf)"
     echo
     if [ -z "$inputs" ]; then
         echo "Drawn by \`figures/$fig.gp\`."
@@ -53,13 +62,7 @@ tail -n +2 report/figures.tsv | tr '\t' "$us" | while IFS=$us read -r fig inputs
         esac
     done
 done
-echo
-echo "## Verdict table"
-echo
-echo "Each published number, ours, the difference, the tolerance (half a unit"
-echo "of the last printed digit) and the status, as \`make check\` checks them."
-echo
-sh tests/check-published.sh -t
+
 echo
 echo "## Discrepancies"
 awk -F '\t' 'NR > 1 && $7 == "differs" { print $1 "\t" $2 "\t" $3 "\t" $11 }' tests/published.tsv |

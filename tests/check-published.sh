@@ -20,7 +20,8 @@ tail -n +2 "$table" | while IFS='	' read -r id source quantity published digits 
         printf "%s %.*f %+.2e\n", within ? "agrees" : "disagrees", d + 2, o, diff }')
     set -- $verdict
     if [ $mode = table ]; then
-        echo "| $id | $source | $quantity | $published | $2 | $3 | $tol | $status |"
+        mark=$( [ "$status" = reproduced ] && echo '&#10004;' || echo '&#10008;')
+        echo "| $id | $source | $quantity | $published | $2 | $3 | $tol | <span class=\"status-$status\">$mark $status</span> |"
         continue
     fi
     case "$status:$1" in
