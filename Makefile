@@ -45,8 +45,9 @@ C_TESTS = test-modes test-frequencies test-perturb test-galerkin test-spectrum \
 FUZZERS = fuzz-params fuzz-table
 SH_TESTS = test-stft test-sigma-match test-envelope test-bad-input test-hardening \
            test-robust test-repeat
-# Tests of the pipeline's outputs in data/ (release build only).
-PIPELINE_TESTS = check-published check-certificates
+# Tests of the pipeline's outputs in data/ and report/ (release build only;
+# test-browser loads the report in headless Chromium).
+PIPELINE_TESTS = check-published check-certificates test-browser
 
 all: $(addprefix $(BIN)/,$(PROGRAMS))
 
@@ -249,7 +250,8 @@ ifeq ($(SANITIZE),1)
 check-suite: all $(addprefix $(BUILD)/tests/,$(C_TESTS))
 	BIN=$(BIN) TESTBIN=$(BUILD)/tests sh tests/run.sh $(C_TESTS) $(SH_TESTS)
 else
-check-suite: all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(PUBLISHED_DATA) $(CERTIFIED_DATA)
+check-suite: all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(PUBLISHED_DATA) $(CERTIFIED_DATA) \
+             report/report.html
 	BIN=$(BIN) TESTBIN=$(BUILD)/tests CERTIFIED='$(CERTIFIED_DATA)' \
 	    sh tests/run.sh $(C_TESTS) $(SH_TESTS) $(PIPELINE_TESTS)
 endif
@@ -317,7 +319,7 @@ fuzz: $(addprefix build/fuzz/,$(FUZZERS))
 # ----------------------------------------------------------------- deps ---
 DEBIAN_PACKAGES = build-essential libsundials-dev libfftw3-dev libgsl-dev \
                   liblapacke-dev gnuplot-nox fonts-dejavu-core pandoc \
-                  python3-scipy clang libclang-rt-14-dev valgrind
+                  python3-scipy clang libclang-rt-14-dev valgrind chromium
 deps:
 	@missing=$$(for p in $(DEBIAN_PACKAGES); do \
 	    dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | \
