@@ -148,10 +148,13 @@ data/%-spectrogram-mass.dat: params/%.par data/%-numerical.dat $(BIN)/stft
 	$(BIN)/stft -q -o $@ $< in=data/$*-numerical.dat column=s mode=spectrogram detrend=mean
 data/%-spectrogram-tip.dat: params/%.par data/%-numerical.dat $(BIN)/stft
 	$(BIN)/stft -q -o $@ $< in=data/$*-numerical.dat column=tip mode=spectrogram
+# The power spectra average segments of PSD_SEGMENT points, not the
+# spectrogram's: a resolution of about 0.01 omega_1 resolves the lines.
+PSD_SEGMENT = 8192
 data/%-psd-mass.dat: params/%.par data/%-numerical.dat $(BIN)/stft
-	$(BIN)/stft -q -o $@ $< in=data/$*-numerical.dat column=s mode=psd detrend=mean
+	$(BIN)/stft -q -o $@ $< in=data/$*-numerical.dat column=s mode=psd detrend=mean segment=$(PSD_SEGMENT)
 data/%-psd-tip.dat: params/%.par data/%-numerical.dat $(BIN)/stft
-	$(BIN)/stft -q -o $@ $< in=data/$*-numerical.dat column=tip mode=psd
+	$(BIN)/stft -q -o $@ $< in=data/$*-numerical.dat column=tip mode=psd segment=$(PSD_SEGMENT)
 
 case_data = $(foreach k,numerical numerical-envelope match perturbation-envelope \
               spectrogram-mass spectrogram-tip psd-mass psd-tip,data/$1-$k.dat)
