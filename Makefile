@@ -135,13 +135,15 @@ data/%-match.dat: params/%.par data/%-numerical.dat $(BIN)/galerkin-integrate $(
 data/%-numerical-envelope.dat: params/%.par data/%-numerical.dat $(BIN)/envelope
 	$(BIN)/envelope -q -o $@ $< in=data/$*-numerical.dat columns='s tip'
 
+# $(call perturbation_envelope,ARGS,COLUMNS): the perturbation history of
+# the case at its matched sigma, with ARGS, kept as the envelope of COLUMNS.
+perturbation_envelope = $(call with_temporaries,$(BIN)/perturb-elliptic -q -o $@.tmp.history $< \
+	sigma=$(call lookup,sigma,data/$*-match.dat) $1 && \
+	$(BIN)/envelope -q -o $@ $< in=$@.tmp.history columns='$2')
 data/%-perturbation-envelope.dat: params/%.par data/%-match.dat $(BIN)/perturb-elliptic $(BIN)/envelope tests/lookup.awk
-	$(call with_temporaries,$(BIN)/perturb-elliptic -q -o $@.tmp.history $< sigma=$(call lookup,sigma,data/$*-match.dat) && \
-	    $(BIN)/envelope -q -o $@ $< in=$@.tmp.history columns='s1 tip phi1 phi2')
-
+	$(call perturbation_envelope,,s1 tip phi1 phi2)
 data/%-eq41-envelope.dat: params/%.par data/%-match.dat $(BIN)/perturb-elliptic $(BIN)/envelope tests/lookup.awk
-	$(call with_temporaries,$(BIN)/perturb-elliptic -q -o $@.tmp.history $< phases=eq41 sigma=$(call lookup,sigma,data/$*-match.dat) && \
-	    $(BIN)/envelope -q -o $@ $< in=$@.tmp.history columns='phi1 phi2')
+	$(call perturbation_envelope,phases=eq41,phi1 phi2)
 
 # Spectrogram and power spectrum of the mass (column s) and of the tip.
 data/%-spectrogram-mass.dat: params/%.par data/%-numerical.dat $(BIN)/stft

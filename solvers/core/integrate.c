@@ -13,6 +13,7 @@
 #include <time.h>
 
 #include "err.h"
+#include "out.h"
 
 const char *const integrate_method_name[3] = {"rk8pd", "adams", "bdf"};
 
@@ -22,11 +23,6 @@ enum integrate_method integrate_method_named(const char *name)
         if (strcmp(name, integrate_method_name[i]) == 0)
             return (enum integrate_method)i;
     return METHOD_RK8PD;
-}
-
-long integrate_outputs(double t_end, double dt_out)
-{
-    return (long)floor(t_end / dt_out * (1 + 1e-12));
 }
 
 /* The position of the mass in absolute terms (nm1 integrates s - s_e). */
@@ -268,7 +264,8 @@ const char *galerkin_integrate(struct galerkin *g, const double *y0,
 
     if (!failed)
         row(ctx, 0, y0);
-    long outputs = integrate_outputs(o->t_end, o->dt_out);
+    /* the callers bound the count (par_output_rows) */
+    long outputs = (long)out_grid_intervals(o->t_end, o->dt_out);
     double started = seconds(), reported = started;
     for (long i = 1; i <= outputs && !failed; i++) {
         double tout = i * o->dt_out;

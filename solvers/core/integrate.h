@@ -42,9 +42,6 @@ struct integrate_stats {
 /* Called at t = 0, dt_out, 2 dt_out, ... with the state. */
 typedef void integrate_row_fn(void *ctx, double t, const double *y);
 
-/* Number of output intervals: t_end / dt_out, with rounding slack. */
-long integrate_outputs(double t_end, double dt_out);
-
 /* Returns NULL, or a message saying what failed and what to change. */
 const char *galerkin_integrate(struct galerkin *g, const double *y0,
                                const struct integrate_opts *o,

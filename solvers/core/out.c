@@ -32,6 +32,11 @@ static struct input {
 } inputs[INPUTS_MAX];
 static int ninputs;
 
+double out_grid_intervals(double t_end, double dt)
+{
+    return floor(t_end / dt * (1 + 1e-12));
+}
+
 void out_note_input(const char *path, int fd)
 {
     struct stat st;

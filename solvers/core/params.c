@@ -530,7 +530,7 @@ long par_output_rows(const struct params *p)
     if (dt > t_end)
         par_die(p, "dt_out", "longer than t_end (%g)", t_end);
     /* the count as a double first: t_end / dt_out can pass any long */
-    double intervals = floor(t_end / dt * (1 + 1e-12));
+    double intervals = out_grid_intervals(t_end, dt);
     if (intervals + 1 > par_real(p, "max_rows"))
         par_die(p, "dt_out", "t_end / dt_out gives %.3g rows, more than "
                              "max_rows = %ld: raise dt_out, or max_rows",

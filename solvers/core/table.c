@@ -42,7 +42,8 @@ static void keep_result(struct table *t, char *cursor)
     char *word = next_token(&cursor), *name = next_token(&cursor);
     char *eq = next_token(&cursor), *value = next_token(&cursor), *end;
     if (!word || strcmp(word, "result") || !name || !eq || strcmp(eq, "=") ||
-        !value || t->nresult == TABLE_RESULTS || strlen(name) >= 32)
+        !value || t->nresult == TABLE_RESULTS ||
+        strlen(name) >= sizeof t->result_name[0])
         return;
     double v = strtod(value, &end);
     if (*end || !isfinite(v))
