@@ -155,3 +155,36 @@ void beats_free(struct beats *b)
     free(b->times);
     b->times = NULL;
 }
+
+/* The extreme value of the parabola through x[i-1], x[i], x[i+1]. */
+static double vertex(const double *x, long i)
+{
+    double den = x[i - 1] - 2 * x[i] + x[i + 1];
+    return den != 0 ? x[i] - 0.125 * pow(x[i - 1] - x[i + 1], 2) / den : x[i];
+}
+
+long cycle_amplitudes(const double *x, long n, double *lo, double *hi)
+{
+    long half_cycles = 0;
+    double last = NAN;
+    int last_kind = 0;
+    *lo = INFINITY;
+    *hi = -INFINITY;
+    for (long i = 1; i + 1 < n; i++) {
+        int kind = x[i] > x[i - 1] && x[i] >= x[i + 1]   ? 1
+                   : x[i] < x[i - 1] && x[i] <= x[i + 1] ? -1
+                                                         : 0;
+        if (!kind || kind == last_kind)
+            continue;
+        double v = vertex(x, i);
+        if (last_kind) {
+            double a = 0.5 * fabs(v - last);
+            *lo = fmin(*lo, a);
+            *hi = fmax(*hi, a);
+            half_cycles++;
+        }
+        last = v;
+        last_kind = kind;
+    }
+    return half_cycles;
+}

@@ -31,4 +31,11 @@ const char *beat_periods(const double *t, const double *x, long n,
                          double edge, int troughs, struct beats *b);
 void beats_free(struct beats *b);
 
+/* The amplitude of each cycle of an oscillation: half the rise or fall
+ * between consecutive local extrema (each placed by a parabola through its
+ * three samples), which no offset or slow drift of the centre changes.
+ * *lo and *hi get the least and greatest over the record; returns the
+ * number of half-cycles, fewer than 2 meaning no cycle was seen. */
+long cycle_amplitudes(const double *x, long n, double *lo, double *hi);
+
 #endif

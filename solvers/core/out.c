@@ -142,19 +142,35 @@ void out_columns(struct out *o, const char *names)
         o->ncolumns += (*c == ' ');
 }
 
-void out_row(struct out *o, int n, const double *values)
+static void write_row(struct out *o, int n, const double *values, int gaps)
 {
     if (n != o->ncolumns)
         die_runtime("internal: row of %d values for %d columns", n,
                     o->ncolumns);
     for (int i = 0; i < n; i++)
-        if (!isfinite(values[i]))
+        if (!isfinite(values[i]) && !(gaps && isnan(values[i])))
             die_runtime("row %ld, column %d: %g: the computation produced a "
                         "non-finite value", o->rows + 1, i + 1, values[i]);
-    for (int i = 0; i < n; i++)
-        fprintf(o->fp, i ? " %.17g" : "%.17g", values[i]);
+    for (int i = 0; i < n; i++) {
+        if (i)
+            fputc(' ', o->fp);
+        if (isnan(values[i]))
+            fputs("NaN", o->fp);
+        else
+            fprintf(o->fp, "%.17g", values[i]);
+    }
     fputc('\n', o->fp);
     o->rows++;
+}
+
+void out_row(struct out *o, int n, const double *values)
+{
+    write_row(o, n, values, 0);
+}
+
+void out_row_gaps(struct out *o, int n, const double *values)
+{
+    write_row(o, n, values, 1);
 }
 
 void out_break(struct out *o) { fputc('\n', o->fp); }

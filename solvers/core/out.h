@@ -33,6 +33,10 @@ void out_result(struct out *o, const char *name, double value);
 void out_columns(struct out *o, const char *names);
 /* A row; a NaN or infinity stops the program instead of being written. */
 void out_row(struct out *o, int n, const double *values);
+/* A row of a summary table in which NaN marks a value that was not
+ * measured; it is written as NaN, which gnuplot and numpy read as missing
+ * (the project's own reader, table.h, refuses it). */
+void out_row_gaps(struct out *o, int n, const double *values);
 /* An empty line: gnuplot breaks the curve there (two start a new block). */
 void out_break(struct out *o);
 /* Flushes, checks for write errors and moves the file into place. */
