@@ -36,15 +36,15 @@ VERSION := $(shell git describe --always --tags 2>/dev/null || echo unknown)
 FIGURES = fig01 fig02 fig03 fig04 fig05 fig06 fig07 fig08 fig09 fig10 \
           fig11 fig12 fig13 fig14 fig15 fig16 fig17
 PROGRAMS = fem-frequencies perturb-elliptic galerkin-integrate stft sigma-match \
-           envelope
+           envelope atlas-plan atlas-point atlas-collect
 CORE_OBJ = $(patsubst solvers/core/%.c,$(BUILD)/core/%.o,\
              $(wildcard solvers/core/*.c))
 # C unit tests (tests/NAME.c) and shell tests (tests/NAME.sh), in run order.
 C_TESTS = test-modes test-frequencies test-perturb test-galerkin test-spectrum \
           test-beats test-out
 FUZZERS = fuzz-params fuzz-table
-SH_TESTS = test-stft test-sigma-match test-envelope test-bad-input test-hardening \
-           test-robust test-repeat
+SH_TESTS = test-stft test-sigma-match test-envelope test-atlas test-bad-input \
+           test-hardening test-robust test-repeat
 # Tests of the pipeline's outputs in data/ and report/ (release build only;
 # test-browser loads the report in headless Chromium).
 PIPELINE_TESTS = check-published check-certificates test-browser
@@ -186,6 +186,97 @@ endef
 $(foreach c,$(CASES),$(foreach r,$(call readings_of,$c),$(eval $(call reading_rule,$c,$r))))
 READING_DATA = $(foreach c,$(CASES),$(foreach r,$(call readings_of,$c),data/$c-reading-$r-match.dat))
 readings: $(READING_DATA)
+
+# ---------------------------------------------------------------- atlas ---
+# The numerical atlas of the parametric study (report/atlas.md): NM1 (and
+# in the full atlas the 4-mode models) beside PM1 at grid points of the
+# four sweep families of Figures 10-13.  ATLAS names the grid: quick
+# (params/atlas-quick.par), default (params/atlas.par), full
+# (params/atlas-full.par), or a parameter file of one's own.
+ATLAS = default
+ATLAS_PAR = $(or $(wildcard $(ATLAS)),$(if $(filter default,$(ATLAS)),params/atlas.par,params/atlas-$(ATLAS).par))
+ATLAS_NAME = $(if $(filter params/atlas.par,$(ATLAS_PAR)),default,$(patsubst atlas-%,%,$(basename $(notdir $(ATLAS_PAR)))))
+ATLAS_DIR = data/atlas/$(ATLAS_NAME)
+ATLAS_FIGURES = figures/atlas/$(ATLAS_NAME)
+ATLAS_REPORT = report/atlas$(if $(filter default,$(ATLAS_NAME)),,-$(ATLAS_NAME))
+ATLAS_FAMILY_FILES = $(shell sed -n 's/^families *= *//p' $(ATLAS_PAR) 2>/dev/null | tr ',' ' ')
+atlas_make = $(MAKE) --no-print-directory ATLAS=$(ATLAS)
+
+# atlas-plan expands the grid into one parameter file a point, a PM1
+# curve file a family and the include points.mk, which lists the points
+# (ATLAS_POINTS); make reads it, after making it, only in the steps below
+# that need it.
+$(ATLAS_DIR)/plan.dat $(ATLAS_DIR)/points.mk &: $(ATLAS_PAR) $(ATLAS_FAMILY_FILES) $(BIN)/atlas-plan
+	$(LAUNCH) $(BIN)/atlas-plan -q -o $(ATLAS_DIR)/plan.dat $(ATLAS_PAR)
+ifneq ($(filter atlas-points atlas-tables,$(MAKECMDGOALS)),)
+include $(ATLAS_DIR)/points.mk
+endif
+ATLAS_COUNT = $(words $(ATLAS_POINTS))
+# k of n: the points whose file exists, counted as each one finishes.
+atlas_done = $$(sed -n 's/^ATLAS_POINTS += \(.*\)/\1.dat/p' $(ATLAS_DIR)/points.mk | xargs ls 2>/dev/null | wc -l)
+
+# A point: its run, the certificate's two runs (as for the cases' matches)
+# and the comparison with PM1; then one progress line.
+$(ATLAS_DIR)/points/%.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(BIN)/atlas-point
+	@$(call with_temporaries,$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.run $< && \
+	$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.tight $< tolerance_scale=0.01 && \
+	$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.second $< method=adams tolerance_scale=0.001 && \
+	$(LAUNCH) $(BIN)/atlas-point -q -o $@ $< in=$@.tmp.run certify=$@.tmp.tight$(comma)$@.tmp.second)
+	@echo "atlas $(ATLAS_NAME): $(atlas_done) of $(ATLAS_COUNT) points, $*:" \
+	    $$(awk -f report/atlas-progress.awk $@)
+
+$(ATLAS_DIR)/curves/%.dat: $(ATLAS_DIR)/curves/%.par $(BIN)/perturb-elliptic
+	$(LAUNCH) $(BIN)/perturb-elliptic -q -o $@ $<
+# The collector depends on the points that exist: the missing ones are
+# its rows with computed = 0, never a reason to stop.
+.SECONDEXPANSION:
+$(ATLAS_DIR)/%.dat: $(ATLAS_PAR) $(ATLAS_DIR)/plan.dat $(BIN)/atlas-collect \
+                    $$(wildcard $(ATLAS_DIR)/points/%/*/*.dat)
+	$(LAUNCH) $(BIN)/atlas-collect -q -o $@ $(ATLAS_PAR) family=$*
+
+# Each family's figure (PM1 curves, the numerical points, their relative
+# difference and PM1's validity map) and the atlas report.
+$(ATLAS_FIGURES)/%.png: figures/atlas.gp figures/style.gp $(ATLAS_DIR)/%.dat $(ATLAS_DIR)/curves/%.dat
+	@mkdir -p $(@D)
+	$(GNUPLOT) -e "terminal='png'; output='$@'; table='$(ATLAS_DIR)/$*.dat'; curves='$(ATLAS_DIR)/curves/$*.dat'" figures/atlas.gp
+$(ATLAS_FIGURES)/%.pdf: figures/atlas.gp figures/style.gp $(ATLAS_DIR)/%.dat $(ATLAS_DIR)/curves/%.dat
+	@mkdir -p $(@D)
+	$(GNUPLOT) -e "terminal='pdf'; output='$@'; table='$(ATLAS_DIR)/$*.dat'; curves='$(ATLAS_DIR)/curves/$*.dat'" figures/atlas.gp
+	sh figures/pin-pdf-date.sh $@
+# The report's fixed text: its method, and what the default atlas shows.
+ATLAS_TEXTS = report/atlas-notes.md report/atlas-findings.md
+$(ATLAS_REPORT).md: report/make-atlas-report.sh $(ATLAS_TEXTS) $(ATLAS_DIR)/plan.dat \
+                    $(foreach f,$(ATLAS_FAMILY_NAMES),$(ATLAS_DIR)/$f.dat $(ATLAS_FIGURES)/$f.png $(ATLAS_FIGURES)/$f.pdf)
+	sh report/make-atlas-report.sh $(ATLAS_PAR) $(ATLAS_DIR) $(ATLAS_FIGURES) > $@
+$(ATLAS_REPORT).html: $(ATLAS_REPORT).md report/report.css
+	if command -v pandoc >/dev/null; then \
+	    pandoc -s --toc --toc-depth=2 -f markdown-implicit_figures \
+	        --metadata pagetitle="Numerical atlas" --css report.css -o $@ $<; \
+	else echo "pandoc not installed: no HTML report"; fi
+
+atlas-points: $(addsuffix .dat,$(ATLAS_POINTS))
+atlas-tables: $(ATLAS_REPORT).md $(ATLAS_REPORT).html
+
+# make atlas: the plan and its cost first, then every point (-k: a failed
+# point loses nothing else), the tables, figures and report whatever
+# failed, and a closing summary.  Points newer than the start stamp were
+# computed by this run; the others were up to date.
+atlas:
+	+@$(atlas_make) $(ATLAS_DIR)/plan.dat
+	@awk '$$2 == "result" && $$3 == "points" { n = $$5 } $$2 == "result" && $$3 == "cost_core_seconds" { c = $$5 } \
+	    END { printf "atlas $(ATLAS_NAME): %d points, estimated %.0f core-seconds (%.0f s on %d cores)\n", n, c, c / $(ATLAS_CORES), $(ATLAS_CORES) }' \
+	    $(ATLAS_DIR)/plan.dat
+	@touch $(ATLAS_DIR)/started.stamp
+	+@$(atlas_make) -k atlas-points; status=$$?; \
+	$(atlas_make) atlas-tables || status=1; \
+	points=$$(sed -n 's/^ATLAS_POINTS += \(.*\)/\1.dat/p' $(ATLAS_DIR)/points.mk); \
+	n=$$(echo "$$points" | wc -l); done=$$(echo "$$points" | xargs ls 2>/dev/null | wc -l); \
+	new=$$(find $(ATLAS_DIR)/points -name '*.dat' -newer $(ATLAS_DIR)/started.stamp | wc -l); \
+	echo "atlas $(ATLAS_NAME): $$n points: $$new computed, $$((n - done)) failed, $$((done - new)) skipped as up to date; report $(ATLAS_REPORT).html"; \
+	exit $$status
+atlas-quick:
+	+@$(MAKE) --no-print-directory atlas ATLAS=quick
+ATLAS_CORES = $(shell nproc 2>/dev/null || echo 1)
 
 # --------------------------------------------------------------- tables ---
 TABLE3_DATA = data/table3-se0.9.dat data/table3-se0.5.dat
@@ -337,8 +428,9 @@ deps:
 	fi
 
 clean:
-	rm -rf build bin data/*.dat data/*.tmp.* figures/*.pdf figures/*.png report/table*.md \
-	    report/report.md report/report.html
+	rm -rf build bin data/*.dat data/*.tmp.* data/atlas figures/atlas figures/*.pdf figures/*.png report/table*.md \
+	    report/report.md report/report.html report/atlas*.html \
+	    $(filter-out $(ATLAS_TEXTS),$(wildcard report/atlas*.md))
 
 
-.PHONY: all bench bench-quick bench-pipeline check check-suite check-fuzz deps fuzz clean figures histories readings report table1 table2 table3 table4 $(FIGURES)
+.PHONY: atlas atlas-quick atlas-points atlas-tables all bench bench-quick bench-pipeline check check-suite check-fuzz deps fuzz clean figures histories readings report table1 table2 table3 table4 $(FIGURES)

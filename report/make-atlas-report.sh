@@ -1,0 +1,105 @@
+#!/bin/sh
+# The atlas report as Markdown, from an atlas's plan, family tables and
+# figures (make atlas), with the notes of report/atlas-notes.md.
+#   sh report/make-atlas-report.sh PARAMFILE DATADIR FIGUREDIR > report/atlas.md
+set -e
+par=$1 dir=$2 figs=$3
+name=$(basename "$dir")
+version=$(awk 'NR == 1 { print $3 }' "$dir/plan.dat")
+result() { awk -v k="$2" '$2 == "result" && $3 == k { print $5 }' "$1"; }
+families=$(awk '/^# family [0-9]+:/ { print $4 }' "$dir/plan.dat")
+
+cat <<EOF2
+# Numerical atlas: where the perturbation solution holds
+
+Built by \`make atlas$( [ "$name" = default ] || echo " ATLAS=$name")\` from commit \`$version\` and
+\`$par\`: $(result "$dir/plan.dat" points) points, each run, certified and
+compared with PM1 as *Method* says. Back to the [reproduction report](report.html).
+
+EOF2
+cat report/atlas-notes.md
+echo
+# The readings of the results are written for the default atlas only.
+[ "$name" = default ] && { cat report/atlas-findings.md; echo; }
+echo "## The grid"
+echo
+echo '```'
+grep -v '^#' "$par" | sed '/^ *$/d'
+echo '```'
+echo
+echo "## Summary"
+echo
+echo "Points of each family by how far NM1's beat period is from PM1's"
+echo "(|tau_NM1 - tau_PM1| / tau_PM1), how many had no beat within their run, how"
+echo "many were not computed, and how many of the measured ones carry a certificate."
+echo
+echo "| family | points | < 1% | 1-10% | > 10% | no beat in run | not computed | certified |"
+echo "|---|---|---|---|---|---|---|---|"
+for f in $families; do
+    awk -v f="$f" '!/^#/ && NF > 4 && $1 + 0 == $1 && $3 == 1 {
+        n++
+        if ($4 != 1) { missing++; next }
+        if ($5 != 1) { nobeat++; next }
+        if ($6 == 1) cert++
+        r = $9 < 0 ? -$9 : $9
+        if (r < 0.01) a++; else if (r < 0.1) b++; else c++
+    } END { printf "| %s | %d | %d | %d | %d | %d | %d | %d of %d |\n", f, n, a, b, c, nobeat, missing, cert, n - missing - nobeat }' "$dir/$f.dat"
+done
+echo
+for f in $families; do
+    table="$dir/$f.dat"
+    x=$(awk '!/^#/ { print $2; exit }' "$table")
+    file=$(awk '/^# family [^=]/ { print substr($4, 2, length($4) - 3); exit }' "$table")
+    paper=$(awk -F '\t' -v f="$file" '$2 ~ "(^| )" f "( |$)" && $1 ~ /^fig1[0-3]$/ { sub(/^fig/, "", $1); print "Figure " $1 + 0 }' report/figures.tsv)
+    echo "## Family $f${paper:+ ($paper)}"
+    echo
+    key() { sed -n "s/^$1 *= *//p" "$file" | sed 's/ *#.*//'; }
+    # The energy starts in the beam when p20 > p10: Figure 8's p1max and
+    # p2min then, else Figure 9's p1min and p2max.
+    if awk -v a="$(key p10)" -v b="$(key p20)" 'BEGIN { exit !(b > a) }'; then
+        start=beam e1=p1max c1=12 e2=p2min c2=21
+    else
+        start=mass e1=p1min c1=15 e2=p2max c2=18
+    fi
+    echo "Family \`$file\`: energy starting in the $start (p10 = $(key p10), p20 = $(key p20)), swept over $x."
+    echo
+    echo "![$f]($(echo "$figs" | sed 's|^figures/|../figures/|')/$f.png)"
+    echo
+    echo "[PDF]($(echo "$figs" | sed 's|^figures/|../figures/|')/$f.pdf). Per mass, NM1 only: the points where PM1's beat period is"
+    echo "within 1% and 10% of NM1's, and the largest difference."
+    echo
+    awk -v x="$x" '!/^#/ && NF > 4 && $1 + 0 == $1 && $3 == 1 {
+        m = $1; if (!(m in n)) order[++k] = m
+        n[m]++
+        if ($4 != 1 || $5 != 1) { skip[m]++; next }
+        r = $9 < 0 ? -$9 : $9
+        if (r < 0.01) one[m]++
+        if (r < 0.1) ten[m]++
+        if (r > worst[m]) { worst[m] = r; at[m] = $2 }
+    } END {
+        for (i = 1; i <= k; i++) {
+            m = order[i]
+            printf "- m = %.6g: within 1%% at %d and within 10%% at %d of %d points", m, one[m], ten[m], n[m]
+            if (skip[m]) printf " (%d without a measured beat)", skip[m]
+            if (m in at) printf "; largest difference %.1f%% at %s = %.6g", 100 * worst[m], x, at[m]
+            print "."
+        }
+    }' "$table"
+    echo
+    echo "Every point: the beat periods, their relative difference, those of the"
+    echo "amplitude extremes that Figure $([ $start = beam ] && echo 8 || echo 9) plots, and the certificate."
+    echo
+    echo "| model | m | $x | tau numerical | tau PM1 | difference | $e1 diff. | $e2 diff. | certified |"
+    echo "|---|---|---|---|---|---|---|---|---|"
+    awk -v c1=$c1 -v c2=$c2 -v models="$(awk '/^# model [0-9]+:/ { printf "%s ", $4 }' "$table")" '
+        function pct(v) { return v == "NaN" ? "" : sprintf("%+.2f%%", 100 * v) }
+        function num(v) { return v == "NaN" ? "" : sprintf("%.5g", v) }
+        BEGIN { split(models, name, " ") }
+        !/^#/ && NF > 4 && $1 + 0 == $1 {
+            if ($4 != 1) status = "not computed"
+            else if ($5 != 1) status = "no beat within t = " num($22)
+            else status = $6 == 1 ? "yes" : sprintf("**no**: tau moved %.1e", $23 / $7)
+            printf "| %s | %.6g | %.6g | %s | %s | %s | %s | %s | %s |\n", name[$3], $1, $2, num($7), num($8), pct($9), pct($c1), pct($c2), status
+        }' "$table"
+    echo
+done

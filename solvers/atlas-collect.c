@@ -1,0 +1,107 @@
+/* atlas-collect: the table of one family of a numerical atlas
+ * (solvers/core/atlas.h), joined from its points' files (atlas-point).
+ *
+ * The grid is expanded again from the atlas parameter file, so every
+ * point of the family has its row: one that was never computed, or whose
+ * run failed, is a row with computed = 0 and NaN for what was not
+ * measured, and is counted on standard error; it is never dropped.  One
+ * data block (two blank lines) a model and mass, for gnuplot's `index`.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "core/atlas.h"
+#include "core/cli.h"
+#include "core/err.h"
+#include "core/out.h"
+#include "core/table.h"
+
+static const struct par_use use[] = {ATLAS_KEYS, {"family", PAR_REQUIRED}};
+
+static const char synopsis[] =
+    "Joins the point files of one family of an atlas (beside the -o file)\n"
+    "into one table, a row a point; missing points are rows with\n"
+    "computed = 0.";
+
+/* The point file's results, in the table's column order after m, x,
+ * model and computed. */
+static const char *const results[] = {
+    "measured", "certified", "tau", "tau_pm1", "tau_relative",
+    "p1max", "p1max_pm1", "p1max_relative", "p1min", "p1min_pm1",
+    "p1min_relative", "p2max", "p2max_pm1", "p2max_relative", "p2min",
+    "p2min_pm1", "p2min_relative", "t_end", "tau_change"};
+enum { RESULTS = sizeof results / sizeof results[0], COLUMNS = RESULTS + 4 };
+
+int main(int argc, char **argv)
+{
+    struct cli cli;
+    cli_parse(argc, argv, synopsis, use, sizeof use / sizeof use[0], &cli);
+    struct params *p = cli.par;
+    struct atlas a;
+    atlas_expand(p, &a);
+    int k = atlas_family_index(&a, par_word(p, "family"));
+    if (k < 0)
+        par_die(p, "family", "not one of the atlas's families");
+    const struct atlas_family *f = &a.family[k];
+
+    char dir[4096];
+    atlas_directory(cli.output, dir, sizeof dir);
+
+    struct out *o = out_open(cli.output);
+    out_begin(o, "atlas-collect", p);
+    out_comment(o, "family %s (%s): sweep over %s", f->name, f->file,
+                f->over_se ? "se" : "sigma");
+    for (int j = 0; j < a.nmodel; j++)
+        out_comment(o, "model %d: %s", j + 1, a.model[j].name);
+    out_comment(o, "computed = 0: no point file (not run, or its run "
+                   "failed); NaN: not measured");
+    char columns[1024];
+    snprintf(columns, sizeof columns, "m %s model computed",
+             f->over_se ? "se" : "sigma");
+    for (int i = 0; i < RESULTS; i++) {
+        strcat(columns, " ");
+        strcat(columns, results[i]);
+    }
+    out_columns(o, columns);
+    long rows = 0, missing = 0;
+    const struct atlas_point *prev = NULL;
+    for (long i = 0; i < a.npoints; i++) {
+        const struct atlas_point *pt = &a.point[i];
+        if (pt->family != k)
+            continue;
+        if (prev && (prev->model != pt->model || prev->m != pt->m)) {
+            out_break(o);
+            out_break(o);
+        }
+        prev = pt;
+        double row[COLUMNS] = {pt->m, f->over_se ? pt->se : pt->sigma,
+                               pt->model + 1, 0};
+        for (int r = 0; r < RESULTS; r++)
+            row[4 + r] = NAN;
+        char name[sizeof pt->stem + 8], path[4096];
+        snprintf(name, sizeof name, "%s.dat", pt->stem);
+        atlas_path(path, sizeof path, dir, name);
+        if (access(path, F_OK) == 0) {
+            struct table *t = table_read(path);
+            row[3] = 1;
+            for (int r = 0; r < RESULTS; r++)
+                table_result(t, results[r], &row[4 + r]);
+            table_free(t);
+        } else {
+            missing++;
+            warn("%s: missing: the point was not computed or its run "
+                 "failed", path);
+        }
+        out_row_gaps(o, COLUMNS, row);
+        rows++;
+    }
+    out_result(o, "points", rows);
+    out_result(o, "missing", missing);
+    out_close(o);
+    atlas_free(&a);
+    params_free(p);
+    return 0;
+}
