@@ -415,9 +415,11 @@ fuzz: $(addprefix build/fuzz/,$(FUZZERS))
 # ----------------------------------------------------------------- deps ---
 DEBIAN_PACKAGES = build-essential libsundials-dev libfftw3-dev libgsl-dev \
                   liblapacke-dev gnuplot-nox fonts-dejavu-core pandoc \
-                  python3-scipy clang libclang-rt-14-dev valgrind chromium
-deps:
-	@missing=$$(for p in $(DEBIAN_PACKAGES); do \
+                  python3-scipy clang libclang-rt-14-dev valgrind chromium \
+                  $(SLURM_PACKAGES)
+SLURM_PACKAGES = slurm-wlm munge
+# $(call install_missing,PACKAGES): apt-get installs those not installed.
+install_missing = missing=$$(for p in $1; do \
 	    dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | \
 	    grep -q 'install ok installed' || echo $$p; done); \
 	if [ -n "$$missing" ]; then \
@@ -426,6 +428,15 @@ deps:
 	    $$sudo apt-get update -q && \
 	    DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -q $$missing; \
 	fi
+deps:
+	@$(call install_missing,$(DEBIAN_PACKAGES))
+
+# make check-slurm: the quick atlas on a real single-node Slurm started
+# here (tests/check-slurm.sh): -j1, -j2 and Slurm outputs byte-identical,
+# and a job cancelled with scancel costs exactly its point on a rerun.
+check-slurm: all
+	@$(call install_missing,$(SLURM_PACKAGES))
+	@sh tests/check-slurm.sh
 
 clean:
 	rm -rf build bin data/*.dat data/*.tmp.* data/atlas figures/atlas figures/*.pdf figures/*.png report/table*.md \
@@ -433,4 +444,4 @@ clean:
 	    $(filter-out $(ATLAS_TEXTS),$(wildcard report/atlas*.md))
 
 
-.PHONY: atlas atlas-quick atlas-points atlas-tables all bench bench-quick bench-pipeline check check-suite check-fuzz deps fuzz clean figures histories readings report table1 table2 table3 table4 $(FIGURES)
+.PHONY: atlas atlas-quick atlas-points atlas-tables check-slurm all bench bench-quick bench-pipeline check check-suite check-fuzz deps fuzz clean figures histories readings report table1 table2 table3 table4 $(FIGURES)

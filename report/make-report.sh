@@ -144,11 +144,15 @@ reading.
   changes by more than it states. The Figure 4-5 orbit, which passes close to the separatrix, is
   regular: its beats agree to a few 1e-6, and its period moves smoothly
   with the initial values.
+- **The numerical atlas** ([atlas.html](atlas.html), built by `make
+  atlas`, not by `make report`): NM1 run beside PM1 at every grid point
+  of the four sweep families of Figures 10-13, each point certified, with
+  maps of where PM1's beat period is within 1% and 10% of NM1's.
 
 ## Reproducing this report
 
     make deps figures report
-    make check
+    make check check-slurm
 
 `make -j2 figures report` rebuilds everything from `params/`; reruns
 give byte-identical data, tables and figures (`tests/test-repeat.sh`).
