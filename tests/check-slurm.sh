@@ -46,6 +46,9 @@ mkdir -p "$T/state" "$T/spool"
 munged --force --key-file="$T/munge.key" --socket="$T/munge.socket" \
     --pid-file="$T/munged.pid" --log-file="$T/munged.log" --seed-file="$T/munged.seed" \
     2>"$T/munged.err" || { fail "munged did not start: $(cat "$T/munged.err")"; finish; }
+# -j4 on fewer CPUs keeps jobs pending; by default they wait for the next
+# periodic scheduling pass (8 jobs of 0.5 s on 2 CPUs took 9.2 s here),
+# with a pass every second and no batching delay 4.6 s.
 cat > "$T/slurm.conf" <<EOF2
 ClusterName=checkslurm
 SlurmctldHost=$host
@@ -61,6 +64,7 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 ReturnToService=2
 MpiDefault=none
+SchedulerParameters=sched_interval=1,batch_sched_delay=0
 SlurmctldPort=26817
 SlurmdPort=26818
 StateSaveLocation=$T/state
@@ -96,9 +100,12 @@ outputs() { # copies the atlas's outputs to $1
     rm -f "$1/quick/started.stamp"
 }
 fresh() { rm -rf data/atlas/quick figures/atlas/quick report/atlas-quick.md report/atlas-quick.html; }
-run() { # name, make arguments...
+run() { # name, make arguments...; the wall time in $seconds
     name=$1; shift
-    make --no-print-directory "$@" atlas-quick >"$T/$name.log" 2>&1
+    start=$(date +%s)
+    make --no-print-directory "$@" atlas-quick >"$T/$name.log" 2>&1; rc=$?
+    seconds=$(( $(date +%s) - start ))
+    return $rc
 }
 same() { # reference copy, copy, what
     if diff -r "$1" "$2" >"$T/diff" 2>&1; then
@@ -109,15 +116,15 @@ same() { # reference copy, copy, what
 }
 
 fresh
-run j1 -j1 && outputs "$T/j1" && pass "make -j1 atlas-quick: $(tail -1 "$T/j1.log")" ||
+run j1 -j1 && outputs "$T/j1" && pass "make -j1 atlas-quick, $seconds s: $(tail -1 "$T/j1.log")" ||
     { fail "make -j1 atlas-quick: $(tail -3 "$T/j1.log")"; finish; }
 fresh
-run j2 -j2 && outputs "$T/j2" && pass "make -j2 atlas-quick: $(tail -1 "$T/j2.log")" ||
+run j2 -j2 && outputs "$T/j2" && pass "make -j2 atlas-quick, $seconds s: $(tail -1 "$T/j2.log")" ||
     fail "make -j2 atlas-quick: $(tail -3 "$T/j2.log")"
 same "$T/j1" "$T/j2" "-j1 and -j2 outputs"
 fresh
 run slurm -j4 LAUNCH="$LAUNCH_SLURM" && outputs "$T/slurm" &&
-    pass "make -j4 atlas-quick LAUNCH='$LAUNCH_SLURM': $(tail -1 "$T/slurm.log")" ||
+    pass "make -j4 atlas-quick LAUNCH='$LAUNCH_SLURM', $seconds s: $(tail -1 "$T/slurm.log")" ||
     fail "Slurm run: $(tail -3 "$T/slurm.log")"
 jobs=$(grep -c 'JobId=.* done' "$T/slurmctld.log")
 [ "$jobs" -gt 100 ] && pass "the Slurm run went through slurmctld: $jobs jobs completed" ||
@@ -143,7 +150,7 @@ missing=$(sed -n 's/^ATLAS_POINTS += \(.*\)/\1.dat/p' data/atlas/quick/points.mk
 nmissing=$(echo "$missing" | sed '/^$/d' | wc -l)
 if [ -n "$cancelled" ] && [ $status -ne 0 ] && [ "$nmissing" -ge 1 ] &&
    grep -q "$nmissing failed" "$T/cancel.log"; then
-    pass "scancel of job $cancelled: make exits $status, $nmissing point missing, the summary says so: $(tail -1 "$T/cancel.log")"
+    pass "scancel of job $cancelled: make exits $status, $nmissing point missing, the summary says so: $(grep " points: " "$T/cancel.log" | tail -1)"
 else
     fail "cancel: job '$cancelled', status $status, $nmissing missing; $(tail -2 "$T/cancel.log")"
 fi
