@@ -211,9 +211,9 @@ $(ATLAS_DIR)/plan.dat $(ATLAS_DIR)/points.mk &: $(ATLAS_PAR) $(ATLAS_FAMILY_FILE
 ifneq ($(filter atlas-points atlas-tables,$(MAKECMDGOALS)),)
 include $(ATLAS_DIR)/points.mk
 endif
-ATLAS_COUNT = $(words $(ATLAS_POINTS))
-# k of n: the points whose file exists, counted as each one finishes.
-atlas_done = $$(sed -n 's/^ATLAS_POINTS += \(.*\)/\1.dat/p' $(ATLAS_DIR)/points.mk | xargs ls 2>/dev/null | wc -l)
+# k of n: the points this run has computed so far, as each one finishes,
+# of the ATLAS_TODO that make atlas found out of date.
+atlas_done = $$(find $(ATLAS_DIR)/points -name '*.dat' -newer $(ATLAS_DIR)/started.stamp | wc -l)
 
 # A point: its run, the certificate's two runs (as for the cases' matches)
 # and the comparison with PM1; then one progress line.
@@ -222,7 +222,7 @@ $(ATLAS_DIR)/points/%.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $
 	$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.tight $< tolerance_scale=0.01 && \
 	$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.second $< method=adams tolerance_scale=0.001 && \
 	$(LAUNCH) $(BIN)/atlas-point -q -o $@ $< in=$@.tmp.run certify=$@.tmp.tight$(comma)$@.tmp.second)
-	@echo "atlas $(ATLAS_NAME): $(atlas_done) of $(ATLAS_COUNT) points, $*:" \
+	@echo "atlas $(ATLAS_NAME): $(atlas_done) of $(ATLAS_TODO), $*:" \
 	    $$(awk -f report/atlas-progress.awk $@)
 
 $(ATLAS_DIR)/curves/%.dat: $(ATLAS_DIR)/curves/%.par $(BIN)/perturb-elliptic
@@ -257,17 +257,20 @@ $(ATLAS_REPORT).html: $(ATLAS_REPORT).md report/report.css
 atlas-points: $(addsuffix .dat,$(ATLAS_POINTS))
 atlas-tables: $(ATLAS_REPORT).md $(ATLAS_REPORT).html
 
-# make atlas: the plan and its cost first, then every point (-k: a failed
-# point loses nothing else), the tables, figures and report whatever
-# failed, and a closing summary.  Points newer than the start stamp were
-# computed by this run; the others were up to date.
+# make atlas: the plan and its cost first, then every point that is out
+# of date (counted by a dry run; -k: a failed point loses nothing else),
+# the tables, figures and report whatever failed, and a closing summary.
+# Points newer than the start stamp were computed by this run; the others
+# were up to date.
 atlas:
 	+@$(atlas_make) $(ATLAS_DIR)/plan.dat
 	@awk '$$2 == "result" && $$3 == "points" { n = $$5 } $$2 == "result" && $$3 == "cost_core_seconds" { c = $$5 } \
 	    END { printf "atlas $(ATLAS_NAME): %d points, estimated %.0f core-seconds (%.0f s on %d cores)\n", n, c, c / $(ATLAS_CORES), $(ATLAS_CORES) }' \
 	    $(ATLAS_DIR)/plan.dat
 	@touch $(ATLAS_DIR)/started.stamp
-	+@$(atlas_make) -k atlas-points; status=$$?; \
+	+@todo=$$($(atlas_make) -n atlas-points | grep -c '/atlas-point -q -o '); \
+	echo "atlas $(ATLAS_NAME): $$todo points to compute"; \
+	$(atlas_make) -k atlas-points ATLAS_TODO=$$todo; status=$$?; \
 	$(atlas_make) atlas-tables || status=1; \
 	points=$$(sed -n 's/^ATLAS_POINTS += \(.*\)/\1.dat/p' $(ATLAS_DIR)/points.mk); \
 	n=$$(echo "$$points" | wc -l); done=$$(echo "$$points" | xargs ls 2>/dev/null | wc -l); \
