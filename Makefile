@@ -105,10 +105,20 @@ LAUNCH =
 # sigma-match measures all three and certifies the match when the beat
 # period changes by less than tau_tolerance.  The temporaries go whatever
 # the outcome.
+# certificate_runs, the two runs alone, also serves the atlas's points.
 comma := ,
-certified_match = $(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.tight $1 $2 tolerance_scale=0.01 && \
-	$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.second $1 $2 method=adams tolerance_scale=0.001 && \
+certificate_runs = $(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.tight $1 $2 tolerance_scale=0.01 && \
+	$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.second $1 $2 method=adams tolerance_scale=0.001
+certified_match = $(call certificate_runs,$1,$2) && \
 	$(LAUNCH) $(BIN)/sigma-match -q -o $@ $1 in=$3 certify=$@.tmp.tight$(comma)$@.tmp.second
+# $(call html_page,TITLE): the HTML $@ of the Markdown $<, where pandoc
+# is installed (make deps installs it): one title (the Markdown's own; TITLE
+# only names the page), a contents list, images without pandoc's repeated
+# "Figure N" captions, and report/report.css.
+html_page = if command -v pandoc >/dev/null; then \
+	    pandoc -s --toc --toc-depth=2 -f markdown-implicit_figures \
+	        --metadata pagetitle="$1" --css report.css -o $@ $<; \
+	else echo "pandoc not installed: no HTML report"; fi
 # $(call with_temporaries,COMMANDS): removes $@.tmp.* whatever the outcome,
 # an interruption included; the status is the commands'.
 with_temporaries = trap 'rm -f $@.tmp.*' EXIT; trap 'exit 129' HUP; \
@@ -219,8 +229,7 @@ atlas_done = $$(find $(ATLAS_DIR)/points -name '*.dat' -newer $(ATLAS_DIR)/start
 # and the comparison with PM1; then one progress line.
 $(ATLAS_DIR)/points/%.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(BIN)/atlas-point
 	@$(call with_temporaries,$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.run $< && \
-	$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.tight $< tolerance_scale=0.01 && \
-	$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.second $< method=adams tolerance_scale=0.001 && \
+	$(call certificate_runs,$<,) && \
 	$(LAUNCH) $(BIN)/atlas-point -q -o $@ $< in=$@.tmp.run certify=$@.tmp.tight$(comma)$@.tmp.second)
 	@echo "atlas $(ATLAS_NAME): $(atlas_done) of $(ATLAS_TODO), $*:" \
 	    $$(awk -f report/atlas-progress.awk $@)
@@ -236,23 +245,20 @@ $(ATLAS_DIR)/%.dat: $(ATLAS_PAR) $(ATLAS_DIR)/plan.dat $(BIN)/atlas-collect \
 
 # Each family's figure (PM1 curves, the numerical points, their relative
 # difference and PM1's validity map) and the atlas report.
+atlas_plot = @mkdir -p $(@D); \
+	$(GNUPLOT) -e "terminal='$1'; output='$@'; table='$(ATLAS_DIR)/$*.dat'; curves='$(ATLAS_DIR)/curves/$*.dat'" figures/atlas.gp
 $(ATLAS_FIGURES)/%.png: figures/atlas.gp figures/style.gp $(ATLAS_DIR)/%.dat $(ATLAS_DIR)/curves/%.dat
-	@mkdir -p $(@D)
-	$(GNUPLOT) -e "terminal='png'; output='$@'; table='$(ATLAS_DIR)/$*.dat'; curves='$(ATLAS_DIR)/curves/$*.dat'" figures/atlas.gp
+	$(call atlas_plot,png)
 $(ATLAS_FIGURES)/%.pdf: figures/atlas.gp figures/style.gp $(ATLAS_DIR)/%.dat $(ATLAS_DIR)/curves/%.dat
-	@mkdir -p $(@D)
-	$(GNUPLOT) -e "terminal='pdf'; output='$@'; table='$(ATLAS_DIR)/$*.dat'; curves='$(ATLAS_DIR)/curves/$*.dat'" figures/atlas.gp
+	$(call atlas_plot,pdf)
 	sh figures/pin-pdf-date.sh $@
 # The report's fixed text: its method, and what the default atlas shows.
 ATLAS_TEXTS = report/atlas-notes.md report/atlas-findings.md
-$(ATLAS_REPORT).md: report/make-atlas-report.sh $(ATLAS_TEXTS) $(ATLAS_DIR)/plan.dat \
+$(ATLAS_REPORT).md: report/make-atlas-report.sh report/lookup.sh tests/lookup.awk $(ATLAS_TEXTS) $(ATLAS_DIR)/plan.dat \
                     $(foreach f,$(ATLAS_FAMILY_NAMES),$(ATLAS_DIR)/$f.dat $(ATLAS_FIGURES)/$f.png $(ATLAS_FIGURES)/$f.pdf)
 	sh report/make-atlas-report.sh $(ATLAS_PAR) $(ATLAS_DIR) $(ATLAS_FIGURES) > $@
 $(ATLAS_REPORT).html: $(ATLAS_REPORT).md report/report.css
-	if command -v pandoc >/dev/null; then \
-	    pandoc -s --toc --toc-depth=2 -f markdown-implicit_figures \
-	        --metadata pagetitle="Numerical atlas" --css report.css -o $@ $<; \
-	else echo "pandoc not installed: no HTML report"; fi
+	$(call html_page,Numerical atlas)
 
 atlas-points: $(addsuffix .dat,$(ATLAS_POINTS))
 atlas-tables: $(ATLAS_REPORT).md $(ATLAS_REPORT).html
@@ -304,14 +310,8 @@ report/report.md: report/make-report.sh report/lookup.sh report/figures.tsv test
                   report/table1.md report/table2.md report/table3.md report/table4.md \
                   $(foreach f,$(FIGURES),figures/$f.png) $(READING_DATA)
 	sh report/make-report.sh > $@
-# HTML beside the Markdown where pandoc is installed (make deps installs it)
-# One title (the Markdown's own), a contents list, images without pandoc's
-# repeated "Figure N" captions, and report/report.css.
 report/report.html: report/report.md report/report.css
-	if command -v pandoc >/dev/null; then \
-	    pandoc -s --toc --toc-depth=2 -f markdown-implicit_figures \
-	        --metadata pagetitle="Reproduction report" --css report.css -o $@ $<; \
-	else echo "pandoc not installed: no HTML report"; fi
+	$(call html_page,Reproduction report)
 report: report/report.md report/report.html
 
 table2: report/table2.md

@@ -3,17 +3,17 @@
 # figures (make atlas), with the notes of report/atlas-notes.md.
 #   sh report/make-atlas-report.sh PARAMFILE DATADIR FIGUREDIR > report/atlas.md
 set -e
+. report/lookup.sh
 par=$1 dir=$2 figs=$3
 name=$(basename "$dir")
 version=$(awk 'NR == 1 { print $3 }' "$dir/plan.dat")
-result() { awk -v k="$2" '$2 == "result" && $3 == k { print $5 }' "$1"; }
 families=$(awk '/^# family [0-9]+:/ { print $4 }' "$dir/plan.dat")
 
 cat <<EOF2
 # Numerical atlas: where the perturbation solution holds
 
 Built by \`make atlas$( [ "$name" = default ] || echo " ATLAS=$name")\` from commit \`$version\` and
-\`$par\`: $(result "$dir/plan.dat" points) points, each run, certified and
+\`$par\`: $(value "$dir/plan.dat" '#points') points, each run, certified and
 compared with PM1 as *Method* says. Back to the [reproduction report](report.html).
 
 EOF2
