@@ -173,10 +173,10 @@ int main(int argc, char **argv)
     for (long i = 0; i < a.npoints; i++)
         cost += a.point[i].cost;
     if (!cli.quiet)
-        fprintf(stderr, "atlas-plan: %ld points (%d families, %d models, %ld "
-                        "a family and model), estimated %.0f core-seconds\n",
-                a.npoints, a.nfamily, a.nmodel,
-                a.npoints / (a.nfamily * a.nmodel), cost);
+        fprintf(stderr, "atlas-plan: %ld points (%d famil%s, %d model%s), "
+                        "estimated %.0f core-seconds\n",
+                a.npoints, a.nfamily, a.nfamily == 1 ? "y" : "ies", a.nmodel,
+                a.nmodel == 1 ? "" : "s", cost);
 
     if (strcmp(dir, ".") != 0)
         make_dirs(cli.output);

@@ -51,7 +51,7 @@ static const char *const extreme_name[EXTREMES] = {"p1max", "p1min",
 struct measurement {
     const char *path;
     int measured;       /* three or more beat peaks */
-    const char *why;    /* else why not */
+    char why[512];      /* else why not */
     int periods;
     double tau, spread, t_end;
     double extreme[EXTREMES];
@@ -73,11 +73,9 @@ static void measure(const struct params *p, const char *path,
         die_input("%s: no complete cycle of s or alpha1: the run is too "
                   "short or dt_out too coarse", path);
     struct beats b;
-    static char why[512];
     const char *no = beat_periods(tt, x, t->nrow, par_real(p, "edge"), 0, &b);
     if (no) {
-        snprintf(why, sizeof why, "%s", no);
-        r->why = why;
+        snprintf(r->why, sizeof r->why, "%s", no);
     } else {
         r->measured = 1;
         r->tau = b.mean;

@@ -138,3 +138,12 @@ for p in atlas-plan atlas-point atlas-collect; do
     "$BIN/$p" --help > "$dir/help" && grep -q "m_list\|p20" "$dir/help" && pass "$p --help exits 0 and lists its keys" ||
         fail "$p --help"
 done
+# Each run keeps its own reason: the run's window is its own, not that of a
+# certificate run measured after it.
+head -n 400 "$dir/h.dat" > "$dir/tiny.dat"
+"$BIN/atlas-point" -q -o "$dir/pt4.dat" in="$dir/short.dat" m=0.4 se=0.5 sigma=-0.05 p10=1e-5 p20=0.05 \
+    certify="$dir/h.dat,$dir/tiny.dat" 2>"$dir/err"
+grep -q '^# no beat within t_end = 239.91: only 0 complete beats in t = \[15.9, 224.01\]' "$dir/pt4.dat" &&
+    grep -q 'tiny.dat: only 0 complete beats in t = \[4.53, 7.38\]' "$dir/pt4.dat" &&
+    pass "point: the run and each certificate run keep their own reason for no beat" ||
+    fail "no-beat reasons: $(grep 'no beat\|certificate run' "$dir/pt4.dat")"
