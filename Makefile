@@ -130,12 +130,15 @@ with_temporaries = trap 'rm -f $@.tmp.*' EXIT; trap 'exit 129' HUP; \
 CASES = fig02-03 fig04-05 fig14-15 fig16-17
 lookup = $$(awk -v column='\#$(1)' -v row=- -f tests/lookup.awk $(2))
 
+# A history keeps only the columns its readers use: s and the tip
+# (sigma-match's `column`, the envelopes and the spectra).
+HISTORY_COLUMNS = columns='s tip'
 data/%-numerical.dat: params/%.par $(BIN)/galerkin-integrate
 	@mkdir -p $(@D)
-	$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@ $<
+	$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@ $< $(HISTORY_COLUMNS)
 
 data/%-match.dat: params/%.par data/%-numerical.dat $(BIN)/galerkin-integrate $(BIN)/sigma-match
-	$(call with_temporaries,$(call certified_match,$<,,data/$*-numerical.dat))
+	$(call with_temporaries,$(call certified_match,$<,$(HISTORY_COLUMNS),data/$*-numerical.dat))
 
 # What the figures draw of a history is its envelope (solvers/envelope.c):
 # least and greatest sample in each of 1000 time bins, about one a pixel
@@ -190,8 +193,8 @@ READING_PERIODS_fig14-15 = 9
 reading_span = t_end=$$$$(awk '$$$$2 == "result" && $$$$3 == "tau_measured" { print $(or $(READING_PERIODS_$1),5.5) * $$$$5 }' data/$1-match.dat)
 define reading_rule
 data/$1-reading-$2-match.dat: params/$1.par data/$1-match.dat $$(BIN)/galerkin-integrate $$(BIN)/sigma-match
-	$$(call with_temporaries,$$(LAUNCH) $$(BIN)/galerkin-integrate -q -o $$@.tmp.run $$< $(call reading_args,$2) $(call reading_span,$1) && \
-	$$(call certified_match,$$<,$(call reading_args,$2) $(call reading_span,$1),$$@.tmp.run))
+	$$(call with_temporaries,$$(LAUNCH) $$(BIN)/galerkin-integrate -q -o $$@.tmp.run $$< $(call reading_args,$2) $(call reading_span,$1) $$(HISTORY_COLUMNS) && \
+	$$(call certified_match,$$<,$(call reading_args,$2) $(call reading_span,$1) $$(HISTORY_COLUMNS),$$@.tmp.run))
 endef
 $(foreach c,$(CASES),$(foreach r,$(call readings_of,$c),$(eval $(call reading_rule,$c,$r))))
 READING_DATA = $(foreach c,$(CASES),$(foreach r,$(call readings_of,$c),data/$c-reading-$r-match.dat))
@@ -226,10 +229,12 @@ endif
 atlas_done = $$(find $(ATLAS_DIR)/points -name '*.dat' -newer $(ATLAS_DIR)/started.stamp | wc -l)
 
 # A point: its run, the certificate's two runs (as for the cases' matches)
-# and the comparison with PM1; then one progress line.
+# and the comparison with PM1; then one progress line.  atlas-point reads
+# the tip's beats and the amplitudes of s and alpha1.
+ATLAS_COLUMNS = columns='s alpha1 tip'
 $(ATLAS_DIR)/points/%.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(BIN)/atlas-point
-	@$(call with_temporaries,$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.run $< && \
-	$(call certificate_runs,$<,) && \
+	@$(call with_temporaries,$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.run $< $(ATLAS_COLUMNS) && \
+	$(call certificate_runs,$<,$(ATLAS_COLUMNS)) && \
 	$(LAUNCH) $(BIN)/atlas-point -q -o $@ $< in=$@.tmp.run certify=$@.tmp.tight$(comma)$@.tmp.second)
 	@echo "atlas $(ATLAS_NAME): $(atlas_done) of $(ATLAS_TODO), $*:" \
 	    $$(awk -f report/atlas-progress.awk $@)

@@ -16,7 +16,8 @@
  * velocities zero.  omega is given, or omega_from derives omega = 2 omega_1
  * from eq. (10), the FEM (`elements`) or the Galerkin model (`modes`).
  * Columns: t s sdot alpha1..N alphadot1..N tip energy, with s the absolute
- * position for every model and tip = v(1, t).  Solver statistics follow
+ * position for every model and tip = v(1, t); `columns` keeps t and the
+ * ones it names (the pipeline's histories need only s and tip).  Solver statistics follow
  * the data as `# result` lines; steps' mean is the "average delta t" of
  * Tables 2 and 4.
  */
@@ -41,7 +42,7 @@ static const struct par_use use[] = {
     {"dt_out", "0.01"},       {"rtol", "1e-10"},
     {"atol", "1e-12"},        {"method", "rk8pd"},
     {"max_steps", "1000000"}, {"tolerance_scale", "1"},
-    {"max_rows", "10000000"},
+    {"max_rows", "10000000"}, {"columns", "all"},
 };
 
 static const char synopsis[] =
@@ -54,7 +55,9 @@ static const char synopsis[] =
 struct writer {
     struct out *o;
     struct galerkin *g;
-    double *row;
+    double *row;     /* every column */
+    int *kept, nkept; /* the ones written, in the order `columns` names */
+    double *written;
     double e0, e_low, e_high; /* the energy column's first value and range */
 };
 
@@ -73,7 +76,63 @@ static void write_row(void *ctx, double t, const double *y)
         w->e0 = w->e_low = w->e_high = e;
     w->e_low = fmin(w->e_low, e);
     w->e_high = fmax(w->e_high, e);
-    out_row(w->o, k, w->row);
+    for (int i = 0; i < w->nkept; i++)
+        w->written[i] = w->row[w->kept[i]];
+    out_row(w->o, w->nkept, w->written);
+}
+
+/* Every column's name, blank-separated: t s sdot alpha1..N alphadot1..N
+ * tip energy. */
+static char *all_columns(int n)
+{
+    size_t cap = 64 + 24 * (size_t)n;
+    char *names = malloc(cap);
+    if (!names)
+        die_runtime("out of memory");
+    int len = snprintf(names, cap, "t s sdot");
+    for (int i = 1; i <= n; i++)
+        len += snprintf(names + len, cap - len, " alpha%d", i);
+    for (int i = 1; i <= n; i++)
+        len += snprintf(names + len, cap - len, " alphadot%d", i);
+    snprintf(names + len, cap - len, " tip energy");
+    return names;
+}
+
+/* The columns `columns` keeps (t first, always) into w, and their names
+ * into the column line `line` (of at least the length of `all`). */
+static void choose_columns(const struct params *p, const char *all,
+                           struct writer *w, int ncol, char *line)
+{
+    const char *chosen = par_word(p, "columns");
+    if (strcmp(chosen, "all") == 0)
+        chosen = all + 1; /* "t" is always there */
+    w->kept = malloc(ncol * sizeof *w->kept);
+    char *names = strdup(all), *wanted = strdup(chosen);
+    if (!w->kept || !names || !wanted)
+        die_runtime("out of memory");
+    char *name[2 * MODES_MAX + 4], *save;
+    int k = 0;
+    for (char *t = strtok_r(names, " ", &save); t; t = strtok_r(NULL, " ", &save))
+        name[k++] = t;
+    w->kept[0] = 0;
+    w->nkept = 1;
+    strcpy(line, "t");
+    for (char *t = strtok_r(wanted, " \t", &save); t;
+         t = strtok_r(NULL, " \t", &save)) {
+        int c = 0;
+        while (c < ncol && strcmp(name[c], t) != 0)
+            c++;
+        if (c == ncol)
+            par_die(p, "columns", "no column '%s' among this model's columns: %s", t, all);
+        for (int i = 0; i < w->nkept; i++)
+            if (w->kept[i] == c)
+                par_die(p, "columns", "column '%s' named twice%s", t,
+                        c == 0 ? " (t is always written)" : "");
+        w->kept[w->nkept++] = c;
+        strcat(strcat(line, " "), t);
+    }
+    free(names);
+    free(wanted);
 }
 
 static double derived_omega(struct params *p, double m, double se)
@@ -146,27 +205,20 @@ int main(int argc, char **argv)
     galerkin_init(&g, model, (int)par_int(p, "modes"), m, se, omega);
     int n = g.n, size = galerkin_size(&g);
     double *y0 = malloc(size * sizeof *y0);
-    struct writer w = {.g = &g, .row = malloc((size + 3) * sizeof(double))};
-    if (!y0 || !w.row)
+    int ncol = size + 3; /* t, the state, tip and energy */
+    struct writer w = {.g = &g, .row = malloc(ncol * sizeof(double)),
+                       .written = malloc(ncol * sizeof(double))};
+    char *all = all_columns(n), *line = malloc(strlen(all) + 1);
+    if (!y0 || !w.row || !w.written || !line)
         die_runtime("out of memory");
+    choose_columns(p, all, &w, ncol, line);
     galerkin_initial(&g, s0, vt0, y0);
 
     w.o = out_open(cli.output);
     out_begin(w.o, "galerkin-integrate", p);
     if (model == MODEL_NM1)
         out_result(w.o, "omega1_onemode", g.omega1);
-    /* the column line: t s sdot alpha1..N alphadot1..N tip energy */
-    size_t cap = 64 + 24 * (size_t)n;
-    char *columns = malloc(cap);
-    if (!columns)
-        die_runtime("out of memory");
-    int len = snprintf(columns, cap, "t s sdot");
-    for (int i = 1; i <= n; i++)
-        len += snprintf(columns + len, cap - len, " alpha%d", i);
-    for (int i = 1; i <= n; i++)
-        len += snprintf(columns + len, cap - len, " alphadot%d", i);
-    snprintf(columns + len, cap - len, " tip energy");
-    out_columns(w.o, columns);
+    out_columns(w.o, line);
 
     struct integrate_stats st;
     const char *why = galerkin_integrate(&g, y0, &o, write_row, &w, &st);
@@ -197,9 +249,12 @@ int main(int argc, char **argv)
                 "error test failures\n",
                 err_program(), integrate_method_name[o.method], st.steps,
                 st.mean_step, st.rhs, st.error_fails);
-    free(columns);
+    free(all);
+    free(line);
     free(y0);
     free(w.row);
+    free(w.written);
+    free(w.kept);
     params_free(p);
     return 0;
 }

@@ -93,6 +93,9 @@ expect "galerkin: se at the clamp" "key 'se' = '0': the mass must rest strictly 
 expect "galerkin: omega and omega_from" "give omega or omega_from, not both" $G "$dir/case.par" omega=3
 expect "galerkin: dt_out beyond t_end" "key 'dt_out' = '2': longer than t_end" $G "$dir/case.par" dt_out=2
 expect "galerkin: unknown method" "key 'method' = 'rk4': must be one of rk8pd\|adams\|bdf" $G "$dir/case.par" method=rk4
+expect "galerkin: a column the model lacks" "key 'columns' = 's alpha5': no column 'alpha5' among this model's columns: t s sdot alpha1 alpha2 alpha3 alpha4 " $G "$dir/case.par" "columns=s alpha5"
+expect "galerkin: a column named twice" "key 'columns' = 'tip s tip': column 'tip' named twice" $G "$dir/case.par" "columns=tip s tip"
+expect "galerkin: t among the columns" "column 't' named twice \(t is always written\)" $G "$dir/case.par" "columns=t s"
 par 'm = 1' 'se = 0.9' 's0 = 0.90001' 'vt0 = 0.1' 't_end = 1'
 expect "galerkin: missing omega" "required key 'omega' \(or 'omega_from'\) is missing" $G "$dir/case.par"
 # Failures of the computation itself: exit status 1, a message, no file.

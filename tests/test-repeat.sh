@@ -21,6 +21,17 @@ twice fem-frequencies '"$BIN/fem-frequencies" -o "$out" params/table3-se0.5.par'
 twice perturb-sweep '"$BIN/perturb-elliptic" -o "$out" params/pm1-sigma-mass.par sweep_points=41'
 twice perturb-history '"$BIN/perturb-elliptic" -o "$out" params/fig04-05.par t_end=500'
 twice galerkin-integrate '"$BIN/galerkin-integrate" -q -o "$out" params/fig14-15.par t_end=50'
+# The pipeline's histories keep only some columns: the same column line
+# and numbers as the full history's, in the order named.
+"$BIN/galerkin-integrate" -q -o "$dir/all.dat" params/fig14-15.par t_end=50
+"$BIN/galerkin-integrate" -q -o "$dir/some.dat" params/fig14-15.par t_end=50 "columns=tip s"
+awk '!/^#/ { print $1, $12, $2 }' "$dir/all.dat" > "$dir/picked.rows"
+grep -v '^#' "$dir/some.dat" > "$dir/some.rows"
+if cmp -s "$dir/picked.rows" "$dir/some.rows"; then
+    echo "PASS galerkin-integrate columns='tip s': t, tip and s of the full history, digit for digit"
+else
+    echo "FAIL galerkin-integrate columns='tip s' differs from the full history's columns"
+fi
 "$BIN/perturb-elliptic" -o "$dir/h.dat" params/fig02-03.par
 twice stft '"$BIN/stft" -o "$out" in="$dir/h.dat" mode=spectrogram'
 twice envelope '"$BIN/envelope" -o "$out" in="$dir/h.dat" columns="s1 tip"'
