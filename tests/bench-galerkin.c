@@ -9,7 +9,8 @@
  * For each method (rk8pd, adams, bdf) and rtol: wall time, steps, RHS
  * evaluations, ns per evaluation (the integrator's work included) and the
  * final-state error (the larger of |s| and |tip| differences).  The RHS
- * alone is timed over 10^6 calls.
+ * alone is timed over 10^6 calls, with the mass near the modes' base point
+ * and moved beyond it (solvers/core/modes.h).
  *
  * The goal: the Figure 14 case as params/fig14-15.par integrates it
  * (method, rtol, atol, output step) reaches final s and tip within 1e-9 of
@@ -168,8 +169,10 @@ static struct run dense_baseline(struct bcase *c, const double *ref)
     return r;
 }
 
-/* ns per call of the RHS alone, at the case's initial state. */
-static double rhs_ns(struct bcase *c)
+/* ns per call of the RHS alone, at the case's initial state: with the
+ * mass within the reach of the modes' base point (as most stages of a step
+ * are: modes.h), and with it moved beyond it every call. */
+static double rhs_ns(struct bcase *c, double move)
 {
     double y[2 * MODES_MAX + 2], f[2 * MODES_MAX + 2], sink = 0;
     galerkin_init(&c->g, c->model, c->modes, c->m, c->se, c->omega);
@@ -177,7 +180,7 @@ static double rhs_ns(struct bcase *c)
     enum { CALLS = 1000000 };
     double t0 = now();
     for (int i = 0; i < CALLS; i++) {
-        y[0] += 1e-12; /* a new state each call: nothing is hoisted */
+        y[0] += i % 2 ? move : -move; /* a new state each call */
         galerkin_rhs(&c->g, y, f);
         sink += f[1];
     }
@@ -205,8 +208,10 @@ static void curve(struct bcase *c, int quick, FILE *out, double *ref)
     ref[0] = c->final[0];
     ref[1] = c->final[1];
     printf("%s: reference rk8pd rtol 1e-13 (%.2f s), within %.1e of rtol "
-           "1e-14 (%.2f s); RHS %.0f ns a call\n",
-           c->name, r13.seconds, r13.error, r14.seconds, rhs_ns(c));
+           "1e-14 (%.2f s); RHS %.0f ns a call, %.0f ns moving the modes' "
+           "base point\n",
+           c->name, r13.seconds, r13.error, r14.seconds, rhs_ns(c, 1e-12),
+           rhs_ns(c, 0.01));
     printf("  %-6s %-7s %8s %9s %10s %8s %11s\n", "method", "rtol", "time/s",
            "steps", "RHS evals", "ns/eval", "final err");
     for (int m = 0; m < 3; m++)
@@ -251,13 +256,22 @@ int main(int argc, char **argv)
     fig14.modes = (int)par_int(p, "modes");
     enum integrate_method method = integrate_method_named(par_word(p, "method"));
     double rtol = par_real(p, "rtol"), atol = par_real(p, "atol");
+    /* Three alternating pairs, the fastest of each: the machine's load
+     * changes from second to second, and slows a run, never speeds it. */
     struct run base = dense_baseline(&fig14, ref14);
     struct run ours = integrate(&fig14, method, rtol, atol, ref14);
+    for (int pair = 1; pair < 3; pair++) {
+        struct run b = dense_baseline(&fig14, ref14);
+        struct run o = integrate(&fig14, method, rtol, atol, ref14);
+        base.seconds = fmin(base.seconds, b.seconds);
+        ours.seconds = fmin(ours.seconds, o.seconds);
+    }
     double speedup = base.seconds / ours.seconds;
     int met = speedup >= 6 && ours.error <= 1e-9;
-    printf("\nbaseline: plain GSL rk8pd, dense LU RHS, rtol 1e-11: %.2f s, "
+    printf("\nbaseline: plain GSL rk8pd, dense LU RHS, rtol 1e-11: %.2f s "
+           "(fastest of 3, alternating with ours), "
            "final error %.2e\n", base.seconds, base.error);
-    printf("params/fig14-15.par (%s, rtol %g, atol %g): %.2f s, final error "
+    printf("params/fig14-15.par (%s, rtol %g, atol %g): %.3f s, final error "
            "%.2e\n", integrate_method_name[method], rtol, atol, ours.seconds,
            ours.error);
     printf("galerkin bench: %.2f times the baseline at final error %.2e (goal "

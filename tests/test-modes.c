@@ -106,5 +106,40 @@ int main(void)
                       i, x);
         }
     }
+    /* modes_near_eval, the right-hand side's evaluation, against mode_eval
+     * along a walk of steps within and beyond its reach.  Both round the
+     * argument k x (about k eps/2 each in sin and cos) and a few products
+     * and sums of terms of size 1 + |r|; so they may differ by (k + 8) eps
+     * times that scale and k^d for the d-th derivative. */
+    struct modes_near near;
+    modes_near_init(&near, &md[1], N);
+    double worst[N + 1][3] = {{0}}, x = 0.5;
+    unsigned long lcg = 1;
+    int served = 0, walked = 200000;
+    for (int t = 0; t < walked; t++) {
+        lcg = lcg * 6364136223846793005UL + 1442695040888963407UL;
+        double u = (double)(lcg >> 11) / 9007199254740992.0 - 0.5;
+        x = fmin(0.999, fmax(0.001, x + u * near.reach * (t % 7 ? 1.5 : 8)));
+        double before = near.x0, phi[N], dphi[N], ddphi[N];
+        modes_near_eval(&near, &md[1], x, phi, dphi, ddphi);
+        served += near.x0 == before;
+        for (int i = 1; i <= N; i++) {
+            double d[4], k = md[i].k, scale = 1 + fabs(md[i].r);
+            mode_eval(&md[i], x, d);
+            double got[3] = {phi[i - 1], dphi[i - 1], ddphi[i - 1]};
+            for (int j = 0; j < 3; j++)
+                worst[i][j] = fmax(worst[i][j], fabs(got[j] - d[j]) /
+                                                    (scale * pow(k, j)));
+        }
+    }
+    check_true(served > walked / 2 && served < walked,
+               "modes_near_eval: the walk uses the series (%d of %d) and "
+               "moves the base", served, walked);
+    for (int i = 1; i <= N; i++)
+        for (int j = 0; j < 3; j++)
+            check_abs(worst[i][j], 0, (md[i].k + 8) * DBL_EPSILON,
+                      "modes_near_eval: phi_%d%.*s within (k + 8) eps of "
+                      "mode_eval (worst %.2g eps)", i, j, "''", 
+                      worst[i][j] / DBL_EPSILON);
     return check_exit();
 }

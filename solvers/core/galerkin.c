@@ -19,6 +19,7 @@ void galerkin_init(struct galerkin *g, enum galerkin_model model, int modes,
         mode_eval(&g->mode[i], 1, d);
         g->phi_tip[i] = d[0];
     }
+    modes_near_init(&g->near, g->mode, g->n);
     struct pm1_coef c;
     pm1_coefficients(m, se, &c);
     g->c1 = c.c1;
@@ -63,15 +64,11 @@ static void at_mass(struct galerkin *g, const double *y, double *w1,
     int n = g->n;
     const double *a = y + 2, *ad = y + 2 + n;
     *w1 = *w2 = *w1dot = 0;
+    modes_near_eval(&g->near, g->mode, y[0], g->phi, g->dphi, g->ddphi);
     for (int i = 0; i < n; i++) {
-        double d[4];
-        mode_eval(&g->mode[i], y[0], d);
-        g->phi[i] = d[0];
-        g->dphi[i] = d[1];
-        g->ddphi[i] = d[2];
-        *w1 += d[1] * a[i];
-        *w2 += d[2] * a[i];
-        *w1dot += d[1] * ad[i];
+        *w1 += g->dphi[i] * a[i];
+        *w2 += g->ddphi[i] * a[i];
+        *w1dot += g->dphi[i] * ad[i];
     }
 }
 
@@ -121,7 +118,7 @@ double galerkin_tip(const struct galerkin *g, const double *y)
     return v;
 }
 
-double galerkin_energy(struct galerkin *g, const double *y)
+double galerkin_energy(const struct galerkin *g, const double *y)
 {
     int n = g->n;
     const double *a = y + 2, *ad = y + 2 + n;
@@ -133,11 +130,15 @@ double galerkin_energy(struct galerkin *g, const double *y)
                weight * (0.5 * (xd * xd + g->omega * g->omega * x * x) +
                          g->c1 * xd * a[0] * ad[0]);
     }
-    double w1, w2, w1dot, e = 0, V = 0;
-    at_mass(g, y, &w1, &w2, &w1dot);
+    /* mode_eval, not the right-hand side's modes_near_eval: the output
+     * rows must not move the base point the integration's stages use. */
+    double w1 = 0, e = 0, V = 0;
     for (int i = 0; i < n; i++) {
+        double d[4];
+        mode_eval(&g->mode[i], y[0], d);
+        w1 += d[1] * a[i];
         e += 0.5 * (ad[i] * ad[i] + g->k4[i] * a[i] * a[i]);
-        V += g->phi[i] * ad[i];
+        V += d[0] * ad[i];
     }
     V += y[1] * w1;
     double ds = y[0] - g->se;

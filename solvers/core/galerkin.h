@@ -49,6 +49,7 @@ struct galerkin {
     double phi_tip[MODES_MAX];
     /* scratch for the right-hand side */
     double phi[MODES_MAX], dphi[MODES_MAX], ddphi[MODES_MAX], r[MODES_MAX];
+    struct modes_near near;
 };
 
 void galerkin_init(struct galerkin *g, enum galerkin_model model, int modes,
@@ -66,6 +67,6 @@ int galerkin_rhs(struct galerkin *g, const double *y, double *dydt);
 
 /* Tip deflection v(1, t) and the energy column. */
 double galerkin_tip(const struct galerkin *g, const double *y);
-double galerkin_energy(struct galerkin *g, const double *y);
+double galerkin_energy(const struct galerkin *g, const double *y);
 
 #endif

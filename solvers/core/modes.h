@@ -32,4 +32,23 @@ void mode_init(struct mode *md, int i);
 /* d[0..3] = phi, phi', phi'', phi''' at x. */
 void mode_eval(const struct mode *md, double x, double d[4]);
 
+/* The first n modes' phi, phi', phi'' at points near one another, as the
+ * right-hand side asks for them (every stage of a step puts the mass
+ * within a short distance of the last): sin, cos and the two exponentials
+ * at x come from their values at a base point x0 by the addition
+ * theorems, with short Taylor series for the factors of the increment
+ * u = k (x - x0), |u| <= 1/MODES_NEAR_DEN; the base moves to x when x is
+ * farther.  Agrees with mode_eval to a few units in the last place
+ * (test-modes). */
+enum { MODES_NEAR_DEN = 50 };
+struct modes_near {
+    int n;
+    double reach; /* the largest |x - x0| the series take */
+    double x0, sin0[MODES_MAX], cos0[MODES_MAX], decay0[MODES_MAX],
+        grow0[MODES_MAX];
+};
+void modes_near_init(struct modes_near *b, const struct mode *mode, int n);
+void modes_near_eval(struct modes_near *b, const struct mode *mode, double x,
+                     double *phi, double *dphi, double *ddphi);
+
 #endif
