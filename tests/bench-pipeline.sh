@@ -1,9 +1,10 @@
 #!/bin/sh
 # Wall time of each stage of `make -j2 figures report` from a clean clone
 # of the committed tree (after make deps), on this machine, and each
-# stage's share of the total.  The goal: the whole pipeline under two
-# minutes.  Then the same outputs are rebuilt serially from clean and
-# compared byte for byte with the -j2 ones.
+# stage's share of the total, and the size of data/.  The goals (issue 11):
+# the whole pipeline in at most 60 s, data/ at most 50 MB.  Then the same
+# outputs are rebuilt serially from clean and compared byte for byte with
+# the -j2 ones.
 src=$(pwd)
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
@@ -23,6 +24,7 @@ stage matches-and-spectra histories
 stage readings readings
 stage figures figures
 stage report report
+data_mb=$(du -sm data | cut -f1)
 # Reproducibility: the same outputs again from clean, serially this time,
 # must be byte-identical to the -j2 ones.
 sums() { find data figures report -type f \( -name '*.dat' -o -name '*.pdf' \
@@ -51,4 +53,5 @@ else
 fi
 awk '{ t[NR] = $2; n[NR] = $1; s += $2 } END {
     for (i = 1; i <= NR; i++) { printf "pipeline: %-20s %6.1f s  %4.0f%%\n", n[i], t[i], 100 * t[i] / s; if (t[i] > t[m]) m = i }
-    printf "pipeline: total %.1f s (goal < 120 s: %s); the largest stage is %s\n", s, s < 120 ? "met" : "missed", n[m] }' "$dir/times"
+    printf "pipeline: total %.1f s (goal <= 60 s: %s); the largest stage is %s\n", s, s <= 60 ? "met" : "missed", n[m] }' "$dir/times"
+echo "pipeline: data/ after it: $data_mb MB (goal <= 50 MB: $([ "$data_mb" -le 50 ] && echo met || echo missed))"
