@@ -17,9 +17,9 @@
  * from eq. (10), the FEM (`elements`) or the Galerkin model (`modes`).
  * Columns: t s sdot alpha1..N alphadot1..N tip energy, with s the absolute
  * position for every model and tip = v(1, t); `columns` keeps t and the
- * ones it names (the pipeline's histories need only s and tip).  Solver statistics follow
- * the data as `# result` lines; steps' mean is the "average delta t" of
- * Tables 2 and 4.
+ * ones it names (the pipeline's histories need only s and tip).  Solver
+ * statistics follow the data as `# result` lines; steps' mean is the
+ * "average delta t" of Tables 2 and 4.
  */
 #include <math.h>
 #include <stdio.h>
@@ -107,12 +107,13 @@ static void choose_columns(const struct params *p, const char *all,
     if (strcmp(chosen, "all") == 0)
         chosen = all + 1; /* "t" is always there */
     w->kept = malloc(ncol * sizeof *w->kept);
+    char **name = malloc(ncol * sizeof *name), *save;
     char *names = strdup(all), *wanted = strdup(chosen);
-    if (!w->kept || !names || !wanted)
+    if (!w->kept || !name || !names || !wanted)
         die_runtime("out of memory");
-    char *name[2 * MODES_MAX + 4], *save;
     int k = 0;
-    for (char *t = strtok_r(names, " ", &save); t; t = strtok_r(NULL, " ", &save))
+    for (char *t = strtok_r(names, " ", &save); t;
+         t = strtok_r(NULL, " ", &save))
         name[k++] = t;
     w->kept[0] = 0;
     w->nkept = 1;
@@ -123,7 +124,8 @@ static void choose_columns(const struct params *p, const char *all,
         while (c < ncol && strcmp(name[c], t) != 0)
             c++;
         if (c == ncol)
-            par_die(p, "columns", "no column '%s' among this model's columns: %s", t, all);
+            par_die(p, "columns",
+                    "no column '%s' among this model's columns: %s", t, all);
         for (int i = 0; i < w->nkept; i++)
             if (w->kept[i] == c)
                 par_die(p, "columns", "column '%s' named twice%s", t,
@@ -131,6 +133,7 @@ static void choose_columns(const struct params *p, const char *all,
         w->kept[w->nkept++] = c;
         strcat(strcat(line, " "), t);
     }
+    free(name);
     free(names);
     free(wanted);
 }

@@ -32,6 +32,13 @@ if cmp -s "$dir/picked.rows" "$dir/some.rows"; then
 else
     echo "FAIL galerkin-integrate columns='tip s' differs from the full history's columns"
 fi
+# The largest model has 2 x 40 + 5 columns, every one named.
+"$BIN/galerkin-integrate" -q -o "$dir/forty.dat" params/fig14-15.par modes=40 t_end=0.1 dt_out=0.05
+if [ "$(grep -v '^#' "$dir/forty.dat" | awk 'NR == 1 { print NF, $2, $83, $84, $85 }')" = "85 s alphadot40 tip energy" ]; then
+    echo "PASS galerkin-integrate modes=40: all 85 columns named"
+else
+    echo "FAIL galerkin-integrate modes=40: $(grep -v '^#' "$dir/forty.dat" | head -1)"
+fi
 "$BIN/perturb-elliptic" -o "$dir/h.dat" params/fig02-03.par
 twice stft '"$BIN/stft" -o "$out" in="$dir/h.dat" mode=spectrogram'
 twice envelope '"$BIN/envelope" -o "$out" in="$dir/h.dat" columns="s1 tip"'
