@@ -32,7 +32,7 @@ trap 'exit 130' INT TERM
 finish() { echo "check-slurm: $passed passed, $failed failed"; [ "$failed" -eq 0 ]; exit $?; }
 
 [ "$(id -u)" = 0 ] || { fail "the daemons run as root here (SlurmUser=root): run as root"; finish; }
-for p in slurmctld slurmd munged srun scancel squeue sinfo; do
+for p in slurmctld slurmd munged srun scancel squeue scontrol sinfo; do
     command -v "$p" >/dev/null || PATH=$PATH:/usr/sbin
     command -v "$p" >/dev/null || { fail "$p not installed (make check-slurm installs slurm-wlm and munge)"; finish; }
 done
@@ -132,7 +132,19 @@ jobs=$(grep -c 'JobId=.* done' "$T/slurmctld.log")
 same "$T/j1" "$T/slurm" "-j1 and Slurm outputs"
 
 # One running job cancelled: once a few points are done, the first
-# integration that is running is cancelled.
+# integration that is running is cancelled.  A job can end between squeue
+# and scancel (an atlas-quick run takes a fraction of a second), so only
+# a cancellation the controller records counts; otherwise the next
+# running job is tried.
+settled() { # JOB: its state once it has stopped running
+    k=0
+    while [ $k -lt 50 ]; do
+        state=$(scontrol show job "$1" 2>/dev/null | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p')
+        case $state in RUNNING|COMPLETING|PENDING) ;; *) echo "$state"; return ;; esac
+        k=$((k + 1))
+        sleep 0.1
+    done
+}
 fresh
 make --no-print-directory -j4 atlas-quick LAUNCH="$LAUNCH_SLURM" >"$T/cancel.log" 2>&1 &
 make_pid=$!
@@ -143,7 +155,8 @@ while [ -z "$cancelled" ] && [ $i -lt 600 ]; do
     sleep 0.1
     [ "$(find data/atlas/quick/points -name '*.dat' 2>/dev/null | wc -l)" -ge 5 ] || continue
     job=$(squeue -h -t R -n galerkin-integrate -o %i | head -n 1)
-    [ -n "$job" ] && scancel "$job" && cancelled=$job
+    [ -n "$job" ] && scancel "$job" 2>/dev/null &&
+        [ "$(settled "$job")" = CANCELLED ] && cancelled=$job
 done
 wait $make_pid; status=$?
 missing=$(sed -n 's/^ATLAS_POINTS += \(.*\)/\1.dat/p' data/atlas/quick/points.mk | while read -r f; do [ -e "$f" ] || echo "$f"; done)
