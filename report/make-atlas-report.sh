@@ -6,13 +6,14 @@ set -e
 . report/lookup.sh
 par=$1 dir=$2 figs=$3
 name=$(basename "$dir")
-version=$(awk 'NR == 1 { print $3 }' "$dir/plan.dat")
+commit=$(git rev-parse HEAD 2>/dev/null || echo unknown)
+git diff --quiet HEAD -- 2>/dev/null || commit="$commit (with uncommitted changes)"
 families=$(awk '/^# family [0-9]+:/ { print $4 }' "$dir/plan.dat")
 
 cat <<EOF2
 # Numerical atlas: where the perturbation solution holds
 
-Built by \`make atlas$( [ "$name" = default ] || echo " ATLAS=$name")\` from commit \`$version\` and
+Built by \`make atlas$( [ "$name" = default ] || echo " ATLAS=$name")\` at commit \`$commit\` from
 \`$par\`: $(value "$dir/plan.dat" '#points') points, each run, certified and
 compared with PM1 as *Method* says. Back to the [reproduction report](report.html).
 

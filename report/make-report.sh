@@ -3,14 +3,20 @@
 # and data and from tests/published.tsv (the one place published values
 # are kept).  Usage: sh report/make-report.sh > report/report.md
 . report/lookup.sh
-version=$(awk 'NR == 1 { print $3 }' data/table3-se0.9.dat)
+# The commit the report was built at, not a prerequisite: a commit that
+# changes none of the report's inputs does not rebuild it.  Each data
+# file's first line names the source id of the program that made it.
+commit=$(git rev-parse HEAD 2>/dev/null || echo unknown)
+git diff --quiet HEAD -- 2>/dev/null || commit="$commit (with uncommitted changes)"
+programs=$(for p in bin/*; do "$p" --version; done | sed 's/^\(.*\) \(.*\)$/`\1` \2/' | paste -sd ',' | sed 's/,/, /g')
 body() { tail -n +2 "$1" | sed 's/^## /### /'; }  # a table file without its title
 fmt() { awk -v x="$1" -v d="$2" 'BEGIN { printf "%.*f", d, x }'; }
 
 cat <<EOF2
 # Reproduction report: Siddiqui, Golnaraghi & Heppler, J. Sound Vib. 229(5), 2000
 
-Built by \`make report\` from commit \`$version\`. Every number below was
+Built by \`make report\` at commit \`$commit\`, with the programs (and the
+source ids that every data file's first line records) $programs. Every number below was
 computed by the programs in \`bin/\` from the parameter files in \`params/\`;
 the published values come only from \`tests/published.tsv\`, which
 \`make check\` checks at the precision the paper printed. Figure and table

@@ -1,0 +1,105 @@
+# The numerical atlas of the parametric study (report/atlas.md): NM1 (and
+# in the full atlas the 4-mode models) beside PM1 at grid points of the
+# four sweep families of Figures 10-13.  ATLAS names the grid: quick
+# (params/atlas-quick.par), default (params/atlas.par), full
+# (params/atlas-full.par), or a parameter file of one's own.
+ATLAS = default
+ATLAS_PAR = $(or $(wildcard $(ATLAS)),$(if $(filter default,$(ATLAS)),params/atlas.par,params/atlas-$(ATLAS).par))
+ATLAS_NAME = $(if $(filter params/atlas.par,$(ATLAS_PAR)),default,$(patsubst atlas-%,%,$(basename $(notdir $(ATLAS_PAR)))))
+ATLAS_DIR = data/atlas/$(ATLAS_NAME)
+ATLAS_FIGURES = figures/atlas/$(ATLAS_NAME)
+ATLAS_REPORT = report/atlas$(if $(filter default,$(ATLAS_NAME)),,-$(ATLAS_NAME))
+ATLAS_FAMILY_FILES = $(shell sed -n 's/^families *= *//p' $(ATLAS_PAR) 2>/dev/null | tr ',' ' ')
+atlas_make = $(MAKE) ATLAS=$(ATLAS)
+
+# atlas-plan expands the grid into one parameter file a point, a PM1
+# curve file a family and the include points.mk, which lists the points
+# (ATLAS_POINTS); make reads it, after making it, only in the steps below
+# that need it.
+$(ATLAS_DIR)/plan.dat $(ATLAS_DIR)/points.mk &: $(ATLAS_PAR) $(ATLAS_FAMILY_FILES) $(BIN)/atlas-plan
+	$(call step,PLAN,$(LAUNCH) $(BIN)/atlas-plan -q -o $(ATLAS_DIR)/plan.dat $(ATLAS_PAR))
+ifneq ($(filter atlas-points atlas-tables,$(MAKECMDGOALS)),)
+include $(ATLAS_DIR)/points.mk
+endif
+# k of n: the points this run has computed so far, as each one finishes,
+# of the ATLAS_TODO that make atlas found out of date.
+atlas_done = $$(find $(ATLAS_DIR)/points -name '*.dat' -newer $(ATLAS_DIR)/started.stamp | wc -l)
+
+# A point: its run and the certificate's two runs (as for the cases'
+# matches), each a target, then the comparison with PM1 and one progress
+# line.  atlas-point reads the tip's beats and the amplitudes of s and
+# alpha1.  The runs are intermediate files, under runs/.
+ATLAS_COLUMNS = s alpha1 tip
+SETTINGS += ATLAS_COLUMNS
+atlas_run = $(call integrate,$<,columns='$(ATLAS_COLUMNS)' $1)
+$(ATLAS_DIR)/runs/%.run.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(call setting,ATLAS_COLUMNS)
+	@mkdir -p $(@D)
+	$(call atlas_run,)
+$(ATLAS_DIR)/runs/%.tight.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(call setting,ATLAS_COLUMNS) $(CERTIFICATE)
+	@mkdir -p $(@D)
+	$(call atlas_run,$(CERTIFICATE_TIGHT))
+$(ATLAS_DIR)/runs/%.second.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(call setting,ATLAS_COLUMNS) $(CERTIFICATE)
+	@mkdir -p $(@D)
+	$(call atlas_run,$(CERTIFICATE_SECOND))
+$(ATLAS_DIR)/points/%.dat: $(ATLAS_DIR)/points/%.par $(ATLAS_DIR)/runs/%.run.dat \
+        $(ATLAS_DIR)/runs/%.tight.dat $(ATLAS_DIR)/runs/%.second.dat $(BIN)/atlas-point
+	@$(LAUNCH) $(BIN)/atlas-point -q -o $@ $< in=$(ATLAS_DIR)/runs/$*.run.dat \
+	    certify=$(ATLAS_DIR)/runs/$*.tight.dat$(comma)$(ATLAS_DIR)/runs/$*.second.dat
+	@echo "atlas $(ATLAS_NAME): $(atlas_done) of $(ATLAS_TODO), $*:" \
+	    $$(awk -f report/atlas-progress.awk $@)
+
+$(ATLAS_DIR)/curves/%.dat: $(ATLAS_DIR)/curves/%.par $(BIN)/perturb-elliptic
+	$(call step,PM1,$(LAUNCH) $(BIN)/perturb-elliptic -q -o $@ $<)
+# The collector depends on the points that exist: the missing ones are
+# its rows with computed = 0, never a reason to stop.
+.SECONDEXPANSION:
+$(ATLAS_DIR)/%.dat: $(ATLAS_PAR) $(ATLAS_DIR)/plan.dat $(BIN)/atlas-collect \
+                    $$(wildcard $(ATLAS_DIR)/points/%/*/*.dat)
+	$(call step,TABLE,$(LAUNCH) $(BIN)/atlas-collect -q -o $@ $(ATLAS_PAR) family=$*)
+
+# Each family's figure (PM1 curves, the numerical points, their relative
+# difference and PM1's validity map) and the atlas report.
+atlas_plot = $(call step,PLOT,sh figures/plot.sh $1 $@ figures/atlas.gp table=$(ATLAS_DIR)/$*.dat curves=$(ATLAS_DIR)/curves/$*.dat)
+$(ATLAS_FIGURES)/%.png: figures/atlas.gp figures/style.gp $(ATLAS_DIR)/%.dat $(ATLAS_DIR)/curves/%.dat
+	@mkdir -p $(@D)
+	$(call atlas_plot,png)
+$(ATLAS_FIGURES)/%.pdf: figures/atlas.gp figures/style.gp $(ATLAS_DIR)/%.dat $(ATLAS_DIR)/curves/%.dat
+	@mkdir -p $(@D)
+	$(call atlas_plot,pdf)
+# The report's fixed text: its method, and what the default atlas shows.
+ATLAS_TEXTS = report/atlas-notes.md report/atlas-findings.md
+$(ATLAS_REPORT).md: report/make-atlas-report.sh report/lookup.sh tests/lookup.awk $(ATLAS_TEXTS) $(ATLAS_DIR)/plan.dat \
+                    $(foreach f,$(ATLAS_FAMILY_NAMES),$(ATLAS_DIR)/$f.dat $(ATLAS_FIGURES)/$f.png $(ATLAS_FIGURES)/$f.pdf)
+	$(call markdown,report/make-atlas-report.sh $(ATLAS_PAR) $(ATLAS_DIR) $(ATLAS_FIGURES))
+$(ATLAS_REPORT).html: $(ATLAS_REPORT).md report/report.css report/html-page.sh
+	$(call html_page,Numerical atlas)
+
+atlas-points: $(addsuffix .dat,$(ATLAS_POINTS))
+atlas-tables: $(ATLAS_REPORT).md $(ATLAS_REPORT).html
+
+# make atlas: the plan and its cost first, then every point that is out
+# of date (counted by a dry run; -k: a failed point loses nothing else),
+# the tables, figures and report whatever failed, and a closing summary.
+# Points newer than the start stamp were computed by this run; the others
+# were up to date.
+atlas:
+	+@$(atlas_make) $(ATLAS_DIR)/plan.dat
+	@awk '$$2 == "result" && $$3 == "points" { n = $$5 } $$2 == "result" && $$3 == "cost_core_seconds" { c = $$5 } \
+	    END { printf "atlas $(ATLAS_NAME): %d points, estimated %.0f core-seconds (%.0f s on %d cores)\n", n, c, c / $(ATLAS_CORES), $(ATLAS_CORES) }' \
+	    $(ATLAS_DIR)/plan.dat
+	@touch $(ATLAS_DIR)/started.stamp
+	+@todo=$$($(atlas_make) -n atlas-points | grep -c '/atlas-point -q -o '); \
+	echo "atlas $(ATLAS_NAME): $$todo points to compute"; \
+	$(atlas_make) -k atlas-points ATLAS_TODO=$$todo; status=$$?; \
+	$(atlas_make) atlas-tables || status=1; \
+	points=$$(sed -n 's/^ATLAS_POINTS += \(.*\)/\1.dat/p' $(ATLAS_DIR)/points.mk); \
+	n=$$(echo "$$points" | wc -l); done=$$(echo "$$points" | xargs ls 2>/dev/null | wc -l); \
+	new=$$(find $(ATLAS_DIR)/points -name '*.dat' -newer $(ATLAS_DIR)/started.stamp | wc -l); \
+	echo "atlas $(ATLAS_NAME): $$n points: $$new computed, $$((n - done)) failed, $$((done - new)) skipped as up to date; report $(ATLAS_REPORT).html"; \
+	exit $$status
+atlas-quick:
+	+@$(MAKE) atlas ATLAS=quick
+ATLAS_CORES = $(shell nproc 2>/dev/null || echo 1)
+
+
+.PHONY: atlas atlas-quick atlas-points atlas-tables

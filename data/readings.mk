@@ -1,0 +1,42 @@
+# Candidate readings of each matched sigma (the report): the case's run
+# with other models, over READING_PERIODS of its measured beat periods,
+# certified like the case.  The match is kept; its three runs, in
+# data/runs/, are intermediate files.  The run the figures use is the
+# reading its parameter file names, and not repeated.
+READINGS = nm1 nm-1 nm-2 nm-4 nm-8 lagrangian-1 lagrangian-2 lagrangian-4 lagrangian-8 \
+           arclength-1 arclength-2 arclength-4 arclength-8
+native = $(if $(filter nm1,$(shell sed -n 's/^model *= *//p' params/$1.par)),nm1,nm-4)
+readings_of = $(filter-out $(call native,$1),$(READINGS))
+reading_args = model=$(word 1,$(subst -, ,$1)) $(if $(word 2,$(subst -, ,$1)),modes=$(word 2,$(subst -, ,$1)))
+# A reading's beat may be longer than the case's: Figures 14-15 with the
+# energy-conserving model at N = 8 beat at about 1.6 times NM4's period.
+READING_PERIODS = 5.5
+READING_PERIODS_fig14-15 = 9
+SETTINGS += READING_PERIODS $(foreach c,$(CASES),READING_PERIODS_$c)
+reading_periods = $(if $(READING_PERIODS_$1),READING_PERIODS_$1,READING_PERIODS)
+# $(call reading_span,CASE): t_end, that many of the case's beat periods.
+reading_span = t_end=$$$$(awk -v k=$($(call reading_periods,$1)) '$$$$3 == "tau_measured" { print k * $$$$5 }' data/$1-match.dat)
+
+# $(call reading_rules,CASE,READING)
+define reading_rules
+data/runs/$1-reading-$2.dat: params/$1.par data/$1-match.dat $$(BIN)/galerkin-integrate \
+        $$(call setting,$(call reading_periods,$1)) $$(call setting,RUN_COLUMNS)
+	@mkdir -p $$(@D)
+	$$(call integrate,$$<,$(call reading_args,$2) $(call reading_span,$1) columns='$$(RUN_COLUMNS)')
+data/runs/$1-reading-$2-tight.dat: params/$1.par data/$1-match.dat $$(BIN)/galerkin-integrate \
+        $$(call setting,$(call reading_periods,$1)) $$(call setting,RUN_COLUMNS) $$(CERTIFICATE)
+	@mkdir -p $$(@D)
+	$$(call integrate,$$<,$(call reading_args,$2) $(call reading_span,$1) columns='$$(RUN_COLUMNS)' $$(CERTIFICATE_TIGHT))
+data/runs/$1-reading-$2-second.dat: params/$1.par data/$1-match.dat $$(BIN)/galerkin-integrate \
+        $$(call setting,$(call reading_periods,$1)) $$(call setting,RUN_COLUMNS) $$(CERTIFICATE)
+	@mkdir -p $$(@D)
+	$$(call integrate,$$<,$(call reading_args,$2) $(call reading_span,$1) columns='$$(RUN_COLUMNS)' $$(CERTIFICATE_SECOND))
+data/$1-reading-$2-match.dat: params/$1.par data/runs/$1-reading-$2.dat data/runs/$1-reading-$2-tight.dat \
+        data/runs/$1-reading-$2-second.dat $$(BIN)/sigma-match
+	$$(call match,data/runs/$1-reading-$2.dat,data/runs/$1-reading-$2-tight.dat,data/runs/$1-reading-$2-second.dat)
+endef
+$(foreach c,$(CASES),$(foreach r,$(call readings_of,$c),$(eval $(call reading_rules,$c,$r))))
+READING_DATA = $(foreach c,$(CASES),$(foreach r,$(call readings_of,$c),data/$c-reading-$r-match.dat))
+.INTERMEDIATE: $(foreach c,$(CASES),$(foreach r,$(call readings_of,$c),\
+    $(foreach k,.dat -tight.dat -second.dat,data/runs/$c-reading-$r$k)))
+readings: $(READING_DATA)

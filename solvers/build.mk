@@ -1,0 +1,110 @@
+# The programs (bin/) and the core library they all link (build/).
+#
+# Provenance: every output names its program and the hash of what the
+# program is built from (its source, the core's, the flags; see
+# solvers/source-id.sh), not the commit, so that a commit which leaves a
+# program's sources alone reruns none of its outputs.
+
+# Every core, unless the command line says -jN (which wins).
+MAKEFLAGS += -j$(shell nproc 2>/dev/null || echo 1)
+
+CFLAGS = -std=c11 -O2 -Wall -Wextra -pedantic -D_XOPEN_SOURCE=700
+# CVODE from Debian's own source package, optimised (solvers/sundials.sh):
+# its headers and static libraries, never the system's.
+SUNDIALS = build/sundials
+SUNDIALS_STAMP = $(SUNDIALS)/debian-version
+SUNDIALS_LIBS = $(patsubst %,$(SUNDIALS)/lib/libsundials_%.a,cvode sunlinsoldense sunmatrixdense nvecserial)
+CPPFLAGS = -Isolvers -I$(SUNDIALS)/include
+LDLIBS_CORE = $(SUNDIALS_LIBS) -lfftw3 -lgsl -lgslcblas -llapacke -llapack -lblas -lm
+
+# SANITIZE=1 builds everything with ASan and UBSan into its own tree, so the
+# two builds never mix objects.
+ifeq ($(SANITIZE),1)
+CFLAGS += -g -O1 -fsanitize=address,undefined -fno-sanitize-recover=all \
+          -fno-omit-frame-pointer
+LDFLAGS += -fsanitize=address,undefined
+BUILD = build/sanitize
+BIN = build/sanitize/bin
+else
+BUILD = build/release
+BIN = bin
+endif
+
+PROGRAMS = fem-frequencies perturb-elliptic galerkin-integrate stft sigma-match \
+           envelope atlas-plan atlas-point atlas-collect
+CORE_OBJ = $(patsubst solvers/core/%.c,$(BUILD)/core/%.o,\
+             $(filter-out solvers/core/version.c,$(wildcard solvers/core/*.c)))
+CORE_HEADERS = $(wildcard solvers/core/*.h)
+
+all: $(addprefix $(BIN)/,$(PROGRAMS))
+
+# `make deps` first, when it is among the goals (solvers/deps.mk).
+DEPS_FIRST = $(if $(filter deps,$(MAKECMDGOALS)),| deps)
+
+# $(call step,LABEL,COMMAND): COMMAND makes $@; one line "LABEL $@" when it
+# is done, with its time when that is long, and k of n when make was asked
+# for a whole goal (solvers/step.sh).  V=1: the command itself.
+ifeq ($(V),1)
+step = $2
+else
+step = sh solvers/step.sh $1 $@ $2
+endif
+# k of n: a make at the top level that is to do its work (not -n or -q)
+# first counts the steps of its goals with a dry run; each step then adds
+# one line to PROGRESS_FILE.  Sub-makes share both.
+make_flags = $(filter-out -%,$(firstword $(MAKEFLAGS)))
+# The atlas (data/atlas.mk) counts its own points; a dry run of it would
+# plan it.
+counted_goal = $(filter-out atlas atlas-quick atlas-points atlas-tables check-slurm bench% fuzz clean,$(or $(MAKECMDGOALS),all))
+ifeq ($(MAKELEVEL)$(V)$(findstring n,$(make_flags))$(findstring q,$(make_flags))$(if $(counted_goal),,none),0)
+export PROGRESS_TOTAL := $(shell $(MAKE) -n $(MAKECMDGOALS) 2>/dev/null | grep -c '^sh solvers/step.sh')
+export PROGRESS_FILE := build/progress/$(shell echo $$PPID)
+$(shell mkdir -p build/progress && : > $(PROGRESS_FILE))
+endif
+
+# The flags and each program's source id are stamps, rewritten as the
+# Makefile is read and only when they change: an up-to-date tree answers
+# `make -q` with 0, and a change rebuilds exactly what it reaches.
+BUILD_FLAGS = $(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) $(LDLIBS_CORE)
+$(shell sh solvers/source-id.sh $(BUILD) '$(BUILD_FLAGS)' $(PROGRAMS) tests)
+
+$(BUILD)/core/%.o: solvers/core/%.c $(CORE_HEADERS) $(BUILD)/flags.stamp $(DEPS_FIRST)
+	@mkdir -p $(@D)
+	$(call step,CC,$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<)
+# The only file that includes SUNDIALS' headers.
+$(BUILD)/core/integrate.o: $(SUNDIALS_STAMP)
+
+$(BUILD)/libcore.a: $(CORE_OBJ)
+	$(call step,AR,$(AR) rcs $@ $^)
+
+$(BUILD)/%.o: solvers/%.c $(CORE_HEADERS) $(BUILD)/flags.stamp $(DEPS_FIRST)
+	@mkdir -p $(@D)
+	$(call step,CC,$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<)
+
+# The program's source id, as solvers/core/version.c reports it.
+$(BUILD)/id/%.o: solvers/core/version.c $(BUILD)/id/%.id $(DEPS_FIRST)
+	$(call step,CC,$(CC) $(CPPFLAGS) $(CFLAGS) -DPROJECT_VERSION='"sources:'$$(cat $(BUILD)/id/$*.id)'"' -c -o $@ $<)
+
+$(BIN)/%: $(BUILD)/%.o $(BUILD)/id/%.o $(BUILD)/libcore.a $(SUNDIALS_STAMP)
+	@mkdir -p $(@D)
+	$(call step,LD,$(CC) $(LDFLAGS) -o $@ $(filter %.o %.a,$^) $(LDLIBS_CORE))
+
+$(BUILD)/tests/%.o: tests/%.c tests/check.h $(CORE_HEADERS) $(BUILD)/flags.stamp $(DEPS_FIRST)
+	@mkdir -p $(@D)
+	$(call step,CC,$(CC) $(CPPFLAGS) -Itests $(CFLAGS) -c -o $@ $<)
+
+$(BUILD)/tests/%: $(BUILD)/tests/%.o $(BUILD)/id/tests.o $(BUILD)/libcore.a $(SUNDIALS_STAMP)
+	$(call step,LD,$(CC) $(LDFLAGS) -o $@ $(filter %.o %.a,$^) -lquadmath $(LDLIBS_CORE))
+
+$(SUNDIALS_STAMP): solvers/sundials.sh $(DEPS_FIRST)
+	$(call step,BUILD,sh solvers/sundials.sh $(SUNDIALS))
+
+# $(call setting,NAME): the stamp of the Makefile variable NAME, a recipe's
+# own setting (certificate scales, reading spans, spectral windows), named
+# in SETTINGS.  Each stamp is rewritten as the Makefile is read, when the
+# value changes (the Makefile's last line), so that what is made with it
+# depends on its value, not on the Makefile's text: `make PSD_SEGMENT=4096`
+# reruns the spectra, and only them.
+setting = build/settings/$1
+write_settings = $(foreach v,$(SETTINGS),$(shell mkdir -p build/settings && \
+    { printf '%s\n' '$($v)' | cmp -s - build/settings/$v || printf '%s\n' '$($v)' > build/settings/$v; }))

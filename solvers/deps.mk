@@ -1,0 +1,30 @@
+# make deps: the Debian packages that are missing, with apt-get (through
+# sudo when not root), and CVODE built from Debian's source package
+# (solvers/sundials.sh; it needs cmake and dpkg-dev).  Named with other
+# goals (`make deps figures report`), it comes first: everything that is
+# compiled waits for it (DEPS_FIRST).
+DEBIAN_PACKAGES = build-essential cmake dpkg-dev libfftw3-dev libgsl-dev \
+                  liblapacke-dev gnuplot-nox fonts-dejavu-core pandoc \
+                  python3-scipy clang libclang-rt-14-dev valgrind chromium \
+                  $(DEBIAN_SUNDIALS) $(SLURM_PACKAGES)
+# Debian's own CVODE, only to show that ours gives the same rows
+# (tests/test-sundials.sh): the shared libraries, not the -dev package
+# with its MPI, PETSc and Fortran.
+DEBIAN_SUNDIALS = libsundials-cvode6 libsundials-nvecserial6 \
+                  libsundials-sunlinsol3 libsundials-sunmatrix4
+SLURM_PACKAGES = slurm-wlm munge
+# $(call install_missing,PACKAGES): apt-get installs those not installed.
+install_missing = missing=$$(for p in $1; do \
+	    dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | \
+	    grep -q 'install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	    sudo=; [ "$$(id -u)" = 0 ] || sudo=sudo; \
+	    echo "installing:" $$missing; \
+	    $$sudo apt-get update -q && \
+	    DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -q $$missing; \
+	fi
+deps:
+	@$(call install_missing,$(DEBIAN_PACKAGES))
+	+@$(MAKE) $(SUNDIALS_STAMP)
+
+.PHONY: deps

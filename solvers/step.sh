@@ -1,0 +1,33 @@
+#!/bin/sh
+# One step of the pipeline in the kbuild manner: runs COMMAND (which makes
+# TARGET) and prints one line, "LABEL TARGET", with the time it took when
+# that is over a second and "[k/n]" when make counted the steps of its goal
+# (PROGRESS_FILE, PROGRESS_TOTAL; see solvers/progress.sh).  When COMMAND
+# fails: the command itself, and its exit status.  With STEP_LOG set,
+# each step also appends "LABEL TARGET SECONDS" to that file (make
+# bench-pipeline's stage split).
+# Usage: sh solvers/step.sh LABEL TARGET COMMAND [ARG...]
+label=$1 target=$2
+shift 2
+start=$(date +%s.%N)
+"$@"
+status=$?
+if [ $status -ne 0 ]; then
+    printf 'FAILED %s %s (exit %s):' "$label" "$target" "$status" >&2
+    for a; do
+        case $a in
+        *[!A-Za-z0-9_./=,:+-]*) printf " '%s'" "$(printf '%s' "$a" | sed "s/'/'\\\\''/g")" >&2 ;;
+        *) printf ' %s' "$a" >&2 ;;
+        esac
+    done
+    printf '\n' >&2
+    exit $status
+fi
+count=
+if [ -n "$PROGRESS_FILE" ] && [ -n "$PROGRESS_TOTAL" ] && [ "$PROGRESS_TOTAL" -gt 1 ]; then
+    k=$(flock "$PROGRESS_FILE" sh -c 'echo >> "$1" && wc -l < "$1"' sh "$PROGRESS_FILE" 2>/dev/null) &&
+        count=$(printf '[%*d/%d] ' ${#PROGRESS_TOTAL} "$k" "$PROGRESS_TOTAL")
+fi
+awk -v c="$count" -v l="$label" -v t="$target" -v a="$start" -v b="$(date +%s.%N)" -v steplog="$STEP_LOG" \
+    'BEGIN { s = b - a; printf "%s%-5s %s%s\n", c, l, t, (s >= 1 ? sprintf(" (%.1f s)", s) : "")
+             if (steplog != "") printf "%s %s %.3f\n", l, t, s >> steplog }'

@@ -1,0 +1,115 @@
+# The tests (make check, make check-fast), the benchmarks and the fuzzers.
+
+# C unit tests (tests/NAME.c) and shell tests (tests/NAME.sh), in run order.
+C_TESTS = test-modes test-frequencies test-perturb test-galerkin test-spectrum \
+          test-beats test-out
+FUZZERS = fuzz-params fuzz-table
+SH_TESTS = test-stft test-sigma-match test-envelope test-atlas test-bad-input \
+           test-hardening test-robust test-repeat
+# Tests of the pipeline's outputs in data/ and report/ (release build only;
+# test-browser loads the report in headless Chromium), and of the CVODE
+# build against Debian's library.
+PIPELINE_TESTS = check-published check-certificates test-browser test-sundials
+
+# Every output that tests/published.tsv compares against, and every
+# certified match.
+PUBLISHED_DATA = $(sort $(shell awk -F '\t' 'NR > 1 { print $$8 }' tests/published.tsv))
+CERTIFIED_DATA = $(foreach c,$(CASES),data/$c-match.dat) $(READING_DATA)
+# One build's whole suite: unit, program, bad-input and robustness tests,
+# and in the release build the published values and the certificates of
+# the pipeline's outputs.  The sanitizer build tests its own programs and
+# never touches data/: the pipeline is the release build's.
+ifeq ($(SANITIZE),1)
+check-suite: all $(addprefix $(BUILD)/tests/,$(C_TESTS))
+	BIN=$(BIN) TESTBIN=$(BUILD)/tests sh tests/run.sh $(C_TESTS) $(SH_TESTS)
+else
+check-suite: all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(PUBLISHED_DATA) $(CERTIFIED_DATA) \
+             report/report.html
+	BIN=$(BIN) TESTBIN=$(BUILD)/tests CERTIFIED='$(CERTIFIED_DATA)' \
+	    sh tests/run.sh $(C_TESTS) $(SH_TESTS) $(PIPELINE_TESTS)
+endif
+
+# make check-fast: the unit and program tests alone, no pipeline output
+# needed (seconds: the edit-test loop).
+check-fast: all $(addprefix $(BUILD)/tests/,$(C_TESTS))
+	BIN=$(BIN) TESTBIN=$(BUILD)/tests sh tests/run.sh $(C_TESTS) $(SH_TESTS)
+
+# tests/test-sundials.sh: galerkin-integrate linked against Debian's CVODE
+# (the shared libraries of the same version, with our build's headers)
+# gives the certificate runs' rows of ours.
+# (the sonames of Debian's packages; make deps installs them)
+DEBIAN_CVODE = -l:libsundials_cvode.so.6 -l:libsundials_sunlinsoldense.so.4.4.1 \
+               -l:libsundials_sunmatrixdense.so.4 -l:libsundials_nvecserial.so.6
+$(BUILD)/debian-cvode/galerkin-integrate: $(BUILD)/galerkin-integrate.o $(BUILD)/id/galerkin-integrate.o \
+        $(BUILD)/libcore.a
+	@mkdir -p $(@D)
+	$(call step,LD,$(CC) $(LDFLAGS) -o $@ $^ $(DEBIAN_CVODE) $(filter-out $(SUNDIALS_LIBS),$(LDLIBS_CORE)))
+check-suite: $(BUILD)/debian-cvode/galerkin-integrate
+
+check-fuzz: $(addprefix build/fuzz/,$(FUZZERS))
+	FUZZ_SECONDS=$(FUZZ_SHORT) FUZZERS="$(FUZZERS)" sh tests/run.sh fuzz
+
+# make check: the suite, the suite again under ASan and UBSan, and a short
+# fuzz run, closing with one "N passed, N failed" line for all of them.
+# make check SANITIZE=1: the sanitizer suite alone.
+FUZZ_SHORT = 15
+ifeq ($(SANITIZE),1)
+check: check-suite
+else
+# The pipeline's outputs are the release suite's prerequisites; after it,
+# nothing of make check may touch them (tests/outputs-unchanged.sh).
+check:
+	@mkdir -p build && rm -f build/check-counts
+	+@$(MAKE) check-suite COUNTS=$(CURDIR)/build/check-counts
+	@sh tests/outputs-unchanged.sh snapshot build/outputs.before
+	+@$(MAKE) check-suite SANITIZE=1 COUNTS=$(CURDIR)/build/check-counts
+	+@$(MAKE) check-fuzz COUNTS=$(CURDIR)/build/check-counts
+	@sh tests/outputs-unchanged.sh compare build/outputs.before >> build/check-counts
+	@awk '{ p += $$1; f += $$2 } END { print "total: " p " passed, " f " failed"; exit f > 0 }' build/check-counts
+endif
+
+# Performance is measured here, never in the tests: each benchmark times
+# its baseline in the same process and reports a ratio.  Every benchmark
+# runs and prints its ratio; the target fails after all of them if one
+# missed its goal.
+#   bench-quick     the per-program ratios, in under a minute
+#   bench           the same in full, with the work-precision table and
+#                   figure of the integrators (build/bench/)
+#   bench-pipeline  clones the repository twice and rebuilds the whole
+#                   pipeline in each (serial and -j2), minutes
+BENCH_BIN = $(addprefix $(BUILD)/tests/,bench-perturb bench-galerkin)
+run_benches = status=0; for b in $1; do $$b || status=1; done
+bench-quick: $(BENCH_BIN)
+	@$(call run_benches,$(BUILD)/tests/bench-perturb "$(BUILD)/tests/bench-galerkin quick"); exit $$status
+bench: $(BENCH_BIN)
+	@mkdir -p build/bench
+	@$(call run_benches,$(BUILD)/tests/bench-perturb "$(BUILD)/tests/bench-galerkin -o build/bench/work-precision.dat"); \
+	    $(GNUPLOT) -e "terminal='png'; output='build/bench/work-precision.png'" figures/work-precision.gp \
+	    && echo "bench: work-precision figure in build/bench/work-precision.png" || status=1; exit $$status
+bench-pipeline:
+	sh tests/bench-pipeline.sh
+
+# libFuzzer (clang) with ASan and UBSan on the two parsers that read user
+# files.  `make fuzz` runs each for FUZZ_SECONDS; inputs that ever crashed
+# go into tests/fuzz/regressions and are replayed by `make check`
+# (tests/fuzz.sh).
+FUZZ_SECONDS = 120
+FUZZ_CORE = $(filter-out solvers/core/version.c,$(wildcard solvers/core/*.c))
+build/fuzz/%: tests/fuzz/%.c $(FUZZ_CORE) $(CORE_HEADERS) $(SUNDIALS_STAMP)
+	@mkdir -p $(@D)
+	$(call step,FUZZ,clang -std=c11 -D_XOPEN_SOURCE=700 -g -O1 $(CPPFLAGS) \
+	    -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
+	    -o $@ $< $(FUZZ_CORE) solvers/core/version.c $(LDLIBS_CORE))
+
+fuzz: $(addprefix build/fuzz/,$(FUZZERS))
+	sh tests/fuzz.sh $(FUZZ_SECONDS) $(FUZZERS)
+
+
+# make check-slurm: the quick atlas on a real single-node Slurm started
+# here (tests/check-slurm.sh): -j1, -j2 and Slurm outputs byte-identical,
+# and a job cancelled with scancel costs exactly its point on a rerun.
+check-slurm: all
+	@$(call install_missing,$(SLURM_PACKAGES))
+	@sh tests/check-slurm.sh
+
+.PHONY: check check-fast check-suite check-fuzz check-slurm bench bench-quick bench-pipeline fuzz
