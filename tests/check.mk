@@ -108,7 +108,10 @@ fuzz: $(addprefix build/fuzz/,$(FUZZERS))
 # make check-slurm: the quick atlas on a real single-node Slurm started
 # here (tests/check-slurm.sh): -j1, -j2 and Slurm outputs byte-identical,
 # and a job cancelled with scancel costs exactly its point on a rerun.
-check-slurm: all
+# Named with check (`make check check-slurm`), it runs after it: make -j
+# would otherwise run the two side by side.
+check-slurm: $(if $(filter check,$(MAKECMDGOALS)),check)
+	+@$(MAKE) all
 	@$(call install_missing,$(SLURM_PACKAGES))
 	@sh tests/check-slurm.sh
 
