@@ -33,13 +33,10 @@ ATLAS_COLUMNS = s alpha1 tip
 SETTINGS += ATLAS_COLUMNS
 atlas_run = $(call integrate,$<,columns='$(ATLAS_COLUMNS)' $1)
 $(ATLAS_DIR)/runs/%.run.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(call setting,ATLAS_COLUMNS)
-	@mkdir -p $(@D)
 	$(call atlas_run,)
 $(ATLAS_DIR)/runs/%.tight.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(call setting,ATLAS_COLUMNS) $(CERTIFICATE)
-	@mkdir -p $(@D)
 	$(call atlas_run,$(CERTIFICATE_TIGHT))
 $(ATLAS_DIR)/runs/%.second.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(call setting,ATLAS_COLUMNS) $(CERTIFICATE)
-	@mkdir -p $(@D)
 	$(call atlas_run,$(CERTIFICATE_SECOND))
 $(ATLAS_DIR)/points/%.dat: $(ATLAS_DIR)/points/%.par $(ATLAS_DIR)/runs/%.run.dat \
         $(ATLAS_DIR)/runs/%.tight.dat $(ATLAS_DIR)/runs/%.second.dat $(BIN)/atlas-point
@@ -61,10 +58,8 @@ $(ATLAS_DIR)/%.dat: $(ATLAS_PAR) $(ATLAS_DIR)/plan.dat $(BIN)/atlas-collect \
 # difference and PM1's validity map) and the atlas report.
 atlas_plot = $(call step,PLOT,sh figures/plot.sh $1 $@ figures/atlas.gp table=$(ATLAS_DIR)/$*.dat curves=$(ATLAS_DIR)/curves/$*.dat)
 $(ATLAS_FIGURES)/%.png: figures/atlas.gp figures/style.gp $(ATLAS_DIR)/%.dat $(ATLAS_DIR)/curves/%.dat
-	@mkdir -p $(@D)
 	$(call atlas_plot,png)
 $(ATLAS_FIGURES)/%.pdf: figures/atlas.gp figures/style.gp $(ATLAS_DIR)/%.dat $(ATLAS_DIR)/curves/%.dat
-	@mkdir -p $(@D)
 	$(call atlas_plot,pdf)
 # The report's fixed text: its method, and what the default atlas shows.
 ATLAS_TEXTS = report/atlas-notes.md report/atlas-findings.md

@@ -5,11 +5,9 @@
 # spectra.
 
 data/table3-%.dat: params/table3-%.par $(BIN)/fem-frequencies
-	@mkdir -p $(@D)
 	$(call step,FEM,$(BIN)/fem-frequencies -q -o $@ $<)
 
 data/pm1-%.dat: params/pm1-%.par $(BIN)/perturb-elliptic
-	@mkdir -p $(@D)
 	$(call step,PM1,$(BIN)/perturb-elliptic -q -o $@ $<)
 
 # LAUNCH: a command prefix for the integrations and matches, empty here
@@ -41,13 +39,10 @@ CASES = fig02-03 fig04-05 fig14-15 fig16-17
 # (sigma-match's `column`, the envelopes and the spectra).
 HISTORY_COLUMNS = s tip
 data/%-numerical.dat: params/%.par $(BIN)/galerkin-integrate $(call setting,HISTORY_COLUMNS)
-	@mkdir -p $(@D)
 	$(call integrate,$<,columns='$(HISTORY_COLUMNS)')
 data/runs/%-tight.dat: params/%.par $(BIN)/galerkin-integrate $(CERTIFICATE) $(call setting,RUN_COLUMNS)
-	@mkdir -p $(@D)
 	$(call integrate,$<,columns='$(RUN_COLUMNS)' $(CERTIFICATE_TIGHT))
 data/runs/%-second.dat: params/%.par $(BIN)/galerkin-integrate $(CERTIFICATE) $(call setting,RUN_COLUMNS)
-	@mkdir -p $(@D)
 	$(call integrate,$<,columns='$(RUN_COLUMNS)' $(CERTIFICATE_SECOND))
 data/%-match.dat: params/%.par data/%-numerical.dat data/runs/%-tight.dat data/runs/%-second.dat $(BIN)/sigma-match
 	$(call match,data/$*-numerical.dat,data/runs/$*-tight.dat,data/runs/$*-second.dat)
@@ -64,10 +59,8 @@ data/%-numerical-envelope.dat: params/%.par data/%-numerical.dat $(BIN)/envelope
 # paper's eq. 41 phases for the -eq41 one), an intermediate file of its
 # envelope.
 data/runs/%-perturbation.dat: params/%.par data/%-match.dat $(BIN)/perturb-elliptic tests/lookup.awk
-	@mkdir -p $(@D)
 	$(call step,PM1,$(BIN)/perturb-elliptic -q -o $@ $< sigma=$$(awk -v column='#sigma' -v row=- -f tests/lookup.awk data/$*-match.dat))
 data/runs/%-eq41.dat: params/%.par data/%-match.dat $(BIN)/perturb-elliptic tests/lookup.awk
-	@mkdir -p $(@D)
 	$(call step,PM1,$(BIN)/perturb-elliptic -q -o $@ $< phases=eq41 sigma=$$(awk -v column='#sigma' -v row=- -f tests/lookup.awk data/$*-match.dat))
 data/%-perturbation-envelope.dat: params/%.par data/runs/%-perturbation.dat $(BIN)/envelope
 	$(call step,ENVEL,$(BIN)/envelope -q -o $@ $< in=data/runs/$*-perturbation.dat columns='s1 tip phi1 phi2')

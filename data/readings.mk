@@ -21,15 +21,12 @@ reading_span = t_end=$$$$(awk -v k=$($(call reading_periods,$1)) '$$$$3 == "tau_
 define reading_rules
 data/runs/$1-reading-$2.dat: params/$1.par data/$1-match.dat $$(BIN)/galerkin-integrate \
         $$(call setting,$(call reading_periods,$1)) $$(call setting,RUN_COLUMNS)
-	@mkdir -p $$(@D)
 	$$(call integrate,$$<,$(call reading_args,$2) $(call reading_span,$1) columns='$$(RUN_COLUMNS)')
 data/runs/$1-reading-$2-tight.dat: params/$1.par data/$1-match.dat $$(BIN)/galerkin-integrate \
         $$(call setting,$(call reading_periods,$1)) $$(call setting,RUN_COLUMNS) $$(CERTIFICATE)
-	@mkdir -p $$(@D)
 	$$(call integrate,$$<,$(call reading_args,$2) $(call reading_span,$1) columns='$$(RUN_COLUMNS)' $$(CERTIFICATE_TIGHT))
 data/runs/$1-reading-$2-second.dat: params/$1.par data/$1-match.dat $$(BIN)/galerkin-integrate \
         $$(call setting,$(call reading_periods,$1)) $$(call setting,RUN_COLUMNS) $$(CERTIFICATE)
-	@mkdir -p $$(@D)
 	$$(call integrate,$$<,$(call reading_args,$2) $(call reading_span,$1) columns='$$(RUN_COLUMNS)' $$(CERTIFICATE_SECOND))
 data/$1-reading-$2-match.dat: params/$1.par data/runs/$1-reading-$2.dat data/runs/$1-reading-$2-tight.dat \
         data/runs/$1-reading-$2-second.dat $$(BIN)/sigma-match

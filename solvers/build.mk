@@ -5,8 +5,11 @@
 # solvers/source-id.sh), not the commit, so that a commit which leaves a
 # program's sources alone reruns none of its outputs.
 
-# Every core, unless the command line says -jN (which wins).
+# Every core, unless the command line says -jN (which wins); sub-makes
+# share the top level's jobs.
+ifeq ($(MAKELEVEL),0)
 MAKEFLAGS += -j$(shell nproc 2>/dev/null || echo 1)
+endif
 
 CFLAGS = -std=c11 -O2 -Wall -Wextra -pedantic -D_XOPEN_SOURCE=700
 # CVODE from Debian's own source package, optimised (solvers/sundials.sh):
@@ -41,11 +44,12 @@ all: $(addprefix $(BIN)/,$(PROGRAMS))
 # `make deps` first, when it is among the goals (solvers/deps.mk).
 DEPS_FIRST = $(if $(filter deps,$(MAKECMDGOALS)),| deps)
 
-# $(call step,LABEL,COMMAND): COMMAND makes $@; one line "LABEL $@" when it
-# is done, with its time when that is long, and k of n when make was asked
-# for a whole goal (solvers/step.sh).  V=1: the command itself.
+# $(call step,LABEL,COMMAND): COMMAND makes $@ (in a directory made for
+# it); one line "LABEL $@" when it is done, with its time when that is
+# long, and k of n when make was asked for a whole goal (solvers/step.sh).
+# V=1: the command itself.
 ifeq ($(V),1)
-step = $2
+step = mkdir -p $(@D) && $2
 else
 step = sh solvers/step.sh $1 $@ $2
 endif
@@ -69,7 +73,6 @@ BUILD_FLAGS = $(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) $(LDLIBS_CORE)
 $(shell sh solvers/source-id.sh $(BUILD) '$(BUILD_FLAGS)' $(PROGRAMS) tests)
 
 $(BUILD)/core/%.o: solvers/core/%.c $(CORE_HEADERS) $(BUILD)/flags.stamp $(DEPS_FIRST)
-	@mkdir -p $(@D)
 	$(call step,CC,$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<)
 # The only file that includes SUNDIALS' headers.
 $(BUILD)/core/integrate.o: $(SUNDIALS_STAMP)
@@ -78,7 +81,6 @@ $(BUILD)/libcore.a: $(CORE_OBJ)
 	$(call step,AR,$(AR) rcs $@ $^)
 
 $(BUILD)/%.o: solvers/%.c $(CORE_HEADERS) $(BUILD)/flags.stamp $(DEPS_FIRST)
-	@mkdir -p $(@D)
 	$(call step,CC,$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<)
 
 # The program's source id, as solvers/core/version.c reports it.
@@ -86,11 +88,9 @@ $(BUILD)/id/%.o: solvers/core/version.c $(BUILD)/id/%.id $(DEPS_FIRST)
 	$(call step,CC,$(CC) $(CPPFLAGS) $(CFLAGS) -DPROJECT_VERSION='"sources:'$$(cat $(BUILD)/id/$*.id)'"' -c -o $@ $<)
 
 $(BIN)/%: $(BUILD)/%.o $(BUILD)/id/%.o $(BUILD)/libcore.a $(SUNDIALS_STAMP)
-	@mkdir -p $(@D)
 	$(call step,LD,$(CC) $(LDFLAGS) -o $@ $(filter %.o %.a,$^) $(LDLIBS_CORE))
 
 $(BUILD)/tests/%.o: tests/%.c tests/check.h $(CORE_HEADERS) $(BUILD)/flags.stamp $(DEPS_FIRST)
-	@mkdir -p $(@D)
 	$(call step,CC,$(CC) $(CPPFLAGS) -Itests $(CFLAGS) -c -o $@ $<)
 
 $(BUILD)/tests/%: $(BUILD)/tests/%.o $(BUILD)/id/tests.o $(BUILD)/libcore.a $(SUNDIALS_STAMP)

@@ -1,6 +1,6 @@
 #!/bin/sh
 # One step of the pipeline in the kbuild manner: runs COMMAND (which makes
-# TARGET) and prints one line, "LABEL TARGET", with the time it took when
+# TARGET, in a directory made for it) and prints one line, "LABEL TARGET", with the time it took when
 # that is over a second and "[k/n]" when make counted the steps of its goal
 # (PROGRESS_FILE, PROGRESS_TOTAL; see solvers/progress.sh).  When COMMAND
 # fails: the command itself, and its exit status.  With STEP_LOG set,
@@ -10,7 +10,7 @@
 label=$1 target=$2
 shift 2
 start=$(date +%s.%N)
-"$@"
+mkdir -p "$(dirname "$target")" && "$@"
 status=$?
 if [ $status -ne 0 ]; then
     printf 'FAILED %s %s (exit %s):' "$label" "$target" "$status" >&2

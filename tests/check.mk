@@ -42,7 +42,6 @@ DEBIAN_CVODE = -l:libsundials_cvode.so.6 -l:libsundials_sunlinsoldense.so.4.4.1 
                -l:libsundials_sunmatrixdense.so.4 -l:libsundials_nvecserial.so.6
 $(BUILD)/debian-cvode/galerkin-integrate: $(BUILD)/galerkin-integrate.o $(BUILD)/id/galerkin-integrate.o \
         $(BUILD)/libcore.a
-	@mkdir -p $(@D)
 	$(call step,LD,$(CC) $(LDFLAGS) -o $@ $^ $(DEBIAN_CVODE) $(filter-out $(SUNDIALS_LIBS),$(LDLIBS_CORE)))
 check-suite: $(BUILD)/debian-cvode/galerkin-integrate
 
@@ -96,7 +95,6 @@ bench-pipeline:
 FUZZ_SECONDS = 120
 FUZZ_CORE = $(filter-out solvers/core/version.c,$(wildcard solvers/core/*.c))
 build/fuzz/%: tests/fuzz/%.c $(FUZZ_CORE) $(CORE_HEADERS) $(SUNDIALS_STAMP)
-	@mkdir -p $(@D)
 	$(call step,FUZZ,clang -std=c11 -D_XOPEN_SOURCE=700 -g -O1 $(CPPFLAGS) \
 	    -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
 	    -o $@ $< $(FUZZ_CORE) solvers/core/version.c $(LDLIBS_CORE))
