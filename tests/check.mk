@@ -27,6 +27,7 @@ check-suite: all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(PUBLISHED_DATA) $(CER
              report/report.html
 	BIN=$(BIN) TESTBIN=$(BUILD)/tests CERTIFIED='$(CERTIFIED_DATA)' \
 	    sh tests/run.sh $(C_TESTS) $(SH_TESTS) $(PIPELINE_TESTS)
+check-suite: $(BUILD)/debian-cvode/galerkin-integrate
 endif
 
 # make check-fast: the unit and program tests alone, no pipeline output
@@ -35,15 +36,14 @@ check-fast: all $(addprefix $(BUILD)/tests/,$(C_TESTS))
 	BIN=$(BIN) TESTBIN=$(BUILD)/tests sh tests/run.sh $(C_TESTS) $(SH_TESTS)
 
 # tests/test-sundials.sh: galerkin-integrate linked against Debian's CVODE
-# (the shared libraries of the same version, with our build's headers)
-# gives the certificate runs' rows of ours.
-# (the sonames of Debian's packages; make deps installs them)
+# (the shared libraries of the same version, by their sonames; make deps
+# installs them), with our build's headers, writes the certificate runs'
+# rows of ours.
 DEBIAN_CVODE = -l:libsundials_cvode.so.6 -l:libsundials_sunlinsoldense.so.4.4.1 \
                -l:libsundials_sunmatrixdense.so.4 -l:libsundials_nvecserial.so.6
 $(BUILD)/debian-cvode/galerkin-integrate: $(BUILD)/galerkin-integrate.o $(BUILD)/id/galerkin-integrate.o \
         $(BUILD)/libcore.a
 	$(call step,LD,$(CC) $(LDFLAGS) -o $@ $^ $(DEBIAN_CVODE) $(filter-out $(SUNDIALS_LIBS),$(LDLIBS_CORE)))
-check-suite: $(BUILD)/debian-cvode/galerkin-integrate
 
 check-fuzz: $(addprefix build/fuzz/,$(FUZZERS))
 	FUZZ_SECONDS=$(FUZZ_SHORT) FUZZERS="$(FUZZERS)" sh tests/run.sh fuzz
