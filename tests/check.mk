@@ -94,10 +94,10 @@ bench-pipeline:
 # (tests/fuzz.sh).
 FUZZ_SECONDS = 120
 FUZZ_CORE = $(filter-out solvers/core/version.c,$(wildcard solvers/core/*.c))
+FUZZ_CFLAGS = -std=c11 -D_XOPEN_SOURCE=700 -g -O1 -fsanitize=fuzzer,address,undefined \
+              -fno-sanitize-recover=all
 build/fuzz/%: tests/fuzz/%.c $(FUZZ_CORE) $(CORE_HEADERS) $(SUNDIALS_STAMP)
-	$(call step,FUZZ,clang -std=c11 -D_XOPEN_SOURCE=700 -g -O1 $(CPPFLAGS) \
-	    -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
-	    -o $@ $< $(FUZZ_CORE) solvers/core/version.c $(LDLIBS_CORE))
+	$(call step,FUZZ,clang $(FUZZ_CFLAGS) $(CPPFLAGS) -o $@ $< $(FUZZ_CORE) solvers/core/version.c $(LDLIBS_CORE))
 
 fuzz: $(addprefix build/fuzz/,$(FUZZERS))
 	sh tests/fuzz.sh $(FUZZ_SECONDS) $(FUZZERS)
