@@ -48,9 +48,12 @@ $(ATLAS_DIR)/points/%.dat: $(ATLAS_DIR)/points/%.par $(ATLAS_DIR)/runs/%.run.dat
 $(ATLAS_DIR)/curves/%.dat: $(ATLAS_DIR)/curves/%.par $(BIN)/perturb-elliptic
 	$(call step,PM1,$(LAUNCH) $(BIN)/perturb-elliptic -q -o $@ $<)
 # The collector depends on the points that exist: the missing ones are
-# its rows with computed = 0, never a reason to stop.
+# its rows with computed = 0, never a reason to stop.  A static pattern
+# rule, over the families points.mk names: as a plain pattern rule,
+# whose prerequisites all exist, make would prefer it to the points'
+# rule, whose runs are still to be made.
 .SECONDEXPANSION:
-$(ATLAS_DIR)/%.dat: $(ATLAS_PAR) $(ATLAS_DIR)/plan.dat $(BIN)/atlas-collect \
+$(patsubst %,$(ATLAS_DIR)/%.dat,$(ATLAS_FAMILY_NAMES)): $(ATLAS_DIR)/%.dat: $(ATLAS_PAR) $(ATLAS_DIR)/plan.dat $(BIN)/atlas-collect \
                     $$(wildcard $(ATLAS_DIR)/points/%/*/*.dat)
 	$(call step,TABLE,$(LAUNCH) $(BIN)/atlas-collect -q -o $@ $(ATLAS_PAR) family=$*)
 
