@@ -25,22 +25,23 @@ endif
 # of the ATLAS_TODO that make atlas found out of date.
 atlas_done = $$(find $(ATLAS_DIR)/points -name '*.dat' -newer $(ATLAS_DIR)/started.stamp | wc -l)
 
-# A point: its run, the certificate's two runs (as for the cases'
-# matches) and the comparison with PM1, then one progress line.
-# atlas-point reads the tip's beats and the amplitudes of s and alpha1.
-# The three runs stay one recipe here, into temporaries beside the point
-# that go whatever the outcome: a point is one job, which
-# tests/check-slurm.sh cancels and reruns (splitting them into targets
-# as the cases' are is left for later; see data/cases.mk).
+# A point: its run and the certificate's two runs (as for the cases'
+# matches), each a target, then the comparison with PM1 and one progress
+# line.  atlas-point reads the tip's beats and the amplitudes of s and
+# alpha1.  The runs are intermediate files, under runs/.
 ATLAS_COLUMNS = s alpha1 tip
 SETTINGS += ATLAS_COLUMNS
-atlas_run = $(LAUNCH) $(BIN)/galerkin-integrate -q -o $@.tmp.$1 $< columns='$(ATLAS_COLUMNS)' $2
-$(ATLAS_DIR)/points/%.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(BIN)/atlas-point \
-        $(call setting,ATLAS_COLUMNS) $(CERTIFICATE)
-	@trap 'rm -f $@.tmp.*' EXIT; trap 'exit 129' HUP; trap 'exit 130' INT; trap 'exit 143' TERM; \
-	$(call atlas_run,run,) && $(call atlas_run,tight,$(CERTIFICATE_TIGHT)) && \
-	$(call atlas_run,second,$(CERTIFICATE_SECOND)) && \
-	$(LAUNCH) $(BIN)/atlas-point -q -o $@ $< in=$@.tmp.run certify=$@.tmp.tight$(comma)$@.tmp.second
+atlas_run = $(call integrate,$<,columns='$(ATLAS_COLUMNS)' $1)
+$(ATLAS_DIR)/runs/%.run.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(call setting,ATLAS_COLUMNS)
+	$(call atlas_run,)
+$(ATLAS_DIR)/runs/%.tight.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(call setting,ATLAS_COLUMNS) $(CERTIFICATE)
+	$(call atlas_run,$(CERTIFICATE_TIGHT))
+$(ATLAS_DIR)/runs/%.second.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(call setting,ATLAS_COLUMNS) $(CERTIFICATE)
+	$(call atlas_run,$(CERTIFICATE_SECOND))
+$(ATLAS_DIR)/points/%.dat: $(ATLAS_DIR)/points/%.par $(ATLAS_DIR)/runs/%.run.dat \
+        $(ATLAS_DIR)/runs/%.tight.dat $(ATLAS_DIR)/runs/%.second.dat $(BIN)/atlas-point
+	@$(LAUNCH) $(BIN)/atlas-point -q -o $@ $< in=$(ATLAS_DIR)/runs/$*.run.dat \
+	    certify=$(ATLAS_DIR)/runs/$*.tight.dat$(comma)$(ATLAS_DIR)/runs/$*.second.dat
 	@echo "atlas $(ATLAS_NAME): $(atlas_done) of $(ATLAS_TODO), $*:" \
 	    $$(awk -f report/atlas-progress.awk $@)
 
