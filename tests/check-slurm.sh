@@ -6,9 +6,10 @@
 # defaults, state, spool, logs and pids there too), then:
 #   1. make -j1 atlas-quick, and again with -j2: byte-identical outputs;
 #   2. make -j4 atlas-quick LAUNCH='srun -n1 -c1 --quiet': identical again;
-#   3. the same run with one running job cancelled by scancel: that point
-#      fails, the others complete; a rerun computes exactly the missing
-#      points and the outputs are identical again;
+#   3. the same run (each job slowed at its start) with one running job
+#      cancelled by scancel: that point fails, the others complete; a
+#      rerun computes exactly the missing points and the outputs are
+#      identical again;
 # and stops the daemons by their pids.  Each run starts from no atlas
 # outputs at all.  Prints PASS/FAIL lines and "N passed, N failed".
 : "${BIN:=bin}"
@@ -131,11 +132,20 @@ jobs=$(grep -c 'JobId=.* done' "$T/slurmctld.log")
     fail "only $jobs jobs in the controller's log"
 same "$T/j1" "$T/slurm" "-j1 and Slurm outputs"
 
-# One running job cancelled: once a few points are done, the first
-# integration that is running is cancelled.  A job can end between squeue
-# and scancel (an atlas-quick run takes a fraction of a second), so only
-# a cancellation the controller records counts; otherwise the next
-# running job is tried.
+# One running job cancelled: once a few points are done, the first job
+# that is running is cancelled.  An atlas-quick run takes a fraction of a
+# second, so a job can end between squeue and scancel, or be cancelled as
+# it completes with its work done (the controller then records CANCELLED
+# and srun still succeeds: seen in CI once CVODE was built optimised).  So
+# in this run each job sleeps half a second before its program starts
+# (slow-start; the outputs are the same), and only a cancellation the
+# controller records counts; otherwise the next running job is tried.
+# Each run is its own job and make -j4 starts the runs of several points
+# before it finishes one, so the first points take a minute or more: the
+# loop waits up to 3 minutes.
+printf '#!/bin/sh\nsleep 0.5\nexec "$@"\n' > "$T/slow-start"
+chmod 755 "$T/slow-start"
+LAUNCH_CANCEL="srun -n1 -c1 --quiet --job-name=atlas-step $T/slow-start"
 settled() { # JOB: its state once it has stopped running
     k=0
     while [ $k -lt 50 ]; do
@@ -146,15 +156,15 @@ settled() { # JOB: its state once it has stopped running
     done
 }
 fresh
-make --no-print-directory -j4 atlas-quick LAUNCH="$LAUNCH_SLURM" >"$T/cancel.log" 2>&1 &
+make --no-print-directory -j4 atlas-quick LAUNCH="$LAUNCH_CANCEL" >"$T/cancel.log" 2>&1 &
 make_pid=$!
 cancelled=
 i=0
-while [ -z "$cancelled" ] && [ $i -lt 600 ]; do
+while [ -z "$cancelled" ] && [ $i -lt 1800 ]; do
     i=$((i + 1))
     sleep 0.1
-    [ "$(find data/atlas/quick/points -name '*.dat' 2>/dev/null | wc -l)" -ge 5 ] || continue
-    job=$(squeue -h -t R -n galerkin-integrate -o %i | head -n 1)
+    [ "$(find data/atlas/quick/points -name '*.dat' 2>/dev/null | wc -l)" -ge 2 ] || continue
+    job=$(squeue -h -t R -n atlas-step -o %i | head -n 1)
     [ -n "$job" ] && scancel "$job" 2>/dev/null &&
         [ "$(settled "$job")" = CANCELLED ] && cancelled=$job
 done

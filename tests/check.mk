@@ -107,10 +107,11 @@ fuzz: $(addprefix build/fuzz/,$(FUZZERS))
 # here (tests/check-slurm.sh): -j1, -j2 and Slurm outputs byte-identical,
 # and a job cancelled with scancel costs exactly its point on a rerun.
 # Named with check (`make check check-slurm`), it runs after it: make -j
-# would otherwise run the two side by side.
+# would otherwise run the two side by side.  Its makes count their own
+# progress, not this one's.
 check-slurm: $(if $(filter check,$(MAKECMDGOALS)),check)
 	+@$(MAKE) all
 	@$(call install_missing,$(SLURM_PACKAGES))
-	@sh tests/check-slurm.sh
+	@env -u PROGRESS_FILE -u PROGRESS_TOTAL sh tests/check-slurm.sh
 
 .PHONY: check check-fast check-suite check-fuzz check-slurm bench bench-quick bench-pipeline fuzz
