@@ -58,10 +58,12 @@ data/%-numerical-envelope.dat: params/%.par data/%-numerical.dat $(BIN)/envelope
 # The perturbation history of the case at its matched sigma (with the
 # paper's eq. 41 phases for the -eq41 one), an intermediate file of its
 # envelope.
+perturbation = $(call step,PM1,$(BIN)/perturb-elliptic -q -o $@ $< $1 \
+    sigma=$$(awk -v column='#sigma' -v row=- -f tests/lookup.awk data/$*-match.dat))
 data/runs/%-perturbation.dat: params/%.par data/%-match.dat $(BIN)/perturb-elliptic tests/lookup.awk
-	$(call step,PM1,$(BIN)/perturb-elliptic -q -o $@ $< sigma=$$(awk -v column='#sigma' -v row=- -f tests/lookup.awk data/$*-match.dat))
+	$(call perturbation,)
 data/runs/%-eq41.dat: params/%.par data/%-match.dat $(BIN)/perturb-elliptic tests/lookup.awk
-	$(call step,PM1,$(BIN)/perturb-elliptic -q -o $@ $< phases=eq41 sigma=$$(awk -v column='#sigma' -v row=- -f tests/lookup.awk data/$*-match.dat))
+	$(call perturbation,phases=eq41)
 data/%-perturbation-envelope.dat: params/%.par data/runs/%-perturbation.dat $(BIN)/envelope
 	$(call step,ENVEL,$(BIN)/envelope -q -o $@ $< in=data/runs/$*-perturbation.dat columns='s1 tip phi1 phi2')
 data/%-eq41-envelope.dat: params/%.par data/runs/%-eq41.dat $(BIN)/envelope

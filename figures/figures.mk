@@ -4,7 +4,6 @@
 # read here for the dependencies and by the report for the provenance.
 FIGURES = fig01 fig02 fig03 fig04 fig05 fig06 fig07 fig08 fig09 fig10 \
           fig11 fig12 fig13 fig14 fig15 fig16 fig17
-GNUPLOT = SOURCE_DATE_EPOCH=0 gnuplot
 figures/%.pdf: figures/%.gp figures/style.gp
 	$(call step,PLOT,sh figures/plot.sh pdf $@ $<)
 figures/%.png: figures/%.gp figures/style.gp

@@ -1,10 +1,8 @@
 # The tables and the report: Markdown generated from the data by the
 # scripts here, and HTML by pandoc.
 
-# $(call html_page,TITLE): the HTML $@ of the Markdown $<, where pandoc
-# is installed (make deps installs it): one title (the Markdown's own; TITLE
-# only names the page), a contents list, images without pandoc's repeated
-# "Figure N" captions, and report/report.css.
+# $(call html_page,TITLE): the HTML page $@ of the Markdown $<
+# (report/html-page.sh).
 html_page = $(call step,HTML,sh report/html-page.sh '$1' $< $@)
 
 # $(call markdown,SCRIPT ARGS): the Markdown $@, the output of a report

@@ -44,7 +44,7 @@ echo "pipeline: data/ after it: $data_mb MB (goal <= 50 MB: $([ "$data_mb" -le 5
 sums() { find data figures report -type f \( -name '*.dat' -o -name '*.pdf' \
     -o -name '*.png' -o -name '*.md' -o -name '*.html' \) | sort | xargs md5sum; }
 sums > "$dir/sums.j2"
-make clean >/dev/null && cp -a "$src/build/sundials" build/ 2>/dev/null
+make clean >/dev/null
 make -j1 figures report >"$dir/log" 2>&1 || fail "the serial rebuild failed"
 sums > "$dir/sums.serial"
 if cmp -s "$dir/sums.j2" "$dir/sums.serial"; then

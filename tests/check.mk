@@ -20,8 +20,7 @@ CERTIFIED_DATA = $(foreach c,$(CASES),data/$c-match.dat) $(READING_DATA)
 # the pipeline's outputs.  The sanitizer build tests its own programs and
 # never touches data/: the pipeline is the release build's.
 ifeq ($(SANITIZE),1)
-check-suite: all $(addprefix $(BUILD)/tests/,$(C_TESTS))
-	BIN=$(BIN) TESTBIN=$(BUILD)/tests sh tests/run.sh $(C_TESTS) $(SH_TESTS)
+check-suite: check-fast
 else
 check-suite: all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(PUBLISHED_DATA) $(CERTIFIED_DATA) \
              report/report.html
@@ -83,7 +82,7 @@ bench-quick: $(BENCH_BIN)
 bench: $(BENCH_BIN)
 	@mkdir -p build/bench
 	@$(call run_benches,$(BUILD)/tests/bench-perturb "$(BUILD)/tests/bench-galerkin -o build/bench/work-precision.dat"); \
-	    $(GNUPLOT) -e "terminal='png'; output='build/bench/work-precision.png'" figures/work-precision.gp \
+	    sh figures/plot.sh png build/bench/work-precision.png figures/work-precision.gp \
 	    && echo "bench: work-precision figure in build/bench/work-precision.png" || status=1; exit $$status
 bench-pipeline:
 	sh tests/bench-pipeline.sh

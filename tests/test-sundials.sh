@@ -14,10 +14,11 @@
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 [ -x "$DEBIAN_CVODE_BIN" ] || { echo "FAIL $DEBIAN_CVODE_BIN is missing (make check-suite builds it)"; exit 0; }
-ldd "$DEBIAN_CVODE_BIN" | grep -q 'libsundials_cvode.so' &&
-    pass=1 || pass=0
-[ $pass = 1 ] && echo "PASS $DEBIAN_CVODE_BIN is linked against Debian's shared libsundials_cvode" ||
+if ldd "$DEBIAN_CVODE_BIN" | grep -q 'libsundials_cvode.so'; then
+    echo "PASS $DEBIAN_CVODE_BIN is linked against Debian's shared libsundials_cvode"
+else
     echo "FAIL $DEBIAN_CVODE_BIN does not load Debian's libsundials_cvode"
+fi
 ldd "$BIN/galerkin-integrate" | grep -q libsundials &&
     echo "FAIL $BIN/galerkin-integrate loads a shared libsundials" ||
     echo "PASS $BIN/galerkin-integrate has CVODE linked in statically"
