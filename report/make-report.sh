@@ -8,15 +8,18 @@
 # file's first line names the source id of the program that made it.
 commit=$(git rev-parse HEAD 2>/dev/null || echo unknown)
 git diff --quiet HEAD -- 2>/dev/null || commit="$commit (with uncommitted changes)"
-programs=$(for p in bin/*; do "$p" --version; done | sed 's/^\(.*\) \(.*\)$/`\1` \2/' | paste -sd ',' | sed 's/,/, /g')
+# The programs that made the data, from the data files' first lines (not
+# bin/, which holds whatever was built).
+programs=$(for f in data/*.dat; do head -n 1 "$f"; done | sed -n 's/^# \([^ ]*\) \(sources:[0-9a-f]*\)$/`\1` \2/p' |
+    sort -u | paste -sd ',' | sed 's/,/, /g')
 body() { tail -n +2 "$1" | sed 's/^## /### /'; }  # a table file without its title
 fmt() { awk -v x="$1" -v d="$2" 'BEGIN { printf "%.*f", d, x }'; }
 
 cat <<EOF2
 # Reproduction report: Siddiqui, Golnaraghi & Heppler, J. Sound Vib. 229(5), 2000
 
-Built by \`make report\` at commit \`$commit\`, with the programs (and the
-source ids that every data file's first line records) $programs. Every number below was
+Built by \`make report\` at commit \`$commit\` from data made by the programs
+(with the source ids that every data file's first line records) $programs. Every number below was
 computed by the programs in \`bin/\` from the parameter files in \`params/\`;
 the published values come only from \`tests/published.tsv\`, which
 \`make check\` checks at the precision the paper printed. Figure and table

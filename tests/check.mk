@@ -84,8 +84,9 @@ bench: $(BENCH_BIN)
 	@$(call run_benches,$(BUILD)/tests/bench-perturb "$(BUILD)/tests/bench-galerkin -o build/bench/work-precision.dat"); \
 	    sh figures/plot.sh png build/bench/work-precision.png figures/work-precision.gp \
 	    && echo "bench: work-precision figure in build/bench/work-precision.png" || status=1; exit $$status
+# Its makes, too, are a user's at the top level (see check-slurm).
 bench-pipeline:
-	sh tests/bench-pipeline.sh
+	env -u MAKEFLAGS -u MAKELEVEL sh tests/bench-pipeline.sh
 
 # libFuzzer (clang) with ASan and UBSan on the two parsers that read user
 # files.  `make fuzz` runs each for FUZZ_SECONDS; inputs that ever crashed
@@ -106,11 +107,11 @@ fuzz: $(addprefix build/fuzz/,$(FUZZERS))
 # here (tests/check-slurm.sh): -j1, -j2 and Slurm outputs byte-identical,
 # and a job cancelled with scancel costs exactly its point on a rerun.
 # Named with check (`make check check-slurm`), it runs after it: make -j
-# would otherwise run the two side by side.  Its makes count their own
-# progress, not this one's.
+# would otherwise run the two side by side.  Its makes are a user's, at
+# the top level, with their own jobs and progress, not sub-makes of this one.
 check-slurm: $(if $(filter check,$(MAKECMDGOALS)),check)
 	+@$(MAKE) all
 	@$(call install_missing,$(SLURM_PACKAGES))
-	@env -u PROGRESS_FILE -u PROGRESS_TOTAL sh tests/check-slurm.sh
+	@env -u MAKEFLAGS -u MAKELEVEL -u PROGRESS_FILE -u PROGRESS_TOTAL sh tests/check-slurm.sh
 
 .PHONY: check check-fast check-suite check-fuzz check-slurm bench bench-quick bench-pipeline fuzz
