@@ -242,8 +242,34 @@ static void arclength_terms(void)
                apart);
 }
 
+/* The output grid does not shape the trajectory: a row at time t is the
+ * same, bit for bit, whether dt_out is 1/8 or 1/32 (every fourth row), for
+ * both integrators, because the steps are free and an output is reached
+ * without changing them (solvers/core/integrate.h).  Exact equality is
+ * the claim, so the tolerance is zero; the spacings are powers of two so
+ * that the output times themselves are equal. */
+static void grid_free(const char *name, enum integrate_method method)
+{
+    static double coarse[161][MAXS];
+    double y0[MAXS];
+    galerkin_init(&g, MODEL_NM, 4, 1, 0.9, 3.52);
+    galerkin_initial(&g, 0.90001, 0.1, y0);
+    run(y0, 20, 0.125, 1e-10, method);
+    long rows = nhist;
+    memcpy(coarse, hist, sizeof coarse);
+    run(y0, 20, 0.03125, 1e-10, method);
+    long differ = 0;
+    for (long j = 0; j < rows; j++)
+        differ += memcmp(coarse[j], hist[4 * j], nstate * sizeof **hist) != 0;
+    check_true(rows == 161 && nhist == 641 && differ == 0,
+               "%s: the rows at t = 0, 1/8, ..., 20 are identical with dt_out "
+               "1/8 and 1/32 (%ld of %ld differ)", name, differ, rows);
+}
+
 int main(void)
 {
+    grid_free("rk8pd", METHOD_RK8PD);
+    grid_free("CVODE Adams", METHOD_ADAMS);
     arclength_terms();
     linear_limit();
     decoupled();

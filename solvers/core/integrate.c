@@ -63,13 +63,18 @@ struct solver {
     const struct integrate_opts *o;
     struct integrate_stats *st;
     double *y; /* the state the solver advances */
-    /* rk8pd */
+    /* rk8pd: the free trajectory (t, y, h) and the accepted point before
+     * it (t_prev, y_prev), from which each output is stepped to */
     gsl_odeiv2_system sys;
     gsl_odeiv2_driver *driver; /* its step, control and evolve objects */
-    double t, h;
+    gsl_odeiv2_step *output_step;
+    double t, h, t_prev, t_last;
+    double y_prev[2 * MODES_MAX + 2], f_prev[2 * MODES_MAX + 2];
+    double y_out[2 * MODES_MAX + 2], y_err[2 * MODES_MAX + 2];
+    int f_prev_known;
     /* CVODE */
     SUNContext sun;
-    N_Vector ny;
+    N_Vector ny, n_out; /* the free state; the output */
     SUNMatrix A;
     SUNLinearSolver LS;
     void *mem;
@@ -89,39 +94,73 @@ static const char *rk8pd_open(struct solver *s, const double *y0, double *y)
     int n = galerkin_size(s->g);
     gsl_set_error_handler_off();
     s->sys = (gsl_odeiv2_system){gsl_rhs, NULL, (size_t)n, s};
-    s->h = fmin(1e-3, s->o->dt_out);
+    s->h = 1e-3;
     s->driver = gsl_odeiv2_driver_alloc_standard_new(
         &s->sys, gsl_odeiv2_step_rk8pd, s->h, s->o->atol, s->o->rtol, 1, 0);
-    if (!s->driver)
+    s->output_step = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, (size_t)n);
+    if (!s->driver || !s->output_step)
         return "GSL allocation failed";
     memcpy(y, y0, n * sizeof *y0);
     s->y = y;
-    s->t = 0;
+    s->t = s->t_prev = 0;
+    memcpy(s->y_prev, y0, n * sizeof *y0);
+    s->t_last = grid_intervals(s->o->t_end, s->o->dt_out) * s->o->dt_out;
     return NULL;
 }
 
-static const char *rk8pd_advance(struct solver *s, double tout)
+static const char *rk8pd_failed(struct solver *s, int status)
 {
+    snprintf(why, sizeof why, "rk8pd failed at t = %.9g with %s%s", s->t,
+             gsl_strerror(status),
+             status == GSL_EBADFUNC ? singular : ": loosen rtol or atol");
+    return why;
+}
+
+/* The steps are free: the error control alone chooses them, up to the
+ * last output time, so that the trajectory does not depend on dt_out.
+ * The state at tout is one step, not kept, of the same method from the
+ * accepted point before it; its error is that of a step no longer than
+ * the accepted one.  *out points at it. */
+static const char *rk8pd_advance(struct solver *s, double tout,
+                                 const double **out)
+{
+    int n = galerkin_size(s->g);
     for (long k = 0; s->t < tout; k++) {
         if (s->o->max_steps && k >= s->o->max_steps) {
             snprintf(why, sizeof why, "rk8pd stopped at t = %.9g%s", s->t,
                      too_much_work);
             return why;
         }
+        s->t_prev = s->t;
+        memcpy(s->y_prev, s->y, n * sizeof *s->y);
+        s->f_prev_known = 0;
         gsl_odeiv2_driver *d = s->driver;
         int status = gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &s->sys, &s->t,
-                                             tout, &s->h, s->y);
-        if (status != GSL_SUCCESS) {
-            snprintf(why, sizeof why, "rk8pd failed at t = %.9g with %s%s",
-                     s->t, gsl_strerror(status),
-                     status == GSL_EBADFUNC ? singular
-                                            : ": loosen rtol or atol");
-            return why;
-        }
+                                             s->t_last, &s->h, s->y);
+        if (status != GSL_SUCCESS)
+            return rk8pd_failed(s, status);
         double x = position(s->g, s->y);
         if (!(x > 0 && x < 1))
             return left_beam(s->g, s->y, s->t);
     }
+    if (tout == s->t) {
+        *out = s->y;
+        return NULL;
+    }
+    if (!s->f_prev_known) {
+        int status = gsl_rhs(s->t_prev, s->y_prev, s->f_prev, s);
+        if (status != GSL_SUCCESS)
+            return rk8pd_failed(s, status);
+        s->f_prev_known = 1;
+    }
+    memcpy(s->y_out, s->y_prev, n * sizeof *s->y);
+    gsl_odeiv2_step_reset(s->output_step);
+    int status = gsl_odeiv2_step_apply(s->output_step, s->t_prev,
+                                       tout - s->t_prev, s->y_out, s->y_err,
+                                       s->f_prev, NULL, &s->sys);
+    if (status != GSL_SUCCESS)
+        return rk8pd_failed(s, status);
+    *out = s->y_out;
     return NULL;
 }
 
@@ -135,6 +174,8 @@ static void rk8pd_close(struct solver *s)
 {
     if (s->driver)
         gsl_odeiv2_driver_free(s->driver);
+    if (s->output_step)
+        gsl_odeiv2_step_free(s->output_step);
 }
 
 /* ---------------------------------------------------------------- CVODE */
@@ -190,6 +231,9 @@ static const char *cvode_open(struct solver *s, const double *y0)
     cvode_message[0] = '\0';
     CHECK(SUNContext_Create(NULL, &s->sun));
     CHECK_PTR(s->ny = N_VNew_Serial(n, s->sun));
+    CHECK_PTR(s->n_out = N_VNew_Serial(n, s->sun));
+    s->t = 0;
+    s->t_last = grid_intervals(o->t_end, o->dt_out) * o->dt_out;
     s->y = NV_DATA_S(s->ny);
     memcpy(s->y, y0, n * sizeof *y0);
     CHECK_PTR(s->mem = CVodeCreate(o->method == METHOD_BDF ? CV_BDF : CV_ADAMS,
@@ -198,7 +242,6 @@ static const char *cvode_open(struct solver *s, const double *y0)
     CHECK(CVodeInit(s->mem, cvode_rhs, 0, s->ny));
     CHECK(CVodeSStolerances(s->mem, o->rtol, o->atol));
     CHECK(CVodeSetUserData(s->mem, s->g));
-    CHECK(CVodeSetMaxNumSteps(s->mem, o->max_steps));
     CHECK(CVodeRootInit(s->mem, 2, ends_of_beam));
     CHECK_PTR(s->A = SUNDenseMatrix(n, n, s->sun));
     CHECK_PTR(s->LS = SUNLinSol_Dense(s->ny, s->A, s->sun));
@@ -206,24 +249,40 @@ static const char *cvode_open(struct solver *s, const double *y0)
     return NULL;
 }
 
-static const char *cvode_advance(struct solver *s, double tout)
+static const char *cvode_failed(int flag, double t)
 {
-    double t;
-    int flag = CVode(s->mem, tout, s->ny, &t, CV_NORMAL);
-    if (flag == CV_ROOT_RETURN)
-        return left_beam(s->g, s->y, t);
-    if (flag < 0) {
-        snprintf(why, sizeof why, "CVODE failed at t = %.9g with %s%s%s%s", t,
-                 CVodeGetReturnFlagName(flag),
-                 flag == CV_TOO_MUCH_WORK ? too_much_work
-                 : flag == CV_ERR_FAILURE || flag == CV_CONV_FAILURE
-                     ? ": repeated step failures; loosen rtol or atol"
-                 : flag == CV_RHSFUNC_FAIL || flag == CV_FIRST_RHSFUNC_ERR
-                     ? singular
-                     : "",
-                 cvode_message[0] ? "; CVODE says: " : "", cvode_message);
-        return why;
+    snprintf(why, sizeof why, "CVODE failed at t = %.9g with %s%s%s%s", t,
+             CVodeGetReturnFlagName(flag),
+             flag == CV_TOO_MUCH_WORK ? too_much_work
+             : flag == CV_ERR_FAILURE || flag == CV_CONV_FAILURE
+                 ? ": repeated step failures; loosen rtol or atol"
+             : flag == CV_RHSFUNC_FAIL || flag == CV_FIRST_RHSFUNC_ERR
+                 ? singular
+                 : "",
+             cvode_message[0] ? "; CVODE says: " : "", cvode_message);
+    return why;
+}
+
+/* Free steps (CV_ONE_STEP towards the last output time, which is all that
+ * CVODE's first step size sees), and the state at tout from the step's
+ * interpolating polynomial, of the method's order, as CV_NORMAL would
+ * give it; so the trajectory does not depend on dt_out. */
+static const char *cvode_advance(struct solver *s, double tout,
+                                 const double **out)
+{
+    for (long k = 0; s->t < tout; k++) {
+        if (s->o->max_steps && k >= s->o->max_steps)
+            return cvode_failed(CV_TOO_MUCH_WORK, s->t);
+        int flag = CVode(s->mem, s->t_last, s->ny, &s->t, CV_ONE_STEP);
+        if (flag == CV_ROOT_RETURN)
+            return left_beam(s->g, s->y, s->t);
+        if (flag < 0)
+            return cvode_failed(flag, s->t);
     }
+    int flag = CVodeGetDky(s->mem, tout, 0, s->n_out);
+    if (flag < 0)
+        return cvode_failed(flag, tout);
+    *out = NV_DATA_S(s->n_out);
     return NULL;
 }
 
@@ -247,6 +306,7 @@ static void cvode_close(struct solver *s)
     SUNLinSolFree(s->LS);
     SUNMatDestroy(s->A);
     N_VDestroy(s->ny);
+    N_VDestroy(s->n_out);
     SUNContext_Free(&s->sun);
 }
 
@@ -269,10 +329,11 @@ const char *galerkin_integrate(struct galerkin *g, const double *y0,
     double started = seconds(), reported = started;
     for (long i = 1; i <= outputs && !failed; i++) {
         double tout = i * o->dt_out;
-        failed = rk ? rk8pd_advance(&s, tout) : cvode_advance(&s, tout);
+        const double *y = NULL;
+        failed = rk ? rk8pd_advance(&s, tout, &y) : cvode_advance(&s, tout, &y);
         if (failed)
             break;
-        row(ctx, tout, s.y);
+        row(ctx, tout, y);
         if (o->progress && seconds() - reported > 2) {
             reported = seconds();
             fprintf(stderr, "%s: t = %.6g of %.6g (%.0f%%), %.0f s\n",

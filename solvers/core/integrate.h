@@ -8,9 +8,13 @@
  *   bdf    CVODE, BDF (orders 1-5), likewise.
  *
  * CVODE is the independent second integrator of the convergence
- * certificates.  Output every dt_out: rk8pd ends a step on each output time
- * (the step size it would have taken is kept for the next step); CVODE
- * steps past it and interpolates.  The mass must stay on the beam: rk8pd
+ * certificates.  Output every dt_out, which never shapes the trajectory:
+ * both step freely, where their error control puts the steps, and an
+ * output between two accepted steps is reached without changing them:
+ * rk8pd by one rk8pd step, not kept, from the earlier accepted point;
+ * CVODE by its interpolating polynomial, of the step's order.  So a row at
+ * time t is the same, bit for bit, whatever dt_out put it on the grid
+ * (tests/test-integrate.sh).  The mass must stay on the beam: rk8pd
  * checks 0 < s < 1 after every accepted step, CVODE finds the roots of s
  * and 1 - s (both of order one, as Debian's 6.4.1 misses roots of tiny
  * functions). */
@@ -27,7 +31,7 @@ enum integrate_method integrate_method_named(const char *name);
 
 struct integrate_opts {
     double t_end, dt_out, rtol, atol;
-    long max_steps; /* per output interval; 0: CVODE's default 500 */
+    long max_steps; /* per output interval; 0: no limit */
     enum integrate_method method;
     int progress; /* percent on stderr every few seconds */
 };
