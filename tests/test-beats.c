@@ -57,6 +57,31 @@ int main(void)
                "the same by troughs: period %.5f", b.mean);
     beats_free(&b);
 
+    /* The ends of the part used.  Envelope 1 + 0.8 cos(W (t - t0)), period
+     * 250: it falls below 75% of its range a sixth of a period (41.7)
+     * after a peak.  With edge 0.05 the part used ends at t = 1892.8 (5%
+     * and two carrier periods, 7.1), and a peak 5 before that end falls
+     * inside the edge left out: it counts, the last of 8.  With edge 0.01
+     * the part ends at 1972.8 and the record's usable end is 1992.9: a peak
+     * 5 before the part's end has not been seen to fall and does not
+     * count; the one a period earlier is the last of 7. */
+    for (int k = 0; k < 2; k++) {
+        double t0 = k ? 1972.8 - 5 : 1892.8 - 5, edge = k ? 0.01 : 0.05;
+        for (int i = 0; i < N; i++)
+            x[i] = (1 + 0.8 * cos(Wb * (t[i] - t0))) * cos(1.76 * t[i]);
+        why = beat_periods(t, x, N, edge, 0, &b);
+        int want = k ? 7 : 8;
+        double last = !why ? b.times[b.peaks - 1] : 0;
+        double want_last = k ? t0 - 250 : t0;
+        check_true(!why && b.peaks == want && fabs(last - want_last) < 0.01,
+                   "edge %.2f: a peak 5 before the part's end, whose fall %s, "
+                   "%s: %d peaks (%d), the last at %.3f (%.3f)", edge,
+                   k ? "comes after the record" : "is in the edge",
+                   k ? "does not count" : "counts", b.peaks, want, last,
+                   want_last);
+        beats_free(&b);
+    }
+
     /* Too short: one beat only. */
     why = beat_periods(t, x, 6000, 0.05, 0, &b);
     check_true(why != NULL, "one beat in the record is refused: %s",

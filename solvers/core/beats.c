@@ -62,6 +62,21 @@ static void gaussian_lowpass(double *v, long n, double dt, double w0)
     fftw_free(z);
 }
 
+/* A beat at the highest sample `best` of an excursion, placed by the
+ * parabola through it and its neighbours (which exist: a peak seen to
+ * rise and fall is never an end sample). */
+static void add_peak(struct beats *b, const double *t, const double *env,
+                     double sign, long best, double dt)
+{
+    double y0 = sign * env[best - 1], y1 = sign * env[best],
+           y2 = sign * env[best + 1];
+    double den = y0 - 2 * y1 + y2;
+    double shift = den != 0 ? 0.5 * (y0 - y2) / den : 0;
+    if (b->peaks >= 16 && (b->peaks & (b->peaks - 1)) == 0)
+        b->times = xrealloc(b->times, 2 * b->peaks * sizeof *b->times);
+    b->times[b->peaks++] = t[best] + shift * dt;
+}
+
 const char *beat_periods(const double *t, const double *x, long n,
                          double edge, int troughs, struct beats *b)
 {
@@ -100,34 +115,42 @@ const char *beat_periods(const double *t, const double *x, long n,
     double sign = troughs ? -1 : 1;
     double upper = troughs ? -(lo + 0.25 * (hi - lo)) : lo + 0.75 * (hi - lo);
     double lower = troughs ? -(lo + 0.75 * (hi - lo)) : lo + 0.25 * (hi - lo);
-    /* hysteresis: an excursion starts above `upper` and ends below `lower`;
-     * a beat counts only when the excursion both starts and ends inside */
-    int inside = sign * env[first] > lower, capacity = 16;
+    /* Hysteresis: an excursion opens when the envelope rises through
+     * `upper` and closes when it falls below `lower`, so that sub-peaks and
+     * ripple are one beat, placed at the excursion's highest sample.  A
+     * beat counts when that peak lies in the part used and is seen whole:
+     * the rise through `upper` before it and the fall back below `upper`
+     * after it.  Both may lie in the edges left out, where the envelope is
+     * less exact but a fall by a quarter of its range is plain, and the
+     * record may end before the fall to `lower`. */
+    long from = margin, to = n - 1 - margin;
+    enum { WAITING, ARMED, OPEN } state =
+        sign * env[from] > upper ? WAITING : ARMED;
+    int fell = 0; /* below `upper` since the peak */
     long best = -1;
-    b->times = xmalloc(capacity * sizeof *b->times);
-    for (long i = first; i <= last; i++) {
+    b->times = xmalloc(16 * sizeof *b->times);
+    for (long i = from; i <= to; i++) {
         double v = sign * env[i];
-        if (!inside && v > upper) {
-            inside = 2; /* a fresh excursion */
-            best = i;
-        } else if (inside && v < lower) {
-            if (inside == 2 && best > first && best < last) {
-                double y0 = sign * env[best - 1], y1 = sign * env[best],
-                       y2 = sign * env[best + 1];
-                double den = y0 - 2 * y1 + y2;
-                double shift = den != 0 ? 0.5 * (y0 - y2) / den : 0;
-                if (b->peaks == capacity) {
-                    capacity *= 2;
-                    b->times = realloc(b->times, capacity * sizeof *b->times);
-                    if (!b->times)
-                        die_runtime("out of memory");
-                }
-                b->times[b->peaks++] = t[best] + shift * dt;
+        if (state != OPEN) {
+            if (state == ARMED && v > upper) {
+                state = OPEN;
+                best = i;
+                fell = 0;
+            } else if (v < lower) {
+                state = ARMED;
             }
-            inside = 0;
-        } else if (inside == 2 && v > sign * env[best]) {
-            best = i;
+            continue;
         }
+        if (v > sign * env[best]) {
+            best = i;
+            fell = 0;
+        }
+        fell |= v < upper;
+        int closes = v < lower || i == to;
+        if (closes && fell && best >= first && best <= last)
+            add_peak(b, t, env, sign, best, dt);
+        if (closes)
+            state = ARMED;
     }
     fftw_free(env);
     if (b->peaks < 3) {

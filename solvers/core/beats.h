@@ -10,7 +10,10 @@
  * peaks (or troughs) of the smoothed envelope, one per excursion above 75%
  * (below 25%) of its range, found with hysteresis so that sub-peaks and
  * ripple do not count twice, and placed by a parabola through the three
- * samples around the extremum.  A fraction `edge` of the record at each
+ * samples around the extremum.  A beat counts when its peak lies in the
+ * part used and is seen whole: the rise through 75% before it and the fall
+ * back below it after it, which may lie in the edges left out (but for the
+ * filter's margin), and even where the record ends before the fall to 25%.  A fraction `edge` of the record at each
  * end, where the transform and the smoothing see the ends, is left out. */
 #ifndef CORE_BEATS_H
 #define CORE_BEATS_H
