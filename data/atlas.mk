@@ -59,14 +59,19 @@ endif
 atlas_done = $$(find $(ATLAS_DIR)/points -name '*.dat' -newer $(ATLAS_DIR)/started.stamp | wc -l)
 
 # A point: its run and the certificate's two runs (as for the cases'
-# matches), each a target, then the comparison with PM1 and one progress
-# line.  atlas-point reads the tip's beats and the amplitudes of s and
+# matches), each a target, then the comparison with PM1, refined until
+# certified, and one progress line.  atlas-point reads the tip's beats and the amplitudes of s and
 # alpha1.  The runs are intermediate files, under runs/.
 # make atlas makes the tables with ATLAS_TABLES_ONLY set: then a point
 # file is only an input, never remade, so that a point whose rerun failed
 # leaves the tables to say so (its file is stale) instead of stopping them.
 ATLAS_COLUMNS = s alpha1 tip
-SETTINGS += ATLAS_COLUMNS
+# A point whose runs disagree is made again at a tenth of every tolerance,
+# at most ATLAS_REFINEMENTS times (data/atlas-point.sh): from rtol 1e-10,
+# two take the certificate's CVODE run to 1e-15, the floor that
+# galerkin-integrate allows.
+ATLAS_REFINEMENTS = 2
+SETTINGS += ATLAS_COLUMNS ATLAS_REFINEMENTS
 atlas_run = $(call integrate,$<,columns='$(ATLAS_COLUMNS)' $1)
 ifeq ($(ATLAS_TABLES_ONLY),)
 $(ATLAS_DIR)/runs/%.run.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(call setting,ATLAS_COLUMNS)
@@ -76,9 +81,11 @@ $(ATLAS_DIR)/runs/%.tight.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integra
 $(ATLAS_DIR)/runs/%.second.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(call setting,ATLAS_COLUMNS) $(CERTIFICATE)
 	$(call atlas_run,$(CERTIFICATE_SECOND))
 $(ATLAS_DIR)/points/%.dat: $(ATLAS_DIR)/points/%.par $(ATLAS_DIR)/runs/%.run.dat \
-        $(ATLAS_DIR)/runs/%.tight.dat $(ATLAS_DIR)/runs/%.second.dat $(BIN)/atlas-point
-	@$(LAUNCH) $(BIN)/atlas-point -q -o $@ $< in=$(ATLAS_DIR)/runs/$*.run.dat \
-	    certify=$(ATLAS_DIR)/runs/$*.tight.dat$(comma)$(ATLAS_DIR)/runs/$*.second.dat
+        $(ATLAS_DIR)/runs/%.tight.dat $(ATLAS_DIR)/runs/%.second.dat $(BIN)/atlas-point \
+        data/atlas-point.sh $(call setting,ATLAS_REFINEMENTS)
+	@BIN=$(BIN) LAUNCH='$(LAUNCH)' COLUMNS='$(ATLAS_COLUMNS)' TIGHT='$(CERTIFICATE_TIGHT)' \
+	    SECOND='$(CERTIFICATE_SECOND)' REFINEMENTS=$(ATLAS_REFINEMENTS) \
+	    sh data/atlas-point.sh $@ $< $(ATLAS_DIR)/runs/$*
 	@echo "atlas $(ATLAS_NAME): $(atlas_done) of $(ATLAS_TODO), $*:" \
 	    $$(awk -f report/atlas-progress.awk $@)
 endif
@@ -161,7 +168,7 @@ ifneq ($(ATLAS_NAME),quick)
 -include data/atlas/quick/plan.d
 QUICK_ATLAS_INPUTS = params/atlas-quick.par $(ATLAS_FAMILY_FILES.quick) \
     $(addprefix $(BIN)/,atlas-plan atlas-point atlas-collect galerkin-integrate datum) \
-    report/make-atlas-report.sh report/atlas-findings.awk report/text/atlas-method.md figures/atlas.gp \
+    data/atlas-point.sh report/make-atlas-report.sh report/atlas-findings.awk report/text/atlas-method.md figures/atlas.gp \
     figures/style.gp $(HTML_PAGE) data/settings.dat
 report/atlas-quick.md report/atlas-quick.html &: $(QUICK_ATLAS_INPUTS)
 	@env -u MAKEFLAGS -u MAKELEVEL -u PROGRESS_FILE -u PROGRESS_TOTAL make --no-print-directory -j$(ATLAS_CORES) atlas ATLAS=quick \

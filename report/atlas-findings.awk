@@ -1,6 +1,7 @@
 # What one family table of an atlas shows, as Markdown bullets: where PM1's
 # beat period is within the near and the far band of the numerical one, per mass (runs of
-# neighbouring grid points), the largest difference, and which
+# neighbouring grid points), the largest difference, which points needed
+# tighter tolerances to be certified (data/atlas-point.sh), and which
 # uncertified points could lie on the other side of a band's edge.
 #   awk -v x=sigma -v near=0.01 -v far=0.1 -f report/atlas-findings.awk \
 #       data/atlas/NAME/FAMILY.dat
@@ -28,6 +29,10 @@ function runs(m, band,    i, s, open, first, last, out) {
     m = $(col["m"]); if (!(m in npt)) order[++nm] = m
     i = ++npt[m]; xs[m, i] = $(col[x])
     if ($(col["computed"]) != 1) { missing++; next }
+    if ($(col["rtol"]) != "NaN") {
+        rtol[++nrtol] = $(col["rtol"]); cert[nrtol] = $(col["certified"])
+        if (!base || rtol[nrtol] > base) base = rtol[nrtol]
+    }
     if ($(col["measured"]) != 1) { nobeat[m]++; nobeats++; next }
     r = $(col["tau_relative"]); rel[m, i] = r; measured++
     if (abs(r) < near) one++; else if (abs(r) < far) ten++; else beyond++
@@ -51,6 +56,13 @@ END {
         if (nobeat[m]) printf "; %d point%s without a beat", nobeat[m], (nobeat[m] > 1 ? "s" : "")
         print "."
     }
+    for (k = 1; k <= nrtol; k++)
+        if (rtol[k] < base) {
+            refined++; if (cert[k] == 1) refined_certified++
+            if (!finest || rtol[k] < finest) finest = rtol[k]
+        }
+    if (refined) printf "- %d point%s missed the certificate at rtol %s and %s made again at tighter tolerances, down to rtol %s: %d of them %s then certified (the table's rtol column gives each point's).\n", refined, (refined > 1 ? "s" : ""), fmt(base), (refined > 1 ? "were" : "was"), fmt(finest), refined_certified, (refined_certified == 1 ? "was" : "were")
+    else if (nrtol) printf "- Every computed point was certified at the atlas's own rtol %s, with no refinement.\n", fmt(base)
     if (uncert) {
         printf "- %d measured points are not certified: their period moved by %.2g to %.2g of itself under the certificate", uncert, uncert_lo, uncert_hi
         if (crossing) printf "; within that change of a band's edge, so that their band is uncertain: %s", crossing

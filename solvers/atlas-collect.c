@@ -33,7 +33,7 @@ static const char *const results[] = {
     "measured", "certified", "tau", "tau_pm1", "tau_relative",
     "p1max", "p1max_pm1", "p1max_relative", "p1min", "p1min_pm1",
     "p1min_relative", "p2max", "p2max_pm1", "p2max_relative", "p2min",
-    "p2min_pm1", "p2min_relative", "t_end", "tau_change"};
+    "p2min_pm1", "p2min_relative", "t_end", "tau_change", "rtol"};
 enum { RESULTS = sizeof results / sizeof results[0], COLUMNS = RESULTS + 4 };
 
 /* Why a point file is not a result, or NULL: it must be complete (a row

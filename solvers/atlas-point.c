@@ -15,7 +15,8 @@
  * integrator): each history measured the same way; the point is
  * certified when every run agrees on whether it beats, tau moves by at
  * most tau_tolerance x tau and each amplitude extreme by at most
- * tau_tolerance x the largest.
+ * tau_tolerance x the largest.  The run's rtol (its result) is recorded:
+ * data/atlas-point.sh refines the runs of a point that is not certified.
  */
 #include <math.h>
 #include <stdio.h>
@@ -54,7 +55,7 @@ struct measurement {
     int measured;       /* three or more beat peaks */
     char why[512];      /* else why not */
     int periods;
-    double tau, spread, t_end;
+    double tau, spread, t_end, rtol;
     double extreme[EXTREMES];
 };
 
@@ -68,6 +69,8 @@ static void measure(const struct params *p, const char *path,
     table_uniform_step(t, tc); /* before the amplitudes, which assume it */
     *r = (struct measurement){.path = path,
                               .t_end = table_at(t, t->nrow - 1, tc)};
+    if (!table_result(t, "rtol", &r->rtol))
+        r->rtol = NAN; /* a history not from galerkin-integrate */
     if (cycle_amplitudes(s, t->nrow, &r->extreme[P1MIN], &r->extreme[P1MAX]) < 2 ||
         cycle_amplitudes(a, t->nrow, &r->extreme[P2MIN], &r->extreme[P2MAX]) < 2)
         die_input("%s: no complete cycle of s or alpha1: the run is too "
@@ -143,6 +146,8 @@ int main(int argc, char **argv)
     out_result(o, "measured", run.measured);
     out_result(o, "pm1_beats", pm1_beats);
     out_result(o, "t_end", run.t_end);
+    if (!isnan(run.rtol))
+        out_result(o, "rtol", run.rtol);
     if (run.measured) {
         out_result(o, "tau", run.tau);
         out_result(o, "tau_spread", run.spread);

@@ -215,6 +215,7 @@ int main(int argc, char **argv)
 
     w.o = out_open(cli.output);
     out_begin(w.o, "galerkin-integrate", p);
+    out_result(w.o, "rtol", o.rtol); /* rtol x tolerance_scale */
     if (model == MODEL_NM1)
         out_result(w.o, "omega1_onemode", g.omega1);
     out_columns(w.o, line);

@@ -4,7 +4,8 @@
 # fem-frequencies, untouched files on a rerun), bad grid keys (exit 2,
 # naming file, line and key, nothing written), the point measurement on
 # a closed-form beating signal, and the collector, which reports a
-# missing point as a row instead of dropping it.
+# missing point as a row instead of dropping it, and the refinement of a
+# point that misses its certificate (data/atlas-point.sh).
 SUITE=atlas
 . tests/lib.sh
 BIN_ABS=$(cd "$BIN" && pwd)
@@ -198,3 +199,29 @@ grep -q '^# no beat within t_end = 239.91: only 0 complete beats in t = \[15.9, 
 [ $rc -eq 2 ] && grep -q "certifies nothing" "$dir/err" && [ ! -e "$dir/pt5.dat" ] &&
     pass "point: a certificate run that is the run itself is refused" ||
     fail "point certify=in: status $rc: $(cat "$dir/err")"
+# The refinement (data/atlas-point.sh): a certified point keeps its rtol; a
+# point that misses its certificate is made again at a tenth of every
+# tolerance, REFINEMENTS times at most, and records the rtol of the runs
+# it kept; the refined runs are removed.  A tau_tolerance of 1e-15 (below
+# what any run can reach) forces both refinements.
+refine() { # POINT-FILE: its three runs, then data/atlas-point.sh
+    mkdir -p "$dir/r"
+    r=$dir/r/$(basename "$1" .par)
+    "$BIN/galerkin-integrate" -q -o "$r.run.dat" "$1" columns='s alpha1 tip' &&
+        "$BIN/galerkin-integrate" -q -o "$r.tight.dat" "$1" columns='s alpha1 tip' tolerance_scale=0.01 &&
+        "$BIN/galerkin-integrate" -q -o "$r.second.dat" "$1" columns='s alpha1 tip' method=adams tolerance_scale=0.001 &&
+        BIN=$BIN LAUNCH= COLUMNS='s alpha1 tip' TIGHT=tolerance_scale=0.01 SECOND='method=adams tolerance_scale=0.001' \
+            REFINEMENTS=2 sh data/atlas-point.sh "$dir/r/out.dat" "$1" "$r"
+}
+sed 's/^t_end = .*/t_end = 1200/' "$dir/x/points/pm1-sigma-beam/nm1/m1_sigma0.par" > "$dir/ok.par"
+refine "$dir/ok.par" 2>"$dir/err"
+[ "$("$BIN/datum" "$dir/r/out.dat" '#certified')" = 1 ] && [ "$("$BIN/datum" "$dir/r/out.dat" '#rtol')" = 1e-10 ] &&
+    pass "refinement: a point certified at its own tolerance keeps rtol 1e-10" ||
+    fail "refinement, certified point: $(cat "$dir/err"; grep 'certified\|rtol' "$dir/r/out.dat")"
+sed 's/^rtol = .*/&\ntau_tolerance = 1e-15/' "$dir/ok.par" > "$dir/strict.par"
+refine "$dir/strict.par" 2>"$dir/err"
+[ "$("$BIN/datum" "$dir/r/out.dat" '#certified')" = 0 ] &&
+    awk '$2 == "result" && $3 == "rtol" { ok = $5 > 0.99e-12 && $5 < 1.01e-12 } END { exit !ok }' "$dir/r/out.dat" &&
+    [ -z "$(ls "$dir/r" | grep 'refined\|\.try')" ] &&
+    pass "refinement: a point never certified is refined twice, to rtol 1e-12, and says it is not certified; no refined run or temporary is left" ||
+    fail "refinement, strict point: $(cat "$dir/err"; grep 'certified\|rtol' "$dir/r/out.dat"; ls "$dir/r")"
