@@ -66,12 +66,12 @@ atlas_done = $$(find $(ATLAS_DIR)/points -name '*.dat' -newer $(ATLAS_DIR)/start
 # file is only an input, never remade, so that a point whose rerun failed
 # leaves the tables to say so (its file is stale) instead of stopping them.
 ATLAS_COLUMNS = s alpha1 tip
-# A point whose runs disagree is made again at a tenth of every tolerance,
-# at most ATLAS_REFINEMENTS times (data/atlas-point.sh): from rtol 1e-10,
-# two take the certificate's CVODE run to 1e-15, the floor that
-# galerkin-integrate allows.
-ATLAS_REFINEMENTS = 2
-SETTINGS += ATLAS_COLUMNS ATLAS_REFINEMENTS
+# A point whose runs disagree is made again at a tenth of every tolerance
+# while its run's rtol stays above ATLAS_RTOL_FLOOR, the least that
+# galerkin-integrate takes, to which the certificate's runs are clamped
+# (data/atlas-point.sh).
+ATLAS_RTOL_FLOOR = 1e-15
+SETTINGS += ATLAS_COLUMNS ATLAS_RTOL_FLOOR
 atlas_run = $(call integrate,$<,columns='$(ATLAS_COLUMNS)' $1)
 ifeq ($(ATLAS_TABLES_ONLY),)
 $(ATLAS_DIR)/runs/%.run.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(call setting,ATLAS_COLUMNS)
@@ -82,9 +82,9 @@ $(ATLAS_DIR)/runs/%.second.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integr
 	$(call atlas_run,$(CERTIFICATE_SECOND))
 $(ATLAS_DIR)/points/%.dat: $(ATLAS_DIR)/points/%.par $(ATLAS_DIR)/runs/%.run.dat \
         $(ATLAS_DIR)/runs/%.tight.dat $(ATLAS_DIR)/runs/%.second.dat $(BIN)/atlas-point \
-        data/atlas-point.sh $(call setting,ATLAS_REFINEMENTS)
+        data/atlas-point.sh $(call setting,ATLAS_RTOL_FLOOR)
 	@BIN=$(BIN) LAUNCH='$(LAUNCH)' COLUMNS='$(ATLAS_COLUMNS)' TIGHT='$(CERTIFICATE_TIGHT)' \
-	    SECOND='$(CERTIFICATE_SECOND)' REFINEMENTS=$(ATLAS_REFINEMENTS) \
+	    SECOND='$(CERTIFICATE_SECOND)' FLOOR=$(ATLAS_RTOL_FLOOR) \
 	    sh data/atlas-point.sh $@ $< $(ATLAS_DIR)/runs/$*
 	@echo "atlas $(ATLAS_NAME): $(atlas_done) of $(ATLAS_TODO), $*:" \
 	    $$(awk -f report/atlas-progress.awk $@)
@@ -149,7 +149,7 @@ atlas-locked:
 	          printf "atlas $(ATLAS_NAME): %d points, estimated %.0f core-seconds (%.0f s on %d cores)\n", n, c, c / $(ATLAS_CORES), $(ATLAS_CORES) }' \
 	    $(ATLAS_DIR)/plan.dat
 	@touch $(ATLAS_DIR)/started.stamp
-	+@todo=$$($(atlas_make) -n atlas-points ATLAS_COUNT=1 | grep -c '/atlas-point -q -o '); \
+	+@todo=$$($(atlas_make) -n atlas-points ATLAS_COUNT=1 | grep -c ' data/atlas-point.sh '); \
 	echo "atlas $(ATLAS_NAME): $$todo points to compute"; \
 	$(atlas_make) -k atlas-points ATLAS_TODO=$$todo; status=$$?; \
 	$(atlas_make) atlas-tables ATLAS_TABLES_ONLY=1 || status=1; \

@@ -108,9 +108,9 @@ histories: $(foreach c,$(CASES),$(call case_data,$c)) \
 # certificate's tolerance scales, the readings' spans and the atlas's bands.
 scale_of = $(patsubst tolerance_scale=%,%,$(filter tolerance_scale=%,$1))
 SETTINGS_DATA = CERTIFICATE_TIGHT CERTIFICATE_SECOND READING_PERIODS $(foreach c,$(CASES),READING_PERIODS_$c) \
-                ATLAS_CLOSE ATLAS_FAR ATLAS_REFINEMENTS
+                ATLAS_CLOSE ATLAS_FAR ATLAS_RTOL_FLOOR
 data/settings.dat: data/settings.sh $(foreach v,$(SETTINGS_DATA),$(call setting,$v))
 	$(call markdown,data/settings.sh certificate_tight_scale=$(call scale_of,$(CERTIFICATE_TIGHT)) \
 	    certificate_second_scale=$(call scale_of,$(CERTIFICATE_SECOND)) reading_periods=$(READING_PERIODS) \
 	    $(foreach c,$(CASES),reading_periods_$c=$(or $(READING_PERIODS_$c),$(READING_PERIODS))) \
-	    atlas_close=$(ATLAS_CLOSE) atlas_far=$(ATLAS_FAR) atlas_refinements=$(ATLAS_REFINEMENTS))
+	    atlas_close=$(ATLAS_CLOSE) atlas_far=$(ATLAS_FAR) atlas_rtol_floor=$(ATLAS_RTOL_FLOOR))

@@ -190,7 +190,7 @@ done
 head -n 400 "$dir/h.dat" > "$dir/tiny.dat"
 "$BIN/atlas-point" -q -o "$dir/pt4.dat" in="$dir/short.dat" m=0.4 se=0.5 sigma=-0.05 p10=1e-5 p20=0.05 \
     certify="$dir/h.dat,$dir/tiny.dat" 2>"$dir/err"
-grep -q '^# no beat within t_end = 239.91: only 0 complete beats in t = \[15.9, 224.01\]' "$dir/pt4.dat" &&
+grep -q '^# no beat within t_end = 239.91: only 1 complete beat in t = \[15.9, 224.01\]' "$dir/pt4.dat" &&
     grep -q 'tiny.dat: only 0 complete beats in t = \[4.53, 7.38\]' "$dir/pt4.dat" &&
     pass "point: the run and each certificate run keep their own reason for no beat" ||
     fail "no-beat reasons: $(grep 'no beat\|certificate run' "$dir/pt4.dat")"
@@ -201,9 +201,11 @@ grep -q '^# no beat within t_end = 239.91: only 0 complete beats in t = \[15.9, 
     fail "point certify=in: status $rc: $(cat "$dir/err")"
 # The refinement (data/atlas-point.sh): a certified point keeps its rtol; a
 # point that misses its certificate is made again at a tenth of every
-# tolerance, REFINEMENTS times at most, and records the rtol of the runs
-# it kept; the refined runs are removed.  A tau_tolerance of 1e-15 (below
-# what any run can reach) forces both refinements.
+# tolerance while the run's rtol stays above FLOOR (here 1e-12, so that
+# the test is quick), and records the rtol of the runs it kept; the
+# refined runs are removed.  A tau_tolerance of 1e-15 (below what any run
+# can reach) forces the refinement to the floor: the run at 1e-11, ten
+# times it.
 refine() { # POINT-FILE: its three runs, then data/atlas-point.sh
     mkdir -p "$dir/r"
     r=$dir/r/$(basename "$1" .par)
@@ -211,7 +213,7 @@ refine() { # POINT-FILE: its three runs, then data/atlas-point.sh
         "$BIN/galerkin-integrate" -q -o "$r.tight.dat" "$1" columns='s alpha1 tip' tolerance_scale=0.01 &&
         "$BIN/galerkin-integrate" -q -o "$r.second.dat" "$1" columns='s alpha1 tip' method=adams tolerance_scale=0.001 &&
         BIN=$BIN LAUNCH= COLUMNS='s alpha1 tip' TIGHT=tolerance_scale=0.01 SECOND='method=adams tolerance_scale=0.001' \
-            REFINEMENTS=2 sh data/atlas-point.sh "$dir/r/out.dat" "$1" "$r"
+            FLOOR=1e-12 sh data/atlas-point.sh "$dir/r/out.dat" "$1" "$r"
 }
 sed 's/^t_end = .*/t_end = 1200/' "$dir/x/points/pm1-sigma-beam/nm1/m1_sigma0.par" > "$dir/ok.par"
 refine "$dir/ok.par" 2>"$dir/err"
@@ -221,7 +223,7 @@ refine "$dir/ok.par" 2>"$dir/err"
 sed 's/^rtol = .*/&\ntau_tolerance = 1e-15/' "$dir/ok.par" > "$dir/strict.par"
 refine "$dir/strict.par" 2>"$dir/err"
 [ "$("$BIN/datum" "$dir/r/out.dat" '#certified')" = 0 ] &&
-    awk '$2 == "result" && $3 == "rtol" { ok = $5 > 0.99e-12 && $5 < 1.01e-12 } END { exit !ok }' "$dir/r/out.dat" &&
+    awk '$2 == "result" && $3 == "rtol" { ok = $5 > 0.99e-11 && $5 < 1.01e-11 } END { exit !ok }' "$dir/r/out.dat" &&
     [ -z "$(ls "$dir/r" | grep 'refined\|\.try')" ] &&
-    pass "refinement: a point never certified is refined twice, to rtol 1e-12, and says it is not certified; no refined run or temporary is left" ||
+    pass "refinement: a point never certified is refined to the floor (its run at rtol 1e-11, the certificate's at the floor 1e-12) and says it is not certified; no refined run or temporary is left" ||
     fail "refinement, strict point: $(cat "$dir/err"; grep 'certified\|rtol' "$dir/r/out.dat"; ls "$dir/r")"

@@ -80,6 +80,9 @@ cp params/pm1-sigma-beam.par "$T/fam.par"
 clean() { rm -rf data/atlas/stale data/atlas/stale.lock figures/atlas/stale report/atlas-stale.md report/atlas-stale.html; }
 clean
 if make --no-print-directory atlas ATLAS="$T/atlas-stale.par" >"$T/out" 2>&1; then
+    grep -q "atlas stale: 2 points to compute" "$T/out" && grep -q "atlas stale: 2 of 2, " "$T/out" &&
+        pass "make atlas counts the points it is to compute, and each one as it is done" ||
+        fail "the count of points: $(grep 'to compute\| of ' "$T/out")"
     grep -q "$T/fam.par" data/atlas/stale/plan.d &&
         pass "an indented families line with a comment: the plan depends on the family file (plan.d)" ||
         fail "plan.d: $(cat data/atlas/stale/plan.d 2>&1)"
