@@ -15,10 +15,17 @@ continuum_match = $(if $(filter $(call native,$1),$2-$3),data/$1-match.dat,$(if 
 $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),$(foreach n,$(CONTINUUM_EXTRA),$(eval \
     $(call reading_rules,$c,$m-$n,data/continuum/runs/$c-$m-$n,data/continuum/$c-$m-$n-match.dat)))))
 
-# $(call continuum_table,CASE,MODEL): the table of one case and model.
+# $(call continuum_table,CASE,MODEL): the table of one case and model,
+# which also says whether the paper's mode count (NM4) is within
+# CONTINUUM_NEAR of the limit.
+CONTINUUM_PAPER_MODES = 4
+CONTINUUM_NEAR = 0.01
+SETTINGS += CONTINUUM_PAPER_MODES CONTINUUM_NEAR
 define continuum_table
-data/continuum/$1-$2.dat: data/continuum.sh $(foreach n,$(CONTINUUM_MODES),$(call continuum_match,$1,$2,$n))
-	$$(call markdown,data/continuum.sh $1 $2 $(foreach n,$(CONTINUUM_MODES),$n=$(call continuum_match,$1,$2,$n)))
+data/continuum/$1-$2.dat: data/continuum.sh $(foreach n,$(CONTINUUM_MODES),$(call continuum_match,$1,$2,$n)) \
+        $(call setting,CONTINUUM_PAPER_MODES) $(call setting,CONTINUUM_NEAR)
+	$$(call markdown,data/continuum.sh $1 $2 $(CONTINUUM_PAPER_MODES) $(CONTINUUM_NEAR) \
+	    $(foreach n,$(CONTINUUM_MODES),$n=$(call continuum_match,$1,$2,$n)))
 endef
 $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),$(eval $(call continuum_table,$c,$m))))
 CONTINUUM_DATA = $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),data/continuum/$c-$m.dat))
@@ -29,14 +36,9 @@ figures/continuum/%.png: figures/continuum.gp figures/style.gp $(foreach m,$(CON
 figures/continuum/%.pdf: figures/continuum.gp figures/style.gp $(foreach m,$(CONTINUUM_MODELS),data/continuum/%-$m.dat)
 	$(call continuum_plot,pdf)
 
-# The cost first: each run of N modes costs about (N / 8)^2 times the
-# N = 8 reading's, from the last build's step times (build/steps.log).
+# The cost first (data/continuum-cost.awk), from the last build's times.
 continuum:
-	@awk -v modes='$(CONTINUUM_EXTRA)' '$$2 ~ /-reading-(nm|lagrangian|arclength)-8(-tight|-second)?\.dat$$/ { t[$$2] = $$3 } \
-	    END { n = split(modes, m, " "); for (k in t) for (i = 1; i <= n; i++) s += t[k] * (m[i] / 8) ^ 2; \
-	          if (s) printf "continuum: N = $(CONTINUUM_EXTRA) runs, estimated %.0f core-seconds (from the N = 8 runs in build/steps.log)\n", s; \
-	          else print "continuum: no N = 8 run times in build/steps.log yet; the runs of N = $(CONTINUUM_EXTRA) cost about (N / 8)^2 times theirs" }' \
-	    build/steps.log 2>/dev/null || :
+	@awk -v modes='$(CONTINUUM_EXTRA)' -v cores=$(ATLAS_CORES) -f data/continuum-cost.awk build/steps.log 2>/dev/null || :
 	+@$(MAKE) --no-print-directory continuum-tables
 continuum-tables: $(CONTINUUM_DATA) $(foreach c,$(CASES),figures/continuum/$c.png figures/continuum/$c.pdf)
 

@@ -11,8 +11,10 @@
 # asymptotic = 0 where the differences do not shrink geometrically with a
 # constant sign: the extrapolation is then not in its asymptotic range and
 # the limit is only the last value.
-# Usage: sh data/continuum.sh CASE MODEL N=MATCH... > data/continuum/CASE-MODEL.dat
-case=$1 model=$2; shift 2
+# paper_relative is the beat period at PAPER modes (the paper's NM4)
+# relative to the limit, and paper_near whether it is within NEAR of it.
+# Usage: sh data/continuum.sh CASE MODEL PAPER NEAR N=MATCH... > data/continuum/CASE-MODEL.dat
+case=$1 model=$2 paper=$3 near=$4; shift 4
 DATUM=${BIN:-bin}/datum
 echo "# continuum (data/continuum.sh): case $case, model $model, the beat period and matched sigma against the modes N"
 for arg; do echo "# N = ${arg%%=*}: ${arg#*=}"; done
@@ -23,7 +25,7 @@ for arg; do echo "# N = ${arg%%=*}: ${arg#*=}"; done
         echo "${arg%%=*} $("$DATUM" "$m" '#tau_measured') $("$DATUM" "$m" '#sigma') $("$DATUM" "$m" '#tau_change') $("$DATUM" "$m" '#certified')"
     done
 } > "${TMPDIR:-/tmp}/continuum.$$"
-awk 'NR == 1 { next }
+awk -v paper="$paper" -v near="$near" 'NR == 1 { next }
     { n++; N[n] = $1; t[n] = $2; s[n] = $3; c[n] = $4; cert[n] = $5 }
     function extrapolate(v, k,    d1, d2, r) {   # over k-2, k-1, k
         d1 = v[k - 1] - v[k - 2]; d2 = v[k] - v[k - 1]
@@ -44,8 +46,13 @@ awk 'NR == 1 { next }
         printf "# result sigma_limit = %.17g\n# result sigma_limit_error = %.17g\n", sl, se
         printf "# result order = %.17g\n# result asymptotic = %d\n", to, ta
         printf "# result predicted_tau = %.17g\n# result predicted_error = %.17g\n# result prediction_holds = %d\n", pred, perr, held
+        for (i = 1; i <= n; i++) if (N[i] == paper) tp = t[i]
+        if (tp == "") { print "continuum.sh: no row for the paper'"'"'s N = " paper > "/dev/stderr"; exit 2 }
+        rel = (tp - tl) / tl
+        printf "# result paper_modes = %d\n# result paper_relative = %.17g\n", paper, rel
+        printf "# result near = %.17g\n# result paper_near = %d\n", near, (rel < 0 ? -rel : rel) <= near
         all = 1; for (i = 1; i <= n; i++) all = all && cert[i] == 1
         printf "# result certified = %d\n", all
-    }' "${TMPDIR:-/tmp}/continuum.$$"
+    }' "${TMPDIR:-/tmp}/continuum.$$" || { rm -f "${TMPDIR:-/tmp}/continuum.$$"; exit 2; }
 cat "${TMPDIR:-/tmp}/continuum.$$"
 rm -f "${TMPDIR:-/tmp}/continuum.$$"

@@ -7,32 +7,30 @@ set -e
 . report/lookup.sh
 echo "## The continuum limit"
 echo
-missing=
-for c; do for m in nm lagrangian arclength; do [ -f "data/continuum/$c-$m.dat" ] || missing=yes; done; done
-if [ -n "$missing" ]; then
+if ! continuum_built "$@"; then
     "$DATUM" -t report/text/continuum-absent.md
     exit 0
 fi
 "$DATUM" -t report/text/continuum.md
 echo
-echo "| case | model | modes | beat period at each N | limit | order | in range | check | sigma limit | published | fits |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|"
+paper=$(value "data/continuum/$1-nm.dat" '#paper_modes')
+echo "| case | model | modes | beat period at each N | limit | order | in range | check | N = $paper from the limit | sigma limit | published | fits |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 for c; do
     pub=$(published "data/$c-match.dat" '#sigma')
-    tol=$(value tests/published.tsv tolerance "file=data/$c-match.dat&column=#sigma")
-    for m in nm lagrangian arclength; do
+    for m in $CONTINUUM_MODELS; do
         f=data/continuum/$c-$m.dat
         modes=$(awk '!/^#/ && $1 != "N" { printf "%s%s", sep, $1; sep = ", " }' "$f")
         taus=$(awk '!/^#/ && $1 != "N" { printf "%s%.6g", sep, $2; sep = ", " }' "$f")
         limit=$(echo "{{ $f:#tau_limit | %.6g }} +- {{ $f:#tau_limit_error | %.2g }}" | "$DATUM" -t -)
         sigma=$(echo "{{ $f:#sigma_limit | %.6f }} +- {{ $f:#sigma_limit_error | %.1g }}" | "$DATUM" -t -)
         # A limit outside the asymptotic range is only the last value: no fit.
-        fits=$(echo "{{ abs($f:#sigma_limit - tests/published.tsv:published:file=data/$c-match.dat&column=#sigma) <= tests/published.tsv:tolerance:file=data/$c-match.dat&column=#sigma + $f:#sigma_limit_error ? yes : }}" | "$DATUM" -t -)
-        [ "$(value "$f" '#asymptotic')" = 1 ] || fits="not a limit"
+        fits=$(continuum_fits "$c" "$m")
+        near=$(echo "{{ 100 * $f:#paper_relative | %+.2g }}% ({{ $f:#paper_near > 0 ? within : not within }} {{ 100 * $f:#near | %g }}%)" | "$DATUM" -t -)
         order=$(echo "{{ $f:#asymptotic > 0 ? {{ORDER}} : - }}" | sed "s/{{ORDER}}/$(printf '%.2g' "$(value "$f" '#order')")/" | "$DATUM" -t -)
         inrange=$(echo "{{ $f:#asymptotic > 0 ? yes : no }}" | "$DATUM" -t -)
         check=$(echo "{{ $f:#prediction_holds > 0 ? holds : fails }}" | "$DATUM" -t -)
-        echo "| $c | $m | $modes | $taus | $limit | $order | $inrange | $check | $sigma | $pub | $fits |"
+        echo "| $c | $m | $modes | $taus | $limit | $order | $inrange | $check | $near | $sigma | $pub | $fits |"
     done
 done
 echo

@@ -22,3 +22,18 @@ energy() {
     elif v=$(value "$1" '#energy_variation' 2>/dev/null); then printf 'not conserved (varies %.2g)' "$v"
     else printf '-'; fi
 }
+# continuum_fits CASE MODEL: whether the published sigma of the case fits
+# the model's continuum limit (data/continuum/CASE-MODEL.dat): "yes" when
+# it lies within its printed tolerance and the limit's error of the limit's
+# sigma, nothing when not, "not a limit" when the extrapolation is not in
+# its asymptotic range (the limit is then only the last value).
+continuum_fits() {
+    f=data/continuum/$1-$2.dat
+    if [ "$(value "$f" '#asymptotic')" != 1 ]; then echo "not a limit"; return; fi
+    echo "{{ abs($f:#sigma_limit - tests/published.tsv:published:file=data/$1-match.dat&column=#sigma) <= tests/published.tsv:tolerance:file=data/$1-match.dat&column=#sigma + $f:#sigma_limit_error ? yes : }}" | "$DATUM" -t -
+}
+# continuum_built CASE...: whether every table of the study exists.
+continuum_built() {
+    for c; do for m in $CONTINUUM_MODELS; do [ -f "data/continuum/$c-$m.dat" ] || return 1; done; done
+}
+CONTINUUM_MODELS="nm lagrangian arclength"

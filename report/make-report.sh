@@ -38,8 +38,15 @@ echo
 # Each figure's judgement, filled once: the summary counts its verdicts.
 judged=$(mktemp -d)
 trap 'rm -rf "$judged"' EXIT
+# A figure of a case of the continuum study also has its verdict restated
+# against the limit.
+continuum_cases="fig14-15 fig16-17 fig02-03 fig04-05"
 rows report/figures.tsv | while IFS=$us read -r fig inputs caption; do
     fill "report/judgements/$fig.md" > "$judged/$fig.md"
+    case=$(echo "$inputs" | sed -n 's|^params/\([^ ]*\)\.par.*|\1|p')
+    case " $continuum_cases " in
+    *" $case "*) { echo; sh report/continuum-verdict.sh "$case"; } >> "$judged/$fig.md";;
+    esac
 done
 verdict_of() { sed -n 's/^\*\*Verdict: \([a-z ]*\)\*\*.*/\1/p' "$judged/$1.md"; }
 
@@ -185,7 +192,7 @@ fill report/text/beyond.md
 echo
 sh report/atlas-section.sh
 echo
-sh report/continuum-section.sh fig14-15 fig16-17 fig02-03 fig04-05
+sh report/continuum-section.sh $continuum_cases
 echo
 echo "## Environment"
 echo

@@ -50,7 +50,7 @@ report/report.md: report/make-report.sh report/lookup.sh report/figures.tsv repo
                   data/figure-facts.dat \
                   $(foreach f,$(FIGURES),figures/$f.png figures/$f.pdf) $(READING_DATA) \
                   $(foreach c,$(CASES),$(call case_data,$c)) $(REPORT_ATLAS).md $(REPORT_ATLAS).html \
-                  report/continuum-section.sh $(REPORT_CONTINUUM)
+                  report/continuum-section.sh report/continuum-verdict.sh $(REPORT_CONTINUUM)
 	$(call markdown,report/make-report.sh)
 report/report.html: report/report.md $(HTML_PAGE)
 	$(call html_page,Reproduction report)

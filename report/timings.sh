@@ -28,3 +28,18 @@ while read -r l n s top at; do
     esac
     echo "| $l | $what | $n | $s | $top (\`$at\`) |"
 done
+echo
+echo "By part of the pipeline (each target's latest time, summed):"
+echo
+echo "| part | targets | seconds |"
+echo "|---|---|---|"
+awk '{ last[$2] = $3 }
+    END { for (t in last) {
+              if (t ~ /^data\/continuum\//) p = "the continuum study (make continuum)"
+              else if (t ~ /^(data|figures)\/atlas\/|^report\/atlas/) p = "the atlases (make atlas, the report'"'"'s quick atlas)"
+              else if (t ~ /-reading-/) p = "the candidate readings"
+              else if (t ~ /^(build|bin)\//) p = "the programs and CVODE"
+              else p = "the cases, sweeps, figures and report"
+              n[p]++; s[p] += last[t] }
+          for (p in n) printf "%s\t%d\t%.1f\n", p, n[p], s[p] }' "$log" | sort -t "$(printf '\t')" -k3 -n -r |
+while IFS="$(printf '\t')" read -r p n s; do echo "| $p | $n | $s |"; done

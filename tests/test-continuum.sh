@@ -15,7 +15,7 @@ for n in 1 2 4 8 16; do
     match $n "$(awk -v n=$n 'BEGIN { printf "%.17g", 100 + 30 / (n * n) }')" "$(awk -v n=$n 'BEGIN { printf "%.17g", -0.001 - 0.01 / (n * n) }')"
 done
 args=$(for n in 1 2 4 8 16; do printf ' %s=%s' $n "$dir/m$n.dat"; done)
-sh data/continuum.sh test nm $args > "$dir/t.dat"
+sh data/continuum.sh test nm 4 0.01 $args > "$dir/t.dat"
 r() { "$BIN/datum" "$dir/t.dat" "#$1"; }
 awk -v l="$(r tau_limit)" -v o="$(r order)" -v p="$(r predicted_tau)" -v s="$(r sigma_limit)" \
     'BEGIN { exit !(l - 100 < 1e-12 && 100 - l < 1e-12 && o - 2 < 1e-12 && 2 - o < 1e-12 &&
@@ -23,8 +23,15 @@ awk -v l="$(r tau_limit)" -v o="$(r order)" -v p="$(r predicted_tau)" -v s="$(r 
     [ "$(r asymptotic)" = 1 ] && [ "$(r prediction_holds)" = 1 ] &&
     pass "tau_N = 100 + 30/N^2: limit $(r tau_limit), order $(r order), N = 16 predicted as $(r predicted_tau)" ||
     fail "power law: limit $(r tau_limit), order $(r order), predicted $(r predicted_tau), sigma $(r sigma_limit)"
+awk -v r="$(r paper_relative)" 'BEGIN { e = 30 / 16 / 100; exit !(r - e < 1e-14 && e - r < 1e-14) }' &&
+    [ "$(r paper_near)" = 0 ] && [ "$(r paper_modes)" = 4 ] &&
+    pass "N = 4 is 30/16/100 = 1.9% from the limit ($(r paper_relative)): not within 1%" ||
+    fail "paper's N: relative $(r paper_relative), near $(r paper_near)"
+sh data/continuum.sh test nm 3 0.01 $args > "$dir/t.dat" 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "no row for the paper's N = 3" "$dir/err" &&
+    pass "a paper's N that is not among the rows exits 2 naming it" || fail "missing paper's N: $rc $(cat "$dir/err")"
 match 16 100.6 -0.00104
-sh data/continuum.sh test nm $args > "$dir/t.dat"
+sh data/continuum.sh test nm 4 0.01 $args > "$dir/t.dat"
 [ "$(r asymptotic)" = 0 ] && awk -v l="$(r tau_limit)" 'BEGIN { exit !(l == 100.6) }' &&
     pass "differences that change sign: not in the asymptotic range, the limit is the last value" ||
     fail "sign change: asymptotic $(r asymptotic), limit $(r tau_limit)"
