@@ -5,14 +5,19 @@
 # own, for its native model); larger N are runs of their own, here.
 # make continuum builds the tables (data/continuum/CASE-MODEL.dat) and
 # their figures; make figures and report do not.
+# CONTINUUM_MODES_CASE, where set, is that case's own list: Figures 14-15,
+# whose verdict rests on four modes and whose limits are in range at
+# N = 16, go on to N = 32, the check of the extrapolation from N <= 16.
 CONTINUUM_MODELS = nm lagrangian arclength
 CONTINUUM_MODES = 1 2 4 8 16
+CONTINUUM_MODES_fig14-15 = 1 2 4 8 16 32
 READING_MODES = 1 2 4 8
-CONTINUUM_EXTRA = $(filter-out $(READING_MODES),$(CONTINUUM_MODES))
+continuum_modes = $(or $(CONTINUUM_MODES_$1),$(CONTINUUM_MODES))
+continuum_extra = $(filter-out $(READING_MODES),$(call continuum_modes,$1))
 # $(call continuum_match,CASE,MODEL,N): the match of that run.
 continuum_match = $(if $(filter $(call native,$1),$2-$3),data/$1-match.dat,$(if \
     $(filter $3,$(READING_MODES)),data/$1-reading-$2-$3-match.dat,data/continuum/$1-$2-$3-match.dat))
-$(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),$(foreach n,$(CONTINUUM_EXTRA),$(eval \
+$(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),$(foreach n,$(call continuum_extra,$c),$(eval \
     $(call reading_rules,$c,$m-$n,data/continuum/runs/$c-$m-$n,data/continuum/$c-$m-$n-match.dat)))))
 
 # $(call continuum_table,CASE,MODEL): the table of one case and model,
@@ -22,10 +27,10 @@ CONTINUUM_PAPER_MODES = 4
 CONTINUUM_NEAR = 0.01
 SETTINGS += CONTINUUM_PAPER_MODES CONTINUUM_NEAR
 define continuum_table
-data/continuum/$1-$2.dat: data/continuum.sh $(foreach n,$(CONTINUUM_MODES),$(call continuum_match,$1,$2,$n)) \
+data/continuum/$1-$2.dat: data/continuum.sh $(foreach n,$(call continuum_modes,$1),$(call continuum_match,$1,$2,$n)) \
         $(call setting,CONTINUUM_PAPER_MODES) $(call setting,CONTINUUM_NEAR)
 	$$(call markdown,data/continuum.sh $1 $2 $(CONTINUUM_PAPER_MODES) $(CONTINUUM_NEAR) \
-	    $(foreach n,$(CONTINUUM_MODES),$n=$(call continuum_match,$1,$2,$n)))
+	    $(foreach n,$(call continuum_modes,$1),$n=$(call continuum_match,$1,$2,$n)))
 endef
 $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),$(eval $(call continuum_table,$c,$m))))
 CONTINUUM_DATA = $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),data/continuum/$c-$m.dat))
@@ -38,7 +43,8 @@ figures/continuum/%.pdf: figures/continuum.gp figures/style.gp $(foreach m,$(CON
 
 # The cost first (data/continuum-cost.awk), from the last build's times.
 continuum:
-	@awk -v modes='$(CONTINUUM_EXTRA)' -v cores=$(ATLAS_CORES) -f data/continuum-cost.awk build/steps.log 2>/dev/null || :
+	@awk -v plan='$(foreach c,$(CASES),$c:$(subst $() ,$(comma),$(call continuum_extra,$c)))' -v cores=$(ATLAS_CORES) \
+	    -f data/continuum-cost.awk build/steps.log 2>/dev/null || :
 	+@$(MAKE) --no-print-directory continuum-tables
 continuum-tables: $(CONTINUUM_DATA) $(foreach c,$(CASES),figures/continuum/$c.png figures/continuum/$c.pdf)
 
