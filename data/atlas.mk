@@ -60,18 +60,13 @@ atlas_done = $$(find $(ATLAS_DIR)/points -name '*.dat' -newer $(ATLAS_DIR)/start
 
 # A point: its run and the certificate's two runs (as for the cases'
 # matches), each a target, then the comparison with PM1, refined until
-# certified, and one progress line.  atlas-point reads the tip's beats and the amplitudes of s and
+# certified (data/cases.mk's certified), and one progress line.  atlas-point reads the tip's beats and the amplitudes of s and
 # alpha1.  The runs are intermediate files, under runs/.
 # make atlas makes the tables with ATLAS_TABLES_ONLY set: then a point
 # file is only an input, never remade, so that a point whose rerun failed
 # leaves the tables to say so (its file is stale) instead of stopping them.
 ATLAS_COLUMNS = s alpha1 tip
-# A point whose runs disagree is made again at a tenth of every tolerance
-# while its run's rtol stays above ATLAS_RTOL_FLOOR, the least that
-# galerkin-integrate takes, to which the certificate's runs are clamped
-# (data/atlas-point.sh).
-ATLAS_RTOL_FLOOR = 1e-15
-SETTINGS += ATLAS_COLUMNS ATLAS_RTOL_FLOOR
+SETTINGS += ATLAS_COLUMNS
 atlas_run = $(call integrate,$<,columns='$(ATLAS_COLUMNS)' $1)
 ifeq ($(ATLAS_TABLES_ONLY),)
 $(ATLAS_DIR)/runs/%.run.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(call setting,ATLAS_COLUMNS)
@@ -82,10 +77,8 @@ $(ATLAS_DIR)/runs/%.second.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integr
 	$(call atlas_run,$(CERTIFICATE_SECOND))
 $(ATLAS_DIR)/points/%.dat: $(ATLAS_DIR)/points/%.par $(ATLAS_DIR)/runs/%.run.dat \
         $(ATLAS_DIR)/runs/%.tight.dat $(ATLAS_DIR)/runs/%.second.dat $(BIN)/atlas-point \
-        data/atlas-point.sh $(call setting,ATLAS_RTOL_FLOOR)
-	@BIN=$(BIN) LAUNCH='$(LAUNCH)' COLUMNS='$(ATLAS_COLUMNS)' TIGHT='$(CERTIFICATE_TIGHT)' \
-	    SECOND='$(CERTIFICATE_SECOND)' FLOOR=$(ATLAS_RTOL_FLOOR) \
-	    sh data/atlas-point.sh $@ $< $(ATLAS_DIR)/runs/$*
+        data/certified.sh $(call setting,RTOL_FLOOR)
+	@$(call certified,atlas-point,$@,$<,$(ATLAS_DIR)/runs/$*.run.dat,$(ATLAS_DIR)/runs/$*.tight.dat,$(ATLAS_DIR)/runs/$*.second.dat,columns='$(ATLAS_COLUMNS)')
 	@echo "atlas $(ATLAS_NAME): $(atlas_done) of $(ATLAS_TODO), $*:" \
 	    $$(awk -f report/atlas-progress.awk $@)
 endif
@@ -149,7 +142,7 @@ atlas-locked:
 	          printf "atlas $(ATLAS_NAME): %d points, estimated %.0f core-seconds (%.0f s on %d cores)\n", n, c, c / $(ATLAS_CORES), $(ATLAS_CORES) }' \
 	    $(ATLAS_DIR)/plan.dat
 	@touch $(ATLAS_DIR)/started.stamp
-	+@todo=$$($(atlas_make) -n atlas-points ATLAS_COUNT=1 | grep -c ' data/atlas-point.sh '); \
+	+@todo=$$($(atlas_make) -n atlas-points ATLAS_COUNT=1 | grep -c ' data/certified.sh atlas-point '); \
 	echo "atlas $(ATLAS_NAME): $$todo points to compute"; \
 	$(atlas_make) -k atlas-points ATLAS_TODO=$$todo; status=$$?; \
 	$(atlas_make) atlas-tables ATLAS_TABLES_ONLY=1 || status=1; \
@@ -168,7 +161,7 @@ ifneq ($(ATLAS_NAME),quick)
 -include data/atlas/quick/plan.d
 QUICK_ATLAS_INPUTS = params/atlas-quick.par $(ATLAS_FAMILY_FILES.quick) \
     $(addprefix $(BIN)/,atlas-plan atlas-point atlas-collect galerkin-integrate datum) \
-    data/atlas-point.sh report/make-atlas-report.sh report/atlas-findings.awk report/text/atlas-method.md figures/atlas.gp \
+    data/certified.sh report/make-atlas-report.sh report/atlas-findings.awk report/text/atlas-method.md figures/atlas.gp \
     figures/style.gp $(HTML_PAGE) data/settings.dat
 report/atlas-quick.md report/atlas-quick.html &: $(QUICK_ATLAS_INPUTS)
 	@env -u MAKEFLAGS -u MAKELEVEL -u PROGRESS_FILE -u PROGRESS_TOTAL make --no-print-directory -j$(ATLAS_CORES) atlas ATLAS=quick \

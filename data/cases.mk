@@ -31,8 +31,18 @@ RUN_COLUMNS = tip
 comma := ,
 # $(call integrate,PARAMFILE,ARGS): the run $@.
 integrate = $(call step,RUN,$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@ $1 $2)
-# $(call match,RUN,TIGHT,SECOND): the match $@ of the run of $<, certified.
-match = $(call step,MATCH,$(LAUNCH) $(BIN)/sigma-match -q -o $@ $< in=$1 certify=$2$(comma)$3)
+# A measurement whose certificate fails is made again from runs at a
+# tenth of every tolerance while the run's rtol stays above RTOL_FLOOR,
+# the least that galerkin-integrate takes, to which the certificate's runs
+# are clamped; it records the rtol that certified it (data/certified.sh).
+RTOL_FLOOR = 1e-15
+SETTINGS += RTOL_FLOOR
+# $(call certified,PROGRAM,OUT,PAR,RUN,TIGHT,SECOND,ARGS): OUT measured by
+# PROGRAM, refined until certified; ARGS make a refined run of PAR.
+certified = env BIN=$(BIN) LAUNCH='$(LAUNCH)' CERTIFICATE_TIGHT='$(CERTIFICATE_TIGHT)' \
+    CERTIFICATE_SECOND='$(CERTIFICATE_SECOND)' FLOOR=$(RTOL_FLOOR) sh data/certified.sh $1 $2 $3 $4 $5 $6 $7
+# $(call match,RUN,TIGHT,SECOND,ARGS): the match $@ of the run of $<.
+match = $(call step,MATCH,$(call certified,sigma-match,$@,$<,$1,$2,$3,$4))
 
 CASES = fig02-03 fig04-05 fig14-15 fig16-17
 # A history keeps only the columns its readers use: s and the tip
@@ -44,8 +54,9 @@ data/runs/%-tight.dat: params/%.par $(BIN)/galerkin-integrate $(CERTIFICATE) $(c
 	$(call integrate,$<,columns='$(RUN_COLUMNS)' $(CERTIFICATE_TIGHT))
 data/runs/%-second.dat: params/%.par $(BIN)/galerkin-integrate $(CERTIFICATE) $(call setting,RUN_COLUMNS)
 	$(call integrate,$<,columns='$(RUN_COLUMNS)' $(CERTIFICATE_SECOND))
-data/%-match.dat: params/%.par data/%-numerical.dat data/runs/%-tight.dat data/runs/%-second.dat $(BIN)/sigma-match
-	$(call match,data/$*-numerical.dat,data/runs/$*-tight.dat,data/runs/$*-second.dat)
+data/%-match.dat: params/%.par data/%-numerical.dat data/runs/%-tight.dat data/runs/%-second.dat $(BIN)/sigma-match \
+                  data/certified.sh $(call setting,RTOL_FLOOR)
+	$(call match,data/$*-numerical.dat,data/runs/$*-tight.dat,data/runs/$*-second.dat,columns='$(RUN_COLUMNS)')
 
 # What the figures draw of a history is its envelope (solvers/envelope.c):
 # least and greatest sample in each of 1000 time bins, about one a pixel
@@ -108,9 +119,9 @@ histories: $(foreach c,$(CASES),$(call case_data,$c)) \
 # certificate's tolerance scales, the readings' spans and the atlas's bands.
 scale_of = $(patsubst tolerance_scale=%,%,$(filter tolerance_scale=%,$1))
 SETTINGS_DATA = CERTIFICATE_TIGHT CERTIFICATE_SECOND READING_PERIODS $(foreach c,$(CASES),READING_PERIODS_$c) \
-                ATLAS_CLOSE ATLAS_FAR ATLAS_RTOL_FLOOR
+                ATLAS_CLOSE ATLAS_FAR RTOL_FLOOR
 data/settings.dat: data/settings.sh $(foreach v,$(SETTINGS_DATA),$(call setting,$v))
 	$(call markdown,data/settings.sh certificate_tight_scale=$(call scale_of,$(CERTIFICATE_TIGHT)) \
 	    certificate_second_scale=$(call scale_of,$(CERTIFICATE_SECOND)) reading_periods=$(READING_PERIODS) \
 	    $(foreach c,$(CASES),reading_periods_$c=$(or $(READING_PERIODS_$c),$(READING_PERIODS))) \
-	    atlas_close=$(ATLAS_CLOSE) atlas_far=$(ATLAS_FAR) atlas_rtol_floor=$(ATLAS_RTOL_FLOOR))
+	    atlas_close=$(ATLAS_CLOSE) atlas_far=$(ATLAS_FAR) rtol_floor=$(RTOL_FLOOR))

@@ -30,8 +30,8 @@ $3-tight.dat: params/$1.par data/$1-match.dat $$(BIN)/galerkin-integrate \
 $3-second.dat: params/$1.par data/$1-match.dat $$(BIN)/galerkin-integrate \
         $$(call setting,$(call reading_periods,$1)) $$(call setting,RUN_COLUMNS) $$(CERTIFICATE)
 	$$(call integrate,$$<,$(call reading_args,$2) $(call reading_span,$1) columns='$$(RUN_COLUMNS)' $$(CERTIFICATE_SECOND))
-$4: params/$1.par $3.dat $3-tight.dat $3-second.dat $$(BIN)/sigma-match
-	$$(call match,$3.dat,$3-tight.dat,$3-second.dat)
+$4: params/$1.par $3.dat $3-tight.dat $3-second.dat $$(BIN)/sigma-match data/certified.sh $$(call setting,RTOL_FLOOR)
+	$$(call match,$3.dat,$3-tight.dat,$3-second.dat,$(call reading_args,$2) $(call reading_span,$1) columns='$$(RUN_COLUMNS)')
 .INTERMEDIATE: $3.dat $3-tight.dat $3-second.dat
 endef
 $(foreach c,$(CASES),$(foreach r,$(call readings_of,$c),\

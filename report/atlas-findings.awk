@@ -1,7 +1,7 @@
 # What one family table of an atlas shows, as Markdown bullets: where PM1's
 # beat period is within the near and the far band of the numerical one, per mass (runs of
 # neighbouring grid points), the largest difference, which points needed
-# tighter tolerances to be certified (data/atlas-point.sh), and which
+# tighter tolerances to be certified (data/certified.sh), and which
 # uncertified points could lie on the other side of a band's edge.
 #   awk -v x=sigma -v near=0.01 -v far=0.1 -f report/atlas-findings.awk \
 #       data/atlas/NAME/FAMILY.dat

@@ -16,7 +16,7 @@
  * certified when every run agrees on whether it beats, tau moves by at
  * most tau_tolerance x tau and each amplitude extreme by at most
  * tau_tolerance x the largest.  The run's rtol (its result) is recorded:
- * data/atlas-point.sh refines the runs of a point that is not certified.
+ * data/certified.sh refines the runs of a point that is not certified.
  */
 #include <math.h>
 #include <stdio.h>

@@ -84,14 +84,16 @@ static int crossings(double sign, double target, double *roots, int found,
     return found;
 }
 
-/* The history's own energy diagnostic (galerkin-integrate), if any. */
-static const char *const energy_results[] = {"energy_drift",
-                                             "energy_variation"};
-static double energy[2] = {NAN, NAN};
+/* The history's own results that the match passes on (galerkin-integrate's
+ * energy diagnostic and its rtol, which data/certified.sh refines), if any. */
+enum { RUN_RESULTS = 3 };
+static const char *const run_results[RUN_RESULTS] = {
+    "energy_drift", "energy_variation", "rtol"};
+static double run_result[RUN_RESULTS] = {NAN, NAN, NAN};
 
-/* The beat periods of `column` in the history `path`; keep_energy takes
- * its energy diagnostic. */
-static void measure(const struct params *p, const char *path, int keep_energy,
+/* The beat periods of `column` in the history `path`; keep_results takes
+ * its run results. */
+static void measure(const struct params *p, const char *path, int keep_results,
                     struct beats *b)
 {
     struct table *t = table_read(path);
@@ -101,8 +103,8 @@ static void measure(const struct params *p, const char *path, int keep_energy,
                                     b);
     if (why)
         die_input("%s: %s", t->path, why);
-    for (int i = 0; i < 2 && keep_energy; i++)
-        table_result(t, energy_results[i], &energy[i]);
+    for (int i = 0; i < RUN_RESULTS && keep_results; i++)
+        table_result(t, run_results[i], &run_result[i]);
     table_free(t);
 }
 
@@ -214,9 +216,9 @@ int main(int argc, char **argv)
     out_result(o, "sigma_low", sigma - half);
     out_result(o, "sigma_high", sigma + half);
     out_result(o, "omega1_onemode", coef.omega1);
-    for (int i = 0; i < 2; i++)
-        if (!isnan(energy[i]))
-            out_result(o, energy_results[i], energy[i]);
+    for (int i = 0; i < RUN_RESULTS; i++)
+        if (!isnan(run_result[i]))
+            out_result(o, run_results[i], run_result[i]);
     for (int i = 1; i < n; i++)
         out_comment(o, "another sigma with the same tau_b: %.17g", roots[i]);
     out_columns(o, "beat t_start t_end period");

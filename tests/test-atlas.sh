@@ -5,7 +5,7 @@
 # naming file, line and key, nothing written), the point measurement on
 # a closed-form beating signal, and the collector, which reports a
 # missing point as a row instead of dropping it, and the refinement of a
-# point that misses its certificate (data/atlas-point.sh).
+# point that misses its certificate (data/certified.sh).
 SUITE=atlas
 . tests/lib.sh
 BIN_ABS=$(cd "$BIN" && pwd)
@@ -199,21 +199,21 @@ grep -q '^# no beat within t_end = 239.91: only 1 complete beat in t = \[15.9, 2
 [ $rc -eq 2 ] && grep -q "certifies nothing" "$dir/err" && [ ! -e "$dir/pt5.dat" ] &&
     pass "point: a certificate run that is the run itself is refused" ||
     fail "point certify=in: status $rc: $(cat "$dir/err")"
-# The refinement (data/atlas-point.sh): a certified point keeps its rtol; a
+# The refinement (data/certified.sh): a certified point keeps its rtol; a
 # point that misses its certificate is made again at a tenth of every
 # tolerance while the run's rtol stays above FLOOR (here 1e-12, so that
 # the test is quick), and records the rtol of the runs it kept; the
 # refined runs are removed.  A tau_tolerance of 1e-15 (below what any run
 # can reach) forces the refinement to the floor: the run at 1e-11, ten
 # times it.
-refine() { # POINT-FILE: its three runs, then data/atlas-point.sh
+refine() { # POINT-FILE: its three runs, then data/certified.sh
     mkdir -p "$dir/r"
     r=$dir/r/$(basename "$1" .par)
     "$BIN/galerkin-integrate" -q -o "$r.run.dat" "$1" columns='s alpha1 tip' &&
         "$BIN/galerkin-integrate" -q -o "$r.tight.dat" "$1" columns='s alpha1 tip' tolerance_scale=0.01 &&
         "$BIN/galerkin-integrate" -q -o "$r.second.dat" "$1" columns='s alpha1 tip' method=adams tolerance_scale=0.001 &&
-        BIN=$BIN LAUNCH= COLUMNS='s alpha1 tip' TIGHT=tolerance_scale=0.01 SECOND='method=adams tolerance_scale=0.001' \
-            FLOOR=1e-12 sh data/atlas-point.sh "$dir/r/out.dat" "$1" "$r"
+        BIN=$BIN LAUNCH= CERTIFICATE_TIGHT=tolerance_scale=0.01 CERTIFICATE_SECOND='method=adams tolerance_scale=0.001' \
+            FLOOR=1e-12 sh data/certified.sh atlas-point "$dir/r/out.dat" "$1" "$r.run.dat" "$r.tight.dat" "$r.second.dat" columns='s alpha1 tip'
 }
 sed 's/^t_end = .*/t_end = 1200/' "$dir/x/points/pm1-sigma-beam/nm1/m1_sigma0.par" > "$dir/ok.par"
 refine "$dir/ok.par" 2>"$dir/err"

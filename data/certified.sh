@@ -1,0 +1,55 @@
+#!/bin/sh
+# A certified measurement, by construction: PROGRAM (sigma-match or
+# atlas-point) measures RUN with the certificate of TIGHT and SECOND, the
+# same run at tighter tolerances and with the second integrator, which
+# make has made.  When they disagree, the three runs are made again with
+# every tolerance a tenth of what it was, and measured again, while the
+# run's rtol stays above FLOOR.  No run's rtol goes below FLOOR: there the
+# certificate's runs are clamped to it, so the last certificate is a run
+# at ten times the floor against two at the floor.  OUT is the last
+# measurement, whose rtol result says which tolerance certified it (or,
+# at the floor, failed to); the refined runs are removed.
+# Usage: sh data/certified.sh PROGRAM OUT PAR RUN TIGHT SECOND [ARG...]
+#   ARG: galerkin-integrate's arguments for a refined run beside PAR.
+# Environment: BIN, LAUNCH, CERTIFICATE_TIGHT and CERTIFICATE_SECOND (the
+# certificate's settings, data/cases.mk), FLOOR.
+program=$1 out=$2 par=$3 run=$4 tight=$5 second=$6
+shift 6
+try=$out.try
+trap 'rm -f "$try" "$out".refined-*' EXIT
+trap 'exit 1' HUP INT TERM
+rtol=$("$BIN"/datum "$run" '#rtol') || exit 2
+
+measure() { # RUN TIGHT SECOND
+    $LAUNCH "$BIN/$program" -q -o "$try" "$par" in="$1" certify="$2,$3"
+}
+certified() { [ "$("$BIN"/datum "$try" '#certified')" = 1 ]; }
+# The tolerance_scale of SETTINGS (1 if none) times FACTOR, but never
+# taking rtol below FLOOR, as an argument; the other settings as they are.
+scaled() { # FACTOR SETTINGS...
+    factor=$1
+    shift
+    printf '%s\n' "$@" | awk -v f="$factor" -v rtol="$rtol" -v floor="$FLOOR" '
+        sub(/^tolerance_scale=/, "") { scale = $0; next }
+        NF { print }
+        END { s = (scale == "" ? 1 : scale) * f; if (rtol * s < floor) s = floor / rtol
+              printf "tolerance_scale=%.15g\n", s }'
+}
+integrate() { # FILE FACTOR SETTINGS (words) ARG...
+    file=$1 factor=$2 settings=$3
+    shift 3
+    # shellcheck disable=SC2046,SC2086 # the settings are words by design
+    $LAUNCH "$BIN"/galerkin-integrate -q -o "$file" "$par" "$@" $(scaled "$factor" $settings)
+}
+
+measure "$run" "$tight" "$second" || exit
+k=0
+while ! certified; do
+    k=$((k + 1)) factor=$(awk -v k=$k 'BEGIN { printf "%.15g", 10 ^ -k }')
+    awk -v r="$rtol" -v f="$factor" -v floor="$FLOOR" 'BEGIN { exit !(r * f > floor * 1.000001) }' || break
+    integrate "$out.refined-run" "$factor" "" "$@" &&
+        integrate "$out.refined-tight" "$factor" "$CERTIFICATE_TIGHT" "$@" &&
+        integrate "$out.refined-second" "$factor" "$CERTIFICATE_SECOND" "$@" &&
+        measure "$out.refined-run" "$out.refined-tight" "$out.refined-second" || exit
+done
+mv "$try" "$out"
