@@ -164,6 +164,10 @@ for c in fig02-03 fig04-05 fig14-15 fig16-17; do
         s=$(value "$m" '#sigma')
         cert=$(value "$m" '#certified')
         change=$(printf '%.2g' "$(value "$m" '#tau_change')"); [ "$cert" = 1 ] || change="**$change: not certified**"
+        # refined (data/certified.sh): the rtol of the runs that were kept
+        rt=$(value "$m" '#rtol')
+        awk -v a="$rt" -v b="$(value "data/$c-numerical.dat" @rtol)" 'BEGIN { exit !(a < 0.999 * b) }' &&
+            change="$change, at rtol $(printf '%.0e' "$rt")"
         interval=$(echo "{{ interval($m:#sigma_low, $m:#sigma_high) }}" | "$DATUM" -t -)
         f=$(fits "$s")
         [ -n "$f" ] && echo "$c $r" >> "$judged/fits"
