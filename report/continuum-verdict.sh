@@ -27,27 +27,35 @@ join() {
     done
     echo "$out"
 }
-limits= fits= near= far=
+limits= unsettled= fits= near= far=
 for m in $CONTINUUM_MODELS; do
     f=data/continuum/$c-$m.dat
     l=$(echo "{{ $f:#sigma_limit | %.5f }}" | "$DATUM" -t -)
-    [ "$(value "$f" '#asymptotic')" = 1 ] ||
-        l="$l (the value at N = $(echo "{{ $f:N:last }}" | "$DATUM" -t -): not in the asymptotic range, so not a limit)"
+    if [ "$(value "$f" '#asymptotic')" != 1 ]; then
+        unsettled="$unsettled|$(name $m) ($l)"
+        continue
+    fi
     limits="$limits|$l for $(name $m)"
     [ "$(continuum_fits "$c" "$m")" != yes ] || fits="$fits|$(name $m)"
     if [ "$(value "$f" '#paper_near')" = 1 ]; then near="$near|$(name $m)"; else far="$far|$(name $m)"; fi
 done
 list() { (IFS='|'; set -- ${1#|}; join "$@"); }
 f=data/continuum/$c-nm.dat
+last=$(echo "{{ $f:N:last }}" | "$DATUM" -t -)
 pub=$(published "data/$c-match.dat" '#sigma')
-printf '**Against the continuum limit** (`make continuum`, N up to %s): as N grows, the matched sigma tends to %s. ' \
-    "$(echo "{{ $f:N:last }}" | "$DATUM" -t -)" "$(list "$limits")"
-if [ -n "$fits" ]; then printf 'The published sigma, %s, fits the limit of %s: it ' "$pub" "$(list "$fits")"
-else printf 'The published sigma, %s, fits none of these limits: no limit ' "$pub"; fi
-printf 'lies within its printed tolerance plus the limit'"'"'s error. '
+printf '**Against the continuum limit** (`make continuum`, N up to %s):' "$last"
+[ -z "$limits" ] || printf ' as N grows, the matched sigma tends to %s.' "$(list "$limits")"
+[ -z "$unsettled" ] || printf ' For %s the beat period has not settled by the largest N (its differences in N do not shrink steadily), so there is no limit; the matched sigma there is given in brackets.' "$(list "$unsettled")"
+if [ -z "$limits" ]; then
+    printf ' No limit can be compared with the published sigma, %s.\n' "$pub"
+    exit 0
+fi
+if [ -n "$fits" ]; then printf ' The published sigma, %s, fits the limit of %s: it ' "$pub" "$(list "$fits")"
+else printf ' The published sigma, %s, fits none of these limits: no limit ' "$pub"; fi
+printf 'lies within its printed tolerance plus the limit'"'"'s error.'
 paper=$(value "$f" '#paper_modes')
 pct=$(echo "{{ 100 * $f:#near | %g }}" | "$DATUM" -t -)
-if [ -z "$far" ]; then printf 'The beat period at the paper'"'"'s N = %s is within %s%% of the limit for all three models.\n' "$paper" "$pct"
-elif [ -z "$near" ]; then printf 'The beat period at the paper'"'"'s N = %s is more than %s%% from the limit for all three models.\n' "$paper" "$pct"
-else printf 'The beat period at the paper'"'"'s N = %s is within %s%% of the limit for %s, not for %s.\n' "$paper" "$pct" "$(list "$near")" "$(list "$far")"
+if [ -z "$far" ]; then printf ' The beat period at the paper'"'"'s N = %s is within %s%% of its limit for %s.\n' "$paper" "$pct" "$(list "$near")"
+elif [ -z "$near" ]; then printf ' The beat period at the paper'"'"'s N = %s is more than %s%% from its limit for %s.\n' "$paper" "$pct" "$(list "$far")"
+else printf ' The beat period at the paper'"'"'s N = %s is within %s%% of its limit for %s, not for %s.\n' "$paper" "$pct" "$(list "$near")" "$(list "$far")"
 fi
