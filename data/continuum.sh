@@ -4,7 +4,9 @@
 # and the limit N -> infinity by Richardson extrapolation over the three
 # largest N (which double): with d1, d2 the last two differences, the
 # observed order is log2(d1 / d2), the limit tau_N + d2 / (d1 / d2 - 1) and
-# its error estimate that correction's size plus the certificate's change.
+# its error estimate the larger of that correction's size and the limit's
+# change from the three N before (when they are in range too), plus the
+# certificate's change.
 # The estimate is itself checked: from the three N below the largest, it
 # predicts the largest N's value (tau + d / r, the next difference), and
 # prediction_holds says whether it lands within that next difference.
@@ -36,8 +38,16 @@ awk -v paper="$paper" -v near="$near" 'NR == 1 { next }
         next_d = (r ? d2 / r : d2)
     }
     END {
-        extrapolate(t, n); tl = lim; te = err + c[n]; to = ord; ta = asym
+        # The error is the larger of the last correction and the change of
+        # the limit from the triple before (where that one is in range too),
+        # plus the certificate'"'"'s change.
+        extrapolate(t, n - 1); tl0 = lim; ta0 = asym
+        extrapolate(s, n - 1); sl0 = lim
+        extrapolate(t, n); tl = lim; te = err; to = ord; ta = asym
+        if (ta && ta0 && (tl - tl0 > te || tl0 - tl > te)) te = (tl > tl0 ? tl - tl0 : tl0 - tl)
+        te += c[n]
         extrapolate(s, n); sl = lim; se = err
+        if (ta && ta0 && (sl - sl0 > se || sl0 - sl > se)) se = (sl > sl0 ? sl - sl0 : sl0 - sl)
         # The check: from N up to the one below the largest, the largest
         # value predicted as tau + (next difference), within that difference.
         extrapolate(t, n - 1); pred = t[n - 1] + next_d; perr = (next_d < 0 ? -next_d : next_d) + c[n]

@@ -61,7 +61,7 @@ END {
             refined++; if (cert[k] == 1) refined_certified++
             if (!finest || rtol[k] < finest) finest = rtol[k]
         }
-    if (refined) printf "- %d point%s missed the certificate at rtol %s and %s made again at tighter tolerances, down to rtol %s: %d of them %s then certified (the table's rtol column gives each point's).\n", refined, (refined > 1 ? "s" : ""), fmt(base), (refined > 1 ? "were" : "was"), fmt(finest), refined_certified, (refined_certified == 1 ? "was" : "were")
+    if (refined) printf "- %d point%s missed the certificate at rtol %s and %s made again at tighter tolerances, down to rtol %s: %d of them %s then certified (the point tables below give each one's rtol).\n", refined, (refined > 1 ? "s" : ""), fmt(base), (refined > 1 ? "were" : "was"), fmt(finest), refined_certified, (refined_certified == 1 ? "was" : "were")
     else if (nrtol) printf "- Every computed point was certified at the atlas's own rtol %s, with no refinement.\n", fmt(base)
     if (uncert) {
         printf "- %d measured points are not certified: their period moved by %.2g to %.2g of itself under the certificate", uncert, uncert_lo, uncert_hi

@@ -4,13 +4,20 @@
 # published sigma fits it (report/lookup.sh's continuum_fits), and whether
 # the paper's mode count is within CONTINUUM_NEAR of the beat period's
 # limit; or, where make continuum has not built the study, that the
-# verdict rests on the mode counts of its runs.
+# verdict rests on the mode counts of its runs; or, for a case of eq. (9),
+# why the limit does not restate it.
 # Usage: sh report/continuum-verdict.sh CASE
 set -e
 . report/lookup.sh
 c=$1
 if ! continuum_built "$c"; then
     "$DATUM" -t report/text/continuum-verdict-absent.md
+    exit 0
+fi
+# A case of eq. (9) keeps its omega in the N-mode runs, twice the one-mode
+# omega_1, not twice their own fundamental: their sigma is another detuning.
+if [ "$(value "data/$c-numerical.dat" @model)" = nm1 ]; then
+    sed "s|CASE|$c|g" report/text/continuum-verdict-nm1.md | "$DATUM" -t -
     exit 0
 fi
 name() {

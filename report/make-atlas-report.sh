@@ -95,11 +95,15 @@ for f in $families; do
         function pct(v) { return v == "NaN" ? "" : sprintf("%+.2f%%", 100 * v) }
         function num(v) { return v == "NaN" ? "" : sprintf("%.5g", v) }
         BEGIN { split(models, name, " ") }
+        # first pass: the atlas'"'"'s own rtol, the largest; a point kept at a
+        # smaller one was refined (data/certified.sh)
+        NR == FNR { if (!/^#/ && NF > 4 && $1 + 0 == $1 && $24 != "NaN" && $24 > base) base = $24; next }
         !/^#/ && NF > 4 && $1 + 0 == $1 {
             if ($4 != 1) status = "not computed"
             else if ($5 != 1) status = "no beat within t = " num($22)
             else status = $6 == 1 ? "yes" : sprintf("**no**: tau moved %.1e", $23 / $7)
+            if ($4 == 1 && $24 != "NaN" && $24 < base) status = status sprintf(", at rtol %.0e", $24)
             printf "| %s | %.6g | %.6g | %s | %s | %s | %s | %s | %s |\n", name[$3], $1, $2, num($7), num($8), pct($9), pct($c1), pct($c2), status
-        }' "$table"
+        }' "$table" "$table"
     echo
 done

@@ -7,10 +7,12 @@
 log=$1
 echo "# Run times of the last build"
 echo
-echo "From \`$log\`: for each kind of step, how many targets the last build of"
-echo "each made and their seconds summed (core-seconds when make ran them in"
-echo "parallel), on the machine the report's *Environment* names. Back to the"
-echo "[reproduction report](report.html)."
+echo "From \`$log\`: for each kind of step, how many targets it has made and"
+echo "their seconds summed, each target's latest time (core-seconds when make"
+echo "ran them in parallel, inflated when other work shared the cores), on the"
+echo "machine the report's *Environment* names. *-tight* and *-second* runs are"
+echo "a certificate's: its run at tighter tolerances and with the second"
+echo "integrator. Back to the [reproduction report](report.html)."
 echo
 echo "| step | what it makes | targets | seconds | longest |"
 echo "|---|---|---|---|---|"

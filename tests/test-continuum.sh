@@ -3,7 +3,9 @@
 # whose beat periods follow a closed form: tau_N = 100 + 30 / N^2 has the
 # limit 100 and order 2 exactly (Richardson is exact for one power), and
 # the step before predicts N = 16 exactly; differences that change sign
-# are not in the asymptotic range, and the limit is then the last value.
+# are not in the asymptotic range, and the limit is then the last value;
+# where the limit moves from one triple of N to the next by more than the
+# last correction, that move is its error.
 # Tolerances: a few units in the last place of the limit (the arithmetic
 # of three subtractions and a division on numbers near 100).
 SUITE=continuum
@@ -35,3 +37,16 @@ sh data/continuum.sh test nm 4 0.01 $args > "$dir/t.dat"
 [ "$(r asymptotic)" = 0 ] && awk -v l="$(r tau_limit)" 'BEGIN { exit !(l == 100.6) }' &&
     pass "differences that change sign: not in the asymptotic range, the limit is the last value" ||
     fail "sign change: asymptotic $(r asymptotic), limit $(r tau_limit)"
+# The error is the larger of the correction and the limit's change: with
+# tau = 110, 104, 102, 101.5 at N = 2 to 16 the triple (2, 4, 8) gives the
+# limit 101 and (4, 8, 16) gives 101.5 - 0.5 / 3 = 101.3333, a change of
+# 1/3 against a correction of 1/6; the error is 1/3 and the certificate's
+# 1e-9 (to the rounding of a few operations near 100).
+for n in 2 4 8 16; do
+    match $n "$(awk -v n=$n 'BEGIN { print (n == 2 ? 110 : n == 4 ? 104 : n == 8 ? 102 : 101.5) }')" -0.001
+done
+sh data/continuum.sh test nm 4 0.01 $args > "$dir/t.dat"
+awk -v e="$(r tau_limit_error)" -v l="$(r tau_limit)" 'BEGIN { x = 1 / 3 + 1e-9; y = 101.5 - 0.5 / 3
+    exit !(e - x < 1e-12 && x - e < 1e-12 && l - y < 1e-12 && y - l < 1e-12) }' &&
+    pass "the limit's error is its change from the triple before ($(r tau_limit_error)) where that exceeds the correction" ||
+    fail "error from the triple before: limit $(r tau_limit), error $(r tau_limit_error)"
