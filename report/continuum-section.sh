@@ -25,8 +25,9 @@ for c; do
         limit=$(echo "{{ $f:#tau_limit | %.6g }} +- {{ $f:#tau_limit_error | %.2g }}" | "$DATUM" -t -)
         sigma=$(echo "{{ $f:#sigma_limit | %.6f }} +- {{ $f:#sigma_limit_error | %.1g }}" | "$DATUM" -t -)
         # A limit outside the asymptotic range is only the last value: no fit.
-        fits=$(continuum_fits "$c" "$m")
+        fits=$(continuum_fits "$c" "$m"); fits=${fits:-no}
         near=$(echo "{{ 100 * $f:#paper_relative | %+.2g }}% ({{ $f:#paper_near > 0 ? within : not within }} {{ 100 * $f:#near | %g }}%)" | "$DATUM" -t -)
+        [ "$(value "$f" '#asymptotic')" = 1 ] || near=-
         order=$(echo "{{ $f:#asymptotic > 0 ? {{ORDER}} : - }}" | sed "s/{{ORDER}}/$(printf '%.2g' "$(value "$f" '#order')")/" | "$DATUM" -t -)
         inrange=$(echo "{{ $f:#asymptotic > 0 ? yes : no }}" | "$DATUM" -t -)
         check=$(echo "{{ $f:#prediction_holds > 0 ? holds : fails }}" | "$DATUM" -t -)
