@@ -59,8 +59,9 @@ endif
 atlas_done = $$(find $(ATLAS_DIR)/points -name '*.dat' -newer $(ATLAS_DIR)/started.stamp | wc -l)
 
 # A point: its run and the certificate's two runs (as for the cases'
-# matches), each a target, then the comparison with PM1, refined until
-# certified (data/cases.mk's certified), and one progress line.  atlas-point reads the tip's beats and the amplitudes of s and
+# matches), each a target, then the comparison with PM1, made longer (up
+# to the atlas's t_max) while it has no beat and refined until certified
+# (data/cases.mk's certified), and one progress line.  atlas-point reads the tip's beats and the amplitudes of s and
 # alpha1.  The runs are intermediate files, under runs/.
 # make atlas makes the tables with ATLAS_TABLES_ONLY set: then a point
 # file is only an input, never remade, so that a point whose rerun failed

@@ -9,6 +9,9 @@
 # at ten times the floor against two at the floor.  OUT is the last
 # measurement, whose rtol result says which tolerance certified it (or,
 # at the floor, failed to); the refined runs are removed.
+# Where PAR gives t_max (an atlas's point), a run too short for a beat
+# period (no measured beat, t_end below t_max) is first made longer, twice
+# its span at a time up to t_max, so that a beat inside t_max is reported.
 # Usage: sh data/certified.sh PROGRAM OUT PAR RUN TIGHT SECOND [ARG...]
 #   ARG: galerkin-integrate's arguments for a refined run beside PAR.
 # Environment: BIN, LAUNCH, CERTIFICATE_TIGHT and CERTIFICATE_SECOND (the
@@ -19,6 +22,7 @@ try=$out.try
 trap 'rm -f "$try" "$out".refined-*' EXIT
 trap 'exit 1' HUP INT TERM
 rtol=$("$BIN"/datum "$run" '#rtol') || exit 2
+t_max=$(sed -n 's/^t_max *= *//p' "$par")
 
 measure() { # RUN TIGHT SECOND
     $LAUNCH "$BIN/$program" -q -o "$try" "$par" in="$1" certify="$2,$3"
@@ -35,21 +39,33 @@ scaled() { # FACTOR SETTINGS...
         END { s = (scale == "" ? 1 : scale) * f; if (rtol * s < floor) s = floor / rtol
               printf "tolerance_scale=%.15g\n", s }'
 }
+span= # t_end=..., once a run has been made longer
 integrate() { # FILE FACTOR SETTINGS (words) ARG...
     file=$1 factor=$2 settings=$3
     shift 3
-    # shellcheck disable=SC2046,SC2086 # the settings are words by design
-    $LAUNCH "$BIN"/galerkin-integrate -q -o "$file" "$par" "$@" $(scaled "$factor" $settings)
+    # shellcheck disable=SC2046,SC2086 # the settings and span are words by design
+    $LAUNCH "$BIN"/galerkin-integrate -q -o "$file" "$par" "$@" $span $(scaled "$factor" $settings)
+}
+again() { # FACTOR ARG...: the three runs and their measurement
+    f=$1
+    shift
+    integrate "$out.refined-run" "$f" "" "$@" &&
+        integrate "$out.refined-tight" "$f" "$CERTIFICATE_TIGHT" "$@" &&
+        integrate "$out.refined-second" "$f" "$CERTIFICATE_SECOND" "$@" &&
+        measure "$out.refined-run" "$out.refined-tight" "$out.refined-second"
 }
 
 measure "$run" "$tight" "$second" || exit
+while [ -n "$t_max" ] && [ "$("$BIN"/datum "$try" '#measured')" = 0 ]; do
+    t=$("$BIN"/datum "$try" '#t_end')
+    awk -v t="$t" -v m="$t_max" 'BEGIN { exit !(t < 0.999999 * m) }' || break
+    span=t_end=$(awk -v t="$t" -v m="$t_max" 'BEGIN { printf "%.17g", 2 * t < m ? 2 * t : m }')
+    again 1 "$@" || exit
+done
 k=0
 while ! certified; do
     k=$((k + 1)) factor=$(awk -v k=$k 'BEGIN { printf "%.15g", 10 ^ -k }')
     awk -v r="$rtol" -v f="$factor" -v floor="$FLOOR" 'BEGIN { exit !(r * f > floor * 1.000001) }' || break
-    integrate "$out.refined-run" "$factor" "" "$@" &&
-        integrate "$out.refined-tight" "$factor" "$CERTIFICATE_TIGHT" "$@" &&
-        integrate "$out.refined-second" "$factor" "$CERTIFICATE_SECOND" "$@" &&
-        measure "$out.refined-run" "$out.refined-tight" "$out.refined-second" || exit
+    again "$factor" "$@" || exit
 done
 mv "$try" "$out"

@@ -113,6 +113,9 @@ static void point_file(const char *dir, const struct params *p,
         put("modes = %d\n", md->modes);
     put("t_end = %.17g\ndt_out = %s\nrtol = %s\natol = %s\n", pt->t_end,
         par_word(p, "dt_out"), par_word(p, "rtol"), par_word(p, "atol"));
+    /* data/certified.sh makes a run that ends before a beat longer, up to
+     * t_max */
+    put("t_max = %s\n", par_word(p, "t_max"));
     char name[sizeof pt->stem + 8], path[4096];
     snprintf(name, sizeof name, "%s.par", pt->stem);
     atlas_path(path, sizeof path, dir, name);

@@ -227,3 +227,19 @@ refine "$dir/strict.par" 2>"$dir/err"
     [ -z "$(ls "$dir/r" | grep 'refined\|\.try')" ] &&
     pass "refinement: a point never certified is refined to the floor (its run at rtol 1e-11, the certificate's at the floor 1e-12) and says it is not certified; no refined run or temporary is left" ||
     fail "refinement, strict point: $(cat "$dir/err"; grep 'certified\|rtol' "$dir/r/out.dat"; ls "$dir/r")"
+# A run that ends before a beat period is made longer, twice at a time up
+# to the point's t_max, so that a beat inside t_max is reported: the same
+# point cut to t_end = 150 (fewer than three beats) with t_max = 1200; and
+# without a t_max line it stays "no beat".
+sed 's/^t_end = .*/t_end = 150/; s/^t_max = .*/t_max = 1200/' "$dir/ok.par" > "$dir/short.par"
+refine "$dir/short.par" 2>"$dir/err"
+[ "$("$BIN/datum" "$dir/r/out.dat" '#measured')" = 1 ] && [ "$("$BIN/datum" "$dir/r/out.dat" '#certified')" = 1 ] &&
+    awk -v t="$("$BIN/datum" "$dir/r/out.dat" '#t_end')" 'BEGIN { exit !(t > 150 && t <= 1200) }' &&
+    pass "a run too short for a beat is made longer, up to t_max: measured, certified, t_end $("$BIN/datum" "$dir/r/out.dat" '#t_end')" ||
+    fail "longer run: $(cat "$dir/err"; grep 'measured\|t_end\|no beat' "$dir/r/out.dat")"
+sed '/^t_max = /d' "$dir/short.par" > "$dir/short2.par"
+refine "$dir/short2.par" 2>"$dir/err"
+[ "$("$BIN/datum" "$dir/r/out.dat" '#measured')" = 0 ] &&
+    pass "without t_max a short run stays 'no beat within t_end'" ||
+    fail "short run without t_max: $(cat "$dir/err"; grep 'measured' "$dir/r/out.dat")"
+
