@@ -29,6 +29,7 @@ for arg; do echo "# N = ${arg%%=*}: ${arg#*=}"; done
 } > "${TMPDIR:-/tmp}/continuum.$$"
 awk -v paper="$paper" -v near="$near" 'NR == 1 { next }
     { n++; N[n] = $1; t[n] = $2; s[n] = $3; c[n] = $4; cert[n] = $5 }
+    function abs(x) { return x < 0 ? -x : x }
     function extrapolate(v, k,    d1, d2, r) {   # over k-2, k-1, k
         d1 = v[k - 1] - v[k - 2]; d2 = v[k] - v[k - 1]
         if (d2 != 0 && d1 * d2 > 0 && (d2 < 0 ? -d2 : d2) < (d1 < 0 ? -d1 : d1)) {
@@ -41,16 +42,15 @@ awk -v paper="$paper" -v near="$near" 'NR == 1 { next }
         # The error is the larger of the last correction and the change of
         # the limit from the triple before (where that one is in range too),
         # plus the certificate'"'"'s change.
-        extrapolate(t, n - 1); tl0 = lim; ta0 = asym
+        # The check, from the same triple: the value at the largest N predicted
+        # as tau + (next difference), within that difference.
+        extrapolate(t, n - 1); tl0 = lim; ta0 = asym; pred = t[n - 1] + next_d; perr = abs(next_d) + c[n]
         extrapolate(s, n - 1); sl0 = lim
         extrapolate(t, n); tl = lim; te = err; to = ord; ta = asym
-        if (ta && ta0 && (tl - tl0 > te || tl0 - tl > te)) te = (tl > tl0 ? tl - tl0 : tl0 - tl)
+        if (ta && ta0 && abs(tl - tl0) > te) te = abs(tl - tl0)
         te += c[n]
         extrapolate(s, n); sl = lim; se = err
-        if (ta && ta0 && (sl - sl0 > se || sl0 - sl > se)) se = (sl > sl0 ? sl - sl0 : sl0 - sl)
-        # The check: from N up to the one below the largest, the largest
-        # value predicted as tau + (next difference), within that difference.
-        extrapolate(t, n - 1); pred = t[n - 1] + next_d; perr = (next_d < 0 ? -next_d : next_d) + c[n]
+        if (ta && ta0 && abs(sl - sl0) > se) se = abs(sl - sl0)
         held = (t[n] - pred < 0 ? pred - t[n] : t[n] - pred) <= perr
         printf "# result tau_limit = %.17g\n# result tau_limit_error = %.17g\n", tl, te
         printf "# result sigma_limit = %.17g\n# result sigma_limit_error = %.17g\n", sl, se
