@@ -31,27 +31,29 @@ certified() { [ "$("$BIN"/datum "$try" '#certified')" = 1 ]; }
 # The tolerance_scale of SETTINGS (1 if none) times FACTOR, but never
 # taking rtol below FLOOR, as an argument; the other settings as they are.
 scaled() { # FACTOR SETTINGS...
-    factor=$1
+    by=$1
     shift
-    printf '%s\n' "$@" | awk -v f="$factor" -v rtol="$rtol" -v floor="$FLOOR" '
+    printf '%s\n' "$@" | awk -v f="$by" -v rtol="$rtol" -v floor="$FLOOR" '
         sub(/^tolerance_scale=/, "") { scale = $0; next }
         NF { print }
         END { s = (scale == "" ? 1 : scale) * f; if (rtol * s < floor) s = floor / rtol
               printf "tolerance_scale=%.15g\n", s }'
 }
 span= # t_end=..., once a run has been made longer
+# (sh has no local variables: the functions' own are named apart from the
+# loops' factor and t.)
 integrate() { # FILE FACTOR SETTINGS (words) ARG...
-    file=$1 factor=$2 settings=$3
+    file=$1 run_by=$2 settings=$3
     shift 3
     # shellcheck disable=SC2046,SC2086 # the settings and span are words by design
-    $LAUNCH "$BIN"/galerkin-integrate -q -o "$file" "$par" "$@" $span $(scaled "$factor" $settings)
+    $LAUNCH "$BIN"/galerkin-integrate -q -o "$file" "$par" "$@" $span $(scaled "$run_by" $settings)
 }
 again() { # FACTOR ARG...: the three runs and their measurement
-    f=$1
+    again_by=$1
     shift
-    integrate "$out.refined-run" "$f" "" "$@" &&
-        integrate "$out.refined-tight" "$f" "$CERTIFICATE_TIGHT" "$@" &&
-        integrate "$out.refined-second" "$f" "$CERTIFICATE_SECOND" "$@" &&
+    integrate "$out.refined-run" "$again_by" "" "$@" &&
+        integrate "$out.refined-tight" "$again_by" "$CERTIFICATE_TIGHT" "$@" &&
+        integrate "$out.refined-second" "$again_by" "$CERTIFICATE_SECOND" "$@" &&
         measure "$out.refined-run" "$out.refined-tight" "$out.refined-second"
 }
 
