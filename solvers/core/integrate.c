@@ -10,6 +10,7 @@
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 #include <time.h>
 
 #include "err.h"
@@ -68,7 +69,8 @@ struct solver {
     gsl_odeiv2_system sys;
     gsl_odeiv2_driver *driver; /* its step, control and evolve objects */
     gsl_odeiv2_step *output_step;
-    double t, h, t_prev, t_last;
+    double t, h, t_prev;
+    double t_last; /* the last output time, where both solvers aim */
     double y_prev[2 * MODES_MAX + 2], f_prev[2 * MODES_MAX + 2];
     double y_out[2 * MODES_MAX + 2], y_err[2 * MODES_MAX + 2];
     int f_prev_known;
@@ -77,6 +79,7 @@ struct solver {
     N_Vector ny, n_out; /* the free state; the output */
     SUNMatrix A;
     SUNLinearSolver LS;
+    SUNNonlinearSolver NLS; /* adams: fixed-point iteration */
     void *mem;
 };
 
@@ -104,7 +107,6 @@ static const char *rk8pd_open(struct solver *s, const double *y0, double *y)
     s->y = y;
     s->t = s->t_prev = 0;
     memcpy(s->y_prev, y0, n * sizeof *y0);
-    s->t_last = grid_intervals(s->o->t_end, s->o->dt_out) * s->o->dt_out;
     return NULL;
 }
 
@@ -233,7 +235,6 @@ static const char *cvode_open(struct solver *s, const double *y0)
     CHECK_PTR(s->ny = N_VNew_Serial(n, s->sun));
     CHECK_PTR(s->n_out = N_VNew_Serial(n, s->sun));
     s->t = 0;
-    s->t_last = grid_intervals(o->t_end, o->dt_out) * o->dt_out;
     s->y = NV_DATA_S(s->ny);
     memcpy(s->y, y0, n * sizeof *y0);
     CHECK_PTR(s->mem = CVodeCreate(o->method == METHOD_BDF ? CV_BDF : CV_ADAMS,
@@ -243,6 +244,15 @@ static const char *cvode_open(struct solver *s, const double *y0)
     CHECK(CVodeSStolerances(s->mem, o->rtol, o->atol));
     CHECK(CVodeSetUserData(s->mem, s->g));
     CHECK(CVodeRootInit(s->mem, 2, ends_of_beam));
+    /* Adams takes the fixed-point iteration that suits a nonstiff method:
+     * Newton's dense Jacobian costs 2 N + 2 right-hand sides and a
+     * factorisation, for steps that Adams' stability keeps short anyway
+     * (at N = 32 it ran 1.8 times as long). */
+    if (o->method == METHOD_ADAMS) {
+        CHECK_PTR(s->NLS = SUNNonlinSol_FixedPoint(s->ny, 0, s->sun));
+        CHECK(CVodeSetNonlinearSolver(s->mem, s->NLS));
+        return NULL;
+    }
     CHECK_PTR(s->A = SUNDenseMatrix(n, n, s->sun));
     CHECK_PTR(s->LS = SUNLinSol_Dense(s->ny, s->A, s->sun));
     CHECK(CVodeSetLinearSolver(s->mem, s->LS, s->A));
@@ -291,8 +301,10 @@ static const char *cvode_stats(struct solver *s)
     struct integrate_stats *st = s->st;
     CHECK(CVodeGetNumSteps(s->mem, &st->steps));
     CHECK(CVodeGetNumRhsEvals(s->mem, &st->rhs));
-    CHECK(CVodeGetNumJacEvals(s->mem, &st->jac));
-    CHECK(CVodeGetNumLinSolvSetups(s->mem, &st->setups));
+    if (s->LS) { /* no Jacobian in the fixed-point iteration */
+        CHECK(CVodeGetNumJacEvals(s->mem, &st->jac));
+        CHECK(CVodeGetNumLinSolvSetups(s->mem, &st->setups));
+    }
     CHECK(CVodeGetNumErrTestFails(s->mem, &st->error_fails));
     CHECK(CVodeGetNumNonlinSolvIters(s->mem, &st->nonlin_iters));
     CHECK(CVodeGetNumNonlinSolvConvFails(s->mem, &st->nonlin_fails));
@@ -303,6 +315,7 @@ static const char *cvode_stats(struct solver *s)
 static void cvode_close(struct solver *s)
 {
     CVodeFree(&s->mem);
+    SUNNonlinSolFree(s->NLS);
     SUNLinSolFree(s->LS);
     SUNMatDestroy(s->A);
     N_VDestroy(s->ny);
@@ -317,15 +330,16 @@ const char *galerkin_integrate(struct galerkin *g, const double *y0,
                                struct integrate_stats *st)
 {
     double y_rk[2 * MODES_MAX + 2];
-    struct solver s = {.g = g, .o = o, .st = st};
+    /* the callers bound the count (par_output_rows) */
+    long outputs = (long)grid_intervals(o->t_end, o->dt_out);
+    struct solver s = {.g = g, .o = o, .st = st,
+                       .t_last = outputs * o->dt_out};
     int rk = o->method == METHOD_RK8PD;
     memset(st, 0, sizeof *st);
     const char *failed = rk ? rk8pd_open(&s, y0, y_rk) : cvode_open(&s, y0);
 
     if (!failed)
         row(ctx, 0, y0);
-    /* the callers bound the count (par_output_rows) */
-    long outputs = (long)grid_intervals(o->t_end, o->dt_out);
     double started = seconds(), reported = started;
     for (long i = 1; i <= outputs && !failed; i++) {
         double tout = i * o->dt_out;

@@ -3,9 +3,10 @@
  *   rk8pd  GSL's explicit Prince-Dormand 8(9) with its standard error
  *          control (per component, atol + rtol |y_i|); the fastest at equal
  *          accuracy on these small nonstiff systems (make bench).
- *   adams  SUNDIALS CVODE, Adams-Moulton (orders 1-12), Newton iteration
- *          with a dense difference-quotient Jacobian.
- *   bdf    CVODE, BDF (orders 1-5), likewise.
+ *   adams  SUNDIALS CVODE, Adams-Moulton (orders 1-12), fixed-point
+ *          iteration.
+ *   bdf    CVODE, BDF (orders 1-5), Newton iteration with a dense
+ *          difference-quotient Jacobian.
  *
  * CVODE is the independent second integrator of the convergence
  * certificates.  Output every dt_out, which never shapes the trajectory:
