@@ -10,9 +10,11 @@
 # The estimate is itself checked: from the three N below the largest, it
 # predicts the largest N's value (tau + d / r, the next difference), and
 # prediction_holds says whether it lands within that next difference.
-# asymptotic = 0 where the differences do not shrink geometrically with a
-# constant sign: the extrapolation is then not in its asymptotic range and
-# the limit is only the last value.
+# asymptotic = 1 where the last three differences (over the four largest
+# N) have one sign and each is smaller than the one before, so that both
+# triples are in range and the error always holds the limit's change;
+# elsewhere the extrapolation is not in its asymptotic range and the limit
+# is only the last value.
 # paper_relative is the beat period at PAPER modes (the paper's NM4)
 # relative to the limit, and paper_near whether it is within NEAR of it.
 # Usage: sh data/continuum.sh CASE MODEL PAPER NEAR N=MATCH... > data/continuum/CASE-MODEL.dat
@@ -46,11 +48,13 @@ awk -v paper="$paper" -v near="$near" 'NR == 1 { next }
         # as tau + (next difference), within that difference.
         extrapolate(t, n - 1); tl0 = lim; ta0 = asym; pred = t[n - 1] + next_d; perr = abs(next_d) + c[n]
         extrapolate(s, n - 1); sl0 = lim
-        extrapolate(t, n); tl = lim; te = err; to = ord; ta = asym
-        if (ta && ta0 && abs(tl - tl0) > te) te = abs(tl - tl0)
+        extrapolate(t, n); tl = lim; te = err; to = ord; ta = asym && ta0
+        if (!ta) { tl = t[n]; te = abs(t[n] - t[n - 1]); to = 0 }
+        else if (abs(tl - tl0) > te) te = abs(tl - tl0)
         te += c[n]
         extrapolate(s, n); sl = lim; se = err
-        if (ta && ta0 && abs(sl - sl0) > se) se = abs(sl - sl0)
+        if (!ta) { sl = s[n]; se = abs(s[n] - s[n - 1]) }
+        else if (abs(sl - sl0) > se) se = abs(sl - sl0)
         held = (t[n] - pred < 0 ? pred - t[n] : t[n] - pred) <= perr
         printf "# result tau_limit = %.17g\n# result tau_limit_error = %.17g\n", tl, te
         printf "# result sigma_limit = %.17g\n# result sigma_limit_error = %.17g\n", sl, se

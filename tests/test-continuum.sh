@@ -3,7 +3,8 @@
 # whose beat periods follow a closed form: tau_N = 100 + 30 / N^2 has the
 # limit 100 and order 2 exactly (Richardson is exact for one power), and
 # the step before predicts N = 16 exactly; differences that change sign
-# are not in the asymptotic range, and the limit is then the last value;
+# are not in the asymptotic range, nor is a last triple after one whose
+# differences do, and the limit is then the last value;
 # where the limit moves from one triple of N to the next by more than the
 # last correction, that move is its error.
 # Tolerances: a few units in the last place of the limit (the arithmetic
@@ -37,6 +38,16 @@ sh data/continuum.sh test nm 4 0.01 $args > "$dir/t.dat"
 [ "$(r asymptotic)" = 0 ] && awk -v l="$(r tau_limit)" 'BEGIN { exit !(l == 100.6) }' &&
     pass "differences that change sign: not in the asymptotic range, the limit is the last value" ||
     fail "sign change: asymptotic $(r asymptotic), limit $(r tau_limit)"
+# The last triple alone is not enough: tau = 100, 103, 102, 101.5 at
+# N = 2 to 16 has differences +3, -1, -0.5, so (4, 8, 16) would
+# extrapolate while (2, 4, 8) changes sign; the limit is the last value.
+for n in 2 4 8 16; do
+    match $n "$(awk -v n=$n 'BEGIN { print (n == 2 ? 100 : n == 4 ? 103 : n == 8 ? 102 : 101.5) }')" -0.001
+done
+sh data/continuum.sh test nm 4 0.01 $args > "$dir/t.dat"
+[ "$(r asymptotic)" = 0 ] && awk -v l="$(r tau_limit)" 'BEGIN { exit !(l == 101.5) }' &&
+    pass "an in-range last triple after one that changes sign: not in the asymptotic range" ||
+    fail "last triple alone: asymptotic $(r asymptotic), limit $(r tau_limit)"
 # The error is the larger of the correction and the limit's change: with
 # tau = 110, 104, 102, 101.5 at N = 2 to 16 the triple (2, 4, 8) gives the
 # limit 101 and (4, 8, 16) gives 101.5 - 0.5 / 3 = 101.3333, a change of
