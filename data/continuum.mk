@@ -36,9 +36,9 @@ $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),$(eval $(call continuum_tab
 CONTINUUM_DATA = $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),data/continuum/$c-$m.dat))
 
 continuum_plot = $(call step,PLOT,sh figures/plot.sh $1 $@ figures/continuum.gp case=$*)
-figures/continuum/%.png: figures/continuum.gp figures/style.gp $(foreach m,$(CONTINUUM_MODELS),data/continuum/%-$m.dat)
+figures/continuum/%.png: figures/continuum.gp figures/style.gp tests/published.tsv $(foreach m,$(CONTINUUM_MODELS),data/continuum/%-$m.dat)
 	$(call continuum_plot,png)
-figures/continuum/%.pdf: figures/continuum.gp figures/style.gp $(foreach m,$(CONTINUUM_MODELS),data/continuum/%-$m.dat)
+figures/continuum/%.pdf: figures/continuum.gp figures/style.gp tests/published.tsv $(foreach m,$(CONTINUUM_MODELS),data/continuum/%-$m.dat)
 	$(call continuum_plot,pdf)
 
 # The cost first (data/continuum-cost.awk), from the last build's times.

@@ -1,30 +1,71 @@
-# The continuum study of one case (make continuum): (a) the beat period
-# against the number of modes N for eqs. (3)-(4) and the two completions,
-# with each model's extrapolated limit (dashed); (b) how far each N is
-# from that limit.  Make passes the case; the tables are
-# data/continuum/CASE-MODEL.dat.
-width = 16; height = 14
+# The continuum study of one case (make continuum), against the number of
+# modes N for eqs. (3)-(4) and the two completions: (a) the beat period,
+# with the extrapolated limit (dashed) of each model whose differences are
+# in the asymptotic range; (b) the matched sigma, with the published sigma
+# (grey, its printed tolerance dotted, often within the line's width); (c) the change of the beat period
+# from half as many modes, the error estimate of the smaller N.  A
+# vertical dash-dot line marks the paper's mode count (NM4).  Make passes the case;
+# the tables are data/continuum/CASE-MODEL.dat.
+width = 16; height = 20
 load "figures/style.gp"
 models = "nm lagrangian arclength"
 table(i) = sprintf("data/continuum/%s-%s.dat", case, word(models, i))
-# Each model's limit, read once (a function called in a plot would run
-# datum at every sample).
-array L[3]
-do for [i = 1:3] { L[i] = real(system(sprintf("bin/datum %s '#tau_limit'", table(i)))) }
-set multiplot layout 2, 1 title "Continuum limit, ".case.": beat period against the number of modes"
+datum(file, key) = real(system(sprintf("bin/datum '%s' '%s'", file, key)))
+# Each model its own point, so that the completions, often within a
+# point's width of each other, both show: the open square of lagrangian
+# around the filled triangle of arclength.
+point(i) = (i == 1 ? 7 : i == 2 ? 4 : 9)
+size(i) = (i == 2 ? 1.8 : 1)
+# Read once (a function called in a plot would run datum at every
+# sample): each model's limits, NaN where they are not in range.
+array L[3]; array S[3]
+do for [i = 1:3] {
+    in_range = datum(table(i), "#asymptotic") == 1
+    L[i] = in_range ? datum(table(i), "#tau_limit") : NaN
+    S[i] = in_range ? datum(table(i), "#sigma_limit") : NaN
+}
+limit_title(i) = (L[i] == L[i] ? word(models, i)." limit" : "")
+paper = datum(table(1), "#paper_modes")
+modes_last = real(system(sprintf("bin/datum '%s' N last", table(1))))
+# The published sigma and its printed tolerance (tests/published.tsv).
+published(column) = real(system(sprintf("bin/datum tests/published.tsv %s 'file=data/%s-match.dat&column=#sigma&row=-'", \
+    column, case)))
+P = published("published"); P_tol = published("tolerance")
+
+set multiplot layout 3, 1 title "Continuum limit, ".case.": against the number of modes"
 set lmargin 13
-set rmargin at screen 0.76
+set rmargin at screen 0.74
 set logscale x 2
+set xrange [1 : modes_last]
 set xlabel "modes N"
 set key outside right top
+set arrow 1 from first paper, graph 0 to first paper, graph 1 nohead dt 4 lc rgb "#000000"
+# The line's key entry: a curve with no points, in the line's style.
+paper_title = sprintf("N = %d (NM%d)", paper, paper)
+
 set ylabel "{/Symbol t}_b"
 set label 1 "(a)" at graph -0.12, graph 1.06
-plot for [i = 1:3] table(i) using "N":"tau" with linespoints lw 1.5 pt 7 lc rgb ramp(i, 3) title word(models, i), \
-     for [i = 1:3] L[i] with lines dt 2 lc rgb ramp(i, 3) title word(models, i)." limit"
+plot for [i = 1:3] table(i) using "N":"tau" with linespoints lw 1.5 pt point(i) ps size(i) lc rgb ramp(i, 3) \
+         title word(models, i), \
+     for [i = 1:3] L[i] with lines dt 2 lc rgb ramp(i, 3) title limit_title(i), \
+     NaN with lines dt 4 lc rgb "#000000" title paper_title
+
+set ylabel "{/Symbol s}"
+set label 1 "(b)"
+plot for [i = 1:3] table(i) using "N":"sigma" with linespoints lw 1.5 pt point(i) ps size(i) lc rgb ramp(i, 3) \
+         title word(models, i), \
+     for [i = 1:3] S[i] with lines dt 2 lc rgb ramp(i, 3) title limit_title(i), \
+     P with lines lw 2 lc rgb "#7a7a7a" title "published", \
+     P - P_tol with lines dt 3 lc rgb "#7a7a7a", P + P_tol with lines dt 3 lc rgb "#7a7a7a", \
+     NaN with lines dt 4 lc rgb "#000000" title paper_title
+
 set logscale y
-set ylabel "|{/Symbol t}_N - limit|"
-set label 1 "(b)" at graph -0.12, graph 1.06
+set ylabel "|{/Symbol t}_N - {/Symbol t}_{N/2}|"
+set label 1 "(c)"
 set datafile missing "NaN"
-plot for [i = 1:3] table(i) using "N":(abs(column("tau") - L[i]) > 0 ? abs(column("tau") - L[i]) : NaN) \
-         with linespoints lw 1.5 pt 7 lc rgb ramp(i, 3) title word(models, i)
+# The first row of each table has no half; prev carries the row before.
+change(v) = (column(0) == 0 ? (prev = v, NaN) : (d = abs(v - prev), prev = v, d > 0 ? d : NaN))
+plot for [i = 1:3] table(i) using "N":(change(column("tau"))) \
+         with linespoints lw 1.5 pt point(i) ps size(i) lc rgb ramp(i, 3) title word(models, i), \
+     NaN with lines dt 4 lc rgb "#000000" title paper_title
 unset multiplot
