@@ -11,6 +11,10 @@
  *   model = arclength   (3) as printed and (4) with the term m s'^2 w' phi_i':
  *                       the Euler-Lagrange equations when the mass moves
  *                       along the deflected beam's tangent (galerkin.h)
+ *   correction = static one more basis function beside the modes of nm,
+ *                       lagrangian or arclength: the static deflection under
+ *                       a point load at se that the modes miss (galerkin.h);
+ *                       its coordinate is the last alpha column
  *
  * Initial values (6)-(8): s(0) = s0, alpha_1(0) = vt0 / 2, the rest and all
  * velocities zero.  omega is given, or omega_from derives omega = 2 omega_1
@@ -36,6 +40,7 @@
 
 static const struct par_use use[] = {
     {"model", "nm"},          {"modes", "4"},
+    {"correction", "none"},
     {"m", PAR_REQUIRED},      {"se", PAR_REQUIRED},
     {"s0", PAR_REQUIRED},     {"vt0", PAR_REQUIRED},
     {"omega", PAR_OPTIONAL},  {"omega_from", PAR_OPTIONAL},
@@ -202,6 +207,22 @@ int main(int argc, char **argv)
 
     static struct galerkin g;
     galerkin_init(&g, model, (int)par_int(p, "modes"), m, se, omega);
+    if (strcmp(par_word(p, "correction"), "static") == 0) {
+        if (model == MODEL_NM1)
+            par_die(p, "correction", "eq. (9) has one mode and no "
+                                     "correction; use nm, lagrangian or "
+                                     "arclength");
+        if (par_has(p, "omega_from") &&
+            strcmp(par_word(p, "omega_from"), "galerkin") == 0)
+            par_die(p, "correction", "omega_from = galerkin is the plain "
+                                     "modes' omega_1; with the correction "
+                                     "give omega or omega_from = fem");
+        if (g.n >= MODES_MAX)
+            par_die(p, "modes", "the correction is one more basis "
+                                "function: at most %d modes with it",
+                    MODES_MAX - 1);
+        galerkin_correct(&g);
+    }
     int n = g.n, size = galerkin_size(&g);
     double *y0 = malloc(size * sizeof *y0);
     int ncol = size + 3; /* t, the state, tip and energy */

@@ -2,6 +2,7 @@
  * integrate.c), checked against exact solutions, limits, invariants, an
  * independent integrator and each other. */
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
 #include <lapacke.h>
 #include <string.h>
 
@@ -115,10 +116,13 @@ static void decoupled(void)
 
 /* lagrangian and arclength: E conserved; the drift follows the tolerance.
  * nm1: the invariant of (9) (galerkin.h), likewise. */
-static double energy_drift(enum galerkin_model model, double rtol)
+static double energy_drift(enum galerkin_model model, double rtol,
+                           int corrected)
 {
     double y0[MAXS];
     galerkin_init(&g, model, 4, 1, 0.9, 3.52);
+    if (corrected)
+        galerkin_correct(&g);
     galerkin_initial(&g, 0.92, 0.1, y0);
     run(y0, 300, 0.1, rtol, METHOD_RK8PD);
     double e0 = galerkin_energy(&g, hist[0]), worst = 0;
@@ -139,8 +143,8 @@ static void energy(void)
     double drift = 0; /* the largest at rtol 1e-12 */
     for (int k = 0; k < 3; k++) {
         enum galerkin_model model = conserving[k];
-        double loose = energy_drift(model, 1e-8),
-               tight = energy_drift(model, 1e-12);
+        double loose = energy_drift(model, 1e-8, 0),
+               tight = energy_drift(model, 1e-12, 0);
         drift = fmax(drift, tight);
         check_true(tight < 1e3 * 1e-12 && loose < 1e3 * 1e-8,
                    "%s: energy conserved over t = 300 to within 1000 rtol "
@@ -150,6 +154,14 @@ static void energy(void)
         check_true(tight < loose / 10 || tight < 1e-13,
                    "%s: drift shrinks with rtol (%.2g -> %.2g for rtol / "
                    "10^4)", names[model], loose, tight);
+    }
+    /* with the static correction the completions are the Euler-Lagrange
+     * equations of the same energy in a larger basis */
+    for (int k = 1; k < 3; k++) {
+        double tight = energy_drift(conserving[k], 1e-12, 1);
+        check_true(tight < 1e3 * 1e-12, "%s with the static correction: "
+                   "energy conserved to within 1000 rtol (%.2g at 1e-12)",
+                   names[conserving[k]], tight);
     }
     /* the paper's truncated (3) does not conserve it (report/reading-notes.md) */
     double y0[MAXS];
@@ -266,8 +278,101 @@ static void grid_free(const char *name, enum integrate_method method)
                "1/8 and 1/32 (%ld of %ld differ)", name, differ, rows);
 }
 
+/* The static correction (galerkin.h), by Gauss-Legendre quadrature on
+ * each side of xi, where every shape is smooth: unit mass, orthogonal to
+ * the modes in mass, its stiffness int psi''^2 the k^4 it is given.
+ * Tolerance: psi = G - c . phi cancels about log10(G(xi) / psi(xi)) digits
+ * (4 to 5 here), so 1e-9 leaves a margin of about a thousand. */
+static void correction_shape(int n)
+{
+    galerkin_init(&g, MODEL_NM, n, 1, 0.9, 7.0);
+    galerkin_correct(&g);
+    gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(200);
+    double mass = 0, stiffness = 0, cross = 0;
+    for (int side = 0; side < 2; side++) {
+        double lo = side ? g.xi : 0, hi = side ? 1 : g.xi;
+        for (size_t j = 0; j < t->n; j++) {
+            double x, wq, phi[MODES_MAX], dphi[MODES_MAX], ddphi[MODES_MAX];
+            gsl_integration_glfixed_point(lo, hi, j, &x, &wq, t);
+            galerkin_shapes(&g, x, phi, dphi, ddphi);
+            mass += wq * phi[n] * phi[n];
+            stiffness += wq * ddphi[n] * ddphi[n];
+        }
+    }
+    /* the largest |int psi phi_i| over the modes, by the same rule */
+    for (int i = 0; i < n; i++) {
+        double c = 0;
+        for (int side = 0; side < 2; side++) {
+            double lo = side ? g.xi : 0, hi = side ? 1 : g.xi;
+            for (size_t j = 0; j < t->n; j++) {
+                double x, wq, phi[MODES_MAX], dphi[MODES_MAX], ddphi[MODES_MAX];
+                gsl_integration_glfixed_point(lo, hi, j, &x, &wq, t);
+                galerkin_shapes(&g, x, phi, dphi, ddphi);
+                c += wq * phi[n] * phi[i];
+            }
+        }
+        cross = fmax(cross, fabs(c));
+    }
+    gsl_integration_glfixed_table_free(t);
+    check_abs(mass, 1, 1e-9, "static correction, N = %d: int psi^2 = 1 "
+                             "(%.3g off)", n, mass - 1);
+    check_abs(stiffness / g.k4[n], 1, 1e-9, "static correction, N = %d: "
+              "int psi''^2 = its k^4 = %.6g (%.3g off)", n, g.k4[n],
+              stiffness / g.k4[n] - 1);
+    check_abs(cross, 0, 1e-9, "static correction, N = %d: orthogonal to "
+                              "the modes (largest |int psi phi_i| %.2g)",
+              n, cross);
+}
+
+/* omega_1 of the beam with the mass at rest at se, from the linear part of
+ * (4) with the basis of g: the generalised eigenproblem of linear_limit. */
+static double linear_omega1(double m, double se)
+{
+    int n = g.n;
+    double K[MODES_MAX * MODES_MAX] = {0}, M[MODES_MAX * MODES_MAX], w[MODES_MAX];
+    double phi[MODES_MAX], dphi[MODES_MAX], ddphi[MODES_MAX];
+    galerkin_shapes(&g, se, phi, dphi, ddphi);
+    for (int i = 0; i < n; i++) {
+        K[i * n + i] = g.k4[i];
+        for (int j = 0; j < n; j++)
+            M[i * n + j] = (i == j) + m * phi[i] * phi[j];
+    }
+    LAPACKE_dsygv(LAPACK_ROW_MAJOR, 1, 'N', 'U', n, K, n, M, n, w);
+    return sqrt(w[0]);
+}
+
+/* The correction is the missing modes' static flexibility at se, so with
+ * the mass at se the tail sum_{i>N} phi_i(se)^2 / (k_i^4 - omega^2) of the
+ * frequency equation is matched to second order in omega^2 / k_{N+1}^4
+ * instead of dropped: omega_1's error falls from about N^-3 to about
+ * N^-11.  Checked against the exact frequency equation. */
+static void correction_frequency(void)
+{
+    double m = 1, se = 0.9, exact;
+    exact_frequencies(m, se, 1, &exact);
+    double plain[3], corrected[3];
+    int counts[3] = {1, 2, 4};
+    for (int k = 0; k < 3; k++) {
+        galerkin_init(&g, MODEL_NM, counts[k], m, se, 7.0);
+        plain[k] = fabs(linear_omega1(m, se) / exact - 1);
+        galerkin_correct(&g);
+        corrected[k] = fabs(linear_omega1(m, se) / exact - 1);
+    }
+    for (int k = 0; k < 3; k++)
+        check_true(corrected[k] < 1e-3 * plain[k],
+                   "static correction, N = %d: omega_1 of the mass at rest "
+                   "at 0.9 off the exact by %.2g, plain modes %.2g",
+                   counts[k], corrected[k], plain[k]);
+    check_true(corrected[2] < corrected[1] / 100,
+               "static correction: omega_1's error falls by more than 100 from N = 2 "
+               "to 4, faster than N^-6 (%.2g, %.2g)", corrected[1], corrected[2]);
+}
+
 int main(void)
 {
+    correction_shape(2);
+    correction_shape(8);
+    correction_frequency();
     grid_free("rk8pd", METHOD_RK8PD);
     grid_free("CVODE Adams", METHOD_ADAMS);
     arclength_terms();

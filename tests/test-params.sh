@@ -85,6 +85,10 @@ expect "galerkin: s0 at the tip" "key 's0' = '1': the mass must start strictly i
 expect "galerkin: se at the clamp" "key 'se' = '0': the mass must rest strictly inside" $G "$dir/case.par" se=0
 expect "galerkin: omega and omega_from" "give omega or omega_from, not both" $G "$dir/case.par" omega=3
 expect "galerkin: dt_out beyond t_end" "key 'dt_out' = '2': longer than t_end" $G "$dir/case.par" dt_out=2
+expect "galerkin: correction of eq. (9)" "key 'correction' = 'static': eq. \(9\) has one mode and no correction" $G "$dir/case.par" model=nm1 correction=static
+expect "galerkin: correction with the plain Galerkin omega" "key 'correction' = 'static': omega_from = galerkin is the plain modes" $G "$dir/case.par" correction=static omega_from=galerkin
+expect "galerkin: correction beyond the basis" "key 'modes' = '40': the correction is one more basis function: at most 39" $G "$dir/case.par" correction=static modes=40
+expect "galerkin: unknown correction" "key 'correction' = 'dynamic': must be one of none\|static" $G "$dir/case.par" correction=dynamic
 expect "galerkin: unknown method" "key 'method' = 'rk4': must be one of rk8pd\|adams\|bdf" $G "$dir/case.par" method=rk4
 expect "galerkin: a column the model lacks" "key 'columns' = 's alpha5': no column 'alpha5' among this model's columns: t s sdot alpha1 alpha2 alpha3 alpha4 " $G "$dir/case.par" "columns=s alpha5"
 expect "galerkin: a column named twice" "key 'columns' = 'tip s tip': column 'tip' named twice" $G "$dir/case.par" "columns=tip s tip"

@@ -23,7 +23,8 @@ void galerkin_init(struct galerkin *g, enum galerkin_model model, int modes,
                    double m, double se, double omega)
 {
     g->model = model;
-    g->n = model == MODEL_NM1 ? 1 : modes;
+    g->n = g->modes = model == MODEL_NM1 ? 1 : modes;
+    g->corrected = 0;
     g->m = m;
     g->se = se;
     g->omega = omega;
@@ -40,6 +41,100 @@ void galerkin_init(struct galerkin *g, enum galerkin_model model, int modes,
     g->c1 = c.c1;
     g->c2 = c.c2;
     g->omega1 = c.omega1;
+}
+
+/* G(x, xi) and its first two derivatives in x. */
+static void green(double x, double xi, double d[3])
+{
+    if (x <= xi) {
+        d[0] = x * x * (3 * xi - x) / 6;
+        d[1] = x * (xi - 0.5 * x);
+        d[2] = xi - x;
+    } else {
+        d[0] = xi * xi * (3 * x - xi) / 6;
+        d[1] = 0.5 * xi * xi;
+        d[2] = 0;
+    }
+}
+
+/* The correction's phi, phi', phi'' at x from the modes' there. */
+static void correction_eval(const struct galerkin *g, double x,
+                            const double *phi, const double *dphi,
+                            const double *ddphi, double d[3])
+{
+    green(x, g->xi, d);
+    for (int i = 0; i < g->modes; i++) {
+        d[0] -= g->c[i] * phi[i];
+        d[1] -= g->c[i] * dphi[i];
+        d[2] -= g->c[i] * ddphi[i];
+    }
+    for (int k = 0; k < 3; k++)
+        d[k] *= g->norm;
+}
+
+/* k_i and phi_i(x) of any mode i: mode_init and mode_eval where their
+ * exponentials stay in range, beyond that the limit of large k
+ * (k = (i - 1/2) pi to the last bit, r = 1, b = sin k - cos k up to
+ * e^{-2k}). */
+static double mode_value(int i, double x, double *k)
+{
+    enum { EXACT_MODES = 150 };
+    if (i <= EXACT_MODES) {
+        struct mode md;
+        double d[4];
+        mode_init(&md, i);
+        mode_eval(&md, x, d);
+        *k = md.k;
+        return d[0];
+    }
+    *k = (i - 0.5) * M_PI;
+    return exp(-*k * x) + (sin(*k) - cos(*k)) * exp(*k * (x - 1)) -
+           cos(*k * x) + sin(*k * x);
+}
+
+void galerkin_shapes(const struct galerkin *g, double x, double *phi,
+                     double *dphi, double *ddphi)
+{
+    for (int i = 0; i < g->modes; i++) {
+        double d[4];
+        mode_eval(&g->mode[i], x, d);
+        phi[i] = d[0];
+        dphi[i] = d[1];
+        ddphi[i] = d[2];
+    }
+    if (g->corrected) {
+        double d[3];
+        correction_eval(g, x, phi, dphi, ddphi, d);
+        phi[g->n - 1] = d[0];
+        dphi[g->n - 1] = d[1];
+        ddphi[g->n - 1] = d[2];
+    }
+}
+
+void galerkin_correct(struct galerkin *g)
+{
+    /* M = sum_{i>N} c_i^2 with c_i = phi_i(xi) / k_i^4 ~ i^-4: the terms
+     * beyond TAIL add less than 1e-25 of the sum */
+    enum { TAIL = 20000 };
+    int n = g->modes;
+    double xi = g->se, d[4], mass = 0, psi_xi = xi * xi * xi / 3;
+    for (int i = TAIL; i > n; i--) { /* smallest first */
+        double k, ci = mode_value(i, xi, &k) / pow(k, 4);
+        mass += ci * ci;
+    }
+    for (int i = 0; i < n; i++) {
+        mode_eval(&g->mode[i], xi, d);
+        g->c[i] = d[0] / g->k4[i];
+        psi_xi -= d[0] * g->c[i];
+    }
+    g->corrected = 1;
+    g->xi = xi;
+    g->norm = 1 / sqrt(mass);
+    g->k4[n] = psi_xi / mass;
+    g->n = n + 1;
+    double phi[MODES_MAX], dphi[MODES_MAX], ddphi[MODES_MAX];
+    galerkin_shapes(g, 1, phi, dphi, ddphi);
+    g->phi_tip[n] = phi[n];
 }
 
 int galerkin_size(const struct galerkin *g) { return 2 * g->n + 2; }
@@ -80,6 +175,13 @@ static void at_mass(struct galerkin *g, const double *y, double *w1,
     const double *a = y + 2, *ad = y + 2 + n;
     *w1 = *w2 = *w1dot = 0;
     modes_near_eval(&g->near, g->mode, y[0], g->phi, g->dphi, g->ddphi);
+    if (g->corrected) {
+        double d[3];
+        correction_eval(g, y[0], g->phi, g->dphi, g->ddphi, d);
+        g->phi[n - 1] = d[0];
+        g->dphi[n - 1] = d[1];
+        g->ddphi[n - 1] = d[2];
+    }
     for (int i = 0; i < n; i++) {
         *w1 += g->dphi[i] * a[i];
         *w2 += g->ddphi[i] * a[i];
@@ -145,15 +247,16 @@ double galerkin_energy(const struct galerkin *g, const double *y)
                weight * (0.5 * (xd * xd + g->omega * g->omega * x * x) +
                          g->c1 * xd * a[0] * ad[0]);
     }
-    /* mode_eval, not the right-hand side's modes_near_eval: the output
-     * rows must not move the base point the integration's stages use. */
+    /* galerkin_shapes, not the right-hand side's modes_near_eval: the
+     * output rows must not move the base point the integration's stages
+     * use. */
     double w1 = 0, e = 0, V = 0;
+    double phi[MODES_MAX], dphi[MODES_MAX], ddphi[MODES_MAX];
+    galerkin_shapes(g, y[0], phi, dphi, ddphi);
     for (int i = 0; i < n; i++) {
-        double d[4];
-        mode_eval(&g->mode[i], y[0], d);
-        w1 += d[1] * a[i];
+        w1 += dphi[i] * a[i];
         e += 0.5 * (ad[i] * ad[i] + g->k4[i] * a[i] * a[i]);
-        V += d[0] * ad[i];
+        V += phi[i] * ad[i];
     }
     V += y[1] * w1;
     double ds = y[0] - g->se;

@@ -31,7 +31,21 @@
  *       + (m / M) (y'^2/2 + omega^2 y^2/2 + c1 y' a a').
  *
  * The accelerations solve an identity-plus-rank-two system in O(N), with
- * no allocation; the state is (s, s', a_1..a_N, a_1'..a_N'). */
+ * no allocation; the state is (s, s', a_1..a_N, a_1'..a_N').
+ *
+ * The static correction (beyond the paper; issue 22, item 3) adds to the
+ * N cantilever modes one basis function, the part of the static
+ * deflection under a unit point load at xi = s_e that the N modes miss:
+ *   psi(x) = G(x, xi) - sum_{i<=N} phi_i(xi) phi_i(x) / k_i^4,
+ *   G(x, xi) = x^2 (3 xi - x) / 6 (x <= xi),  xi^2 (3 x - xi) / 6 (x >= xi),
+ * the cantilever's Green's function (EI = 1).  Since the integral of
+ * G phi_i is phi_i(xi) / k_i^4, psi is orthogonal to the N modes in mass
+ * and in stiffness, so with psi / sqrt(M) as mode N + 1, of stiffness
+ * K / M, the equations above hold unchanged: M = int psi^2 =
+ * sum_{i>N} (phi_i(xi) / k_i^4)^2 and K = int psi''^2 = psi(xi).  It is
+ * the residual flexibility of the missing modes at the mass's rest
+ * position; as N grows, psi vanishes, so the corrected model has the
+ * modes' own limit. */
 #ifndef CORE_GALERKIN_H
 #define CORE_GALERKIN_H
 
@@ -48,7 +62,12 @@ int galerkin_model_named(const char *name);
 
 struct galerkin {
     enum galerkin_model model;
-    int n;             /* modes (1 for nm1) */
+    int n;             /* basis functions (1 for nm1) */
+    int modes;         /* of them cantilever modes: n, or n - 1 corrected */
+    /* the static correction, basis function n - 1: psi(x) / sqrt(M) =
+     * norm (G(x, xi) - c . phi(x)) */
+    int corrected;
+    double xi, norm, c[MODES_MAX];
     double m, se, omega;
     double c1, c2, omega1; /* nm1: eq. (10) */
     struct mode mode[MODES_MAX];
@@ -62,7 +81,15 @@ struct galerkin {
 void galerkin_init(struct galerkin *g, enum galerkin_model model, int modes,
                    double m, double se, double omega);
 
-/* Number of state variables, 2 N + 2. */
+/* Adds the static correction (above) to the model's N modes: N + 1 < MODES_MAX
+ * basis functions; not for nm1. */
+void galerkin_correct(struct galerkin *g);
+
+/* phi, phi', phi'' of the n basis functions at x. */
+void galerkin_shapes(const struct galerkin *g, double x, double *phi,
+                     double *dphi, double *ddphi);
+
+/* Number of state variables, 2 n + 2. */
 int galerkin_size(const struct galerkin *g);
 
 /* Initial values (6)-(8): s(0) = s0, a_1(0) = vt0 / 2, all else zero. */

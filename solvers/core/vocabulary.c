@@ -35,6 +35,9 @@ const struct par_def vocabulary[] = {
     {"method", PAR_WORD, 0, 0, 0, "rk8pd|adams|bdf", "integrator: GSL's "
      "Prince-Dormand 8(9), or CVODE's Adams or BDF"},
     {"modes", PAR_INT, 1, MODES_MAX, 0, NULL, "number of cantilever modes"},
+    {"correction", PAR_WORD, 0, 0, 0, "none|static",
+     "a basis function beside the modes: none, or the static deflection "
+     "under a point load at se that they miss (solvers/core/galerkin.h)"},
     {"elements", PAR_INT, 1, 400, 0, NULL, "number of finite elements"},
     {"frequencies", PAR_INT, 1, MODES_MAX, 0, NULL,
      "number of natural frequencies"},
