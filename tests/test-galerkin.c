@@ -282,38 +282,32 @@ static void grid_free(const char *name, enum integrate_method method)
  * each side of xi, where every shape is smooth: unit mass, orthogonal to
  * the modes in mass, its stiffness int psi''^2 the k^4 it is given.
  * Tolerance: psi = G - c . phi cancels about log10(G(xi) / psi(xi)) digits
- * (4 to 5 here), so 1e-9 leaves a margin of about a thousand. */
+ * (4 to 5 here), so 1e-9 leaves a margin of about a thousand.
+ * product: the integral of b_i b_j, or of b_i'' b_j'', over g's basis. */
+static double product(int i, int j, int curvature)
+{
+    gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(200);
+    double sum = 0;
+    for (int side = 0; side < 2; side++) {
+        double lo = side ? g.xi : 0, hi = side ? 1 : g.xi;
+        for (size_t k = 0; k < t->n; k++) {
+            double x, wq, phi[MODES_MAX], dphi[MODES_MAX], ddphi[MODES_MAX];
+            gsl_integration_glfixed_point(lo, hi, k, &x, &wq, t);
+            galerkin_shapes(&g, x, phi, dphi, ddphi);
+            sum += wq * (curvature ? ddphi[i] * ddphi[j] : phi[i] * phi[j]);
+        }
+    }
+    gsl_integration_glfixed_table_free(t);
+    return sum;
+}
+
 static void correction_shape(int n)
 {
     galerkin_init(&g, MODEL_NM, n, 1, 0.9, 7.0);
     galerkin_correct(&g);
-    gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(200);
-    double mass = 0, stiffness = 0, cross = 0;
-    for (int side = 0; side < 2; side++) {
-        double lo = side ? g.xi : 0, hi = side ? 1 : g.xi;
-        for (size_t j = 0; j < t->n; j++) {
-            double x, wq, phi[MODES_MAX], dphi[MODES_MAX], ddphi[MODES_MAX];
-            gsl_integration_glfixed_point(lo, hi, j, &x, &wq, t);
-            galerkin_shapes(&g, x, phi, dphi, ddphi);
-            mass += wq * phi[n] * phi[n];
-            stiffness += wq * ddphi[n] * ddphi[n];
-        }
-    }
-    /* the largest |int psi phi_i| over the modes, by the same rule */
-    for (int i = 0; i < n; i++) {
-        double c = 0;
-        for (int side = 0; side < 2; side++) {
-            double lo = side ? g.xi : 0, hi = side ? 1 : g.xi;
-            for (size_t j = 0; j < t->n; j++) {
-                double x, wq, phi[MODES_MAX], dphi[MODES_MAX], ddphi[MODES_MAX];
-                gsl_integration_glfixed_point(lo, hi, j, &x, &wq, t);
-                galerkin_shapes(&g, x, phi, dphi, ddphi);
-                c += wq * phi[n] * phi[i];
-            }
-        }
-        cross = fmax(cross, fabs(c));
-    }
-    gsl_integration_glfixed_table_free(t);
+    double mass = product(n, n, 0), stiffness = product(n, n, 1), cross = 0;
+    for (int i = 0; i < n; i++)
+        cross = fmax(cross, fabs(product(n, i, 0)));
     check_abs(mass, 1, 1e-9, "static correction, N = %d: int psi^2 = 1 "
                              "(%.3g off)", n, mass - 1);
     check_abs(stiffness / g.k4[n], 1, 1e-9, "static correction, N = %d: "
