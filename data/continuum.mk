@@ -20,6 +20,18 @@ continuum_match = $(if $(filter $(call native,$1),$2-$3),data/$1-match.dat,$(if 
 $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),$(foreach n,$(call continuum_extra,$c),$(eval \
     $(call reading_rules,$c,$m-$n,data/continuum/runs/$c-$m-$n,data/continuum/$c-$m-$n-match.dat)))))
 
+# The second discretisation (issue 22, item 3): each model with the static
+# correction (galerkin-integrate correction=static), at the mode counts
+# CONTINUUM_STATIC_MODES or a case's own; Figures 14-15 and 2-3, whose
+# modes have limits to check it against, go to N = 16.
+CONTINUUM_STATIC_MODES = 1 2 4 8
+CONTINUUM_STATIC_MODES_fig14-15 = 1 2 4 8 16
+CONTINUUM_STATIC_MODES_fig02-03 = 1 2 4 8 16
+static_modes = $(or $(CONTINUUM_STATIC_MODES_$1),$(CONTINUUM_STATIC_MODES))
+static_match = data/continuum/$1-$2-$3-static-match.dat
+$(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),$(foreach n,$(call static_modes,$c),$(eval \
+    $(call reading_rules,$c,$m-$n-static,data/continuum/runs/$c-$m-$n-static,$(call static_match,$c,$m,$n))))))
+
 # $(call continuum_table,CASE,MODEL): the table of one case and model,
 # which also says whether the paper's mode count (NM4) is within
 # CONTINUUM_NEAR of the limit.
@@ -33,17 +45,28 @@ data/continuum/$1-$2.dat: data/continuum.sh $(foreach n,$(call continuum_modes,$
 	    $(foreach n,$(call continuum_modes,$1),$n=$(call continuum_match,$1,$2,$n)))
 endef
 $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),$(eval $(call continuum_table,$c,$m))))
-CONTINUUM_DATA = $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),data/continuum/$c-$m.dat))
+# The same table of the corrected runs: data/continuum/CASE-MODEL-static.dat.
+define static_table
+data/continuum/$1-$2-static.dat: data/continuum.sh $(foreach n,$(call static_modes,$1),$(call static_match,$1,$2,$n)) \
+        $(call setting,CONTINUUM_PAPER_MODES) $(call setting,CONTINUUM_NEAR)
+	$$(call markdown,data/continuum.sh $1 $2-static $(CONTINUUM_PAPER_MODES) $(CONTINUUM_NEAR) \
+	    $(foreach n,$(call static_modes,$1),$n=$(call static_match,$1,$2,$n)))
+endef
+$(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),$(eval $(call static_table,$c,$m))))
+CONTINUUM_DATA = $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),data/continuum/$c-$m.dat data/continuum/$c-$m-static.dat))
 
 continuum_plot = $(call step,PLOT,sh figures/plot.sh $1 $@ figures/continuum.gp case=$*)
-figures/continuum/%.png: figures/continuum.gp figures/style.gp tests/published.tsv $(foreach m,$(CONTINUUM_MODELS),data/continuum/%-$m.dat)
+CONTINUUM_FIGURE_DATA = figures/continuum.gp figures/style.gp tests/published.tsv \
+    $(foreach m,$(CONTINUUM_MODELS),data/continuum/%-$m.dat data/continuum/%-$m-static.dat)
+figures/continuum/%.png: $(CONTINUUM_FIGURE_DATA)
 	$(call continuum_plot,png)
-figures/continuum/%.pdf: figures/continuum.gp figures/style.gp tests/published.tsv $(foreach m,$(CONTINUUM_MODELS),data/continuum/%-$m.dat)
+figures/continuum/%.pdf: $(CONTINUUM_FIGURE_DATA)
 	$(call continuum_plot,pdf)
 
 # The cost first (data/continuum-cost.awk), from the last build's times.
 continuum:
-	@awk -v plan='$(foreach c,$(CASES),$c:$(subst $() ,$(comma),$(call continuum_extra,$c)))' -v cores=$(ATLAS_CORES) \
+	@awk -v plan='$(foreach c,$(CASES),$c:$(subst $() ,$(comma),$(call continuum_extra,$c)))' \
+	    -v corrected='$(foreach c,$(CASES),$c:$(subst $() ,$(comma),$(call static_modes,$c)))' -v cores=$(ATLAS_CORES) \
 	    -f data/continuum-cost.awk build/steps.log 2>/dev/null || :
 	+@$(MAKE) --no-print-directory continuum-tables
 continuum-tables: $(CONTINUUM_DATA) $(foreach c,$(CASES),figures/continuum/$c.png figures/continuum/$c.pdf)

@@ -7,7 +7,10 @@ READINGS = nm1 nm-1 nm-2 nm-4 nm-8 lagrangian-1 lagrangian-2 lagrangian-4 lagran
            arclength-1 arclength-2 arclength-4 arclength-8
 native = $(if $(filter nm1,$(shell sed -n 's/^model *= *//p' params/$1.par)),nm1,nm-4)
 readings_of = $(filter-out $(call native,$1),$(READINGS))
-reading_args = model=$(word 1,$(subst -, ,$1)) $(if $(word 2,$(subst -, ,$1)),modes=$(word 2,$(subst -, ,$1)))
+# READING: MODEL, MODEL-N, or MODEL-N-static (the continuum study's runs
+# with the static correction).
+reading_args = model=$(word 1,$(subst -, ,$1)) $(if $(word 2,$(subst -, ,$1)),modes=$(word 2,$(subst -, ,$1))) \
+    $(if $(word 3,$(subst -, ,$1)),correction=$(word 3,$(subst -, ,$1)))
 # A reading's beat may be longer than the case's: Figures 14-15 with the
 # energy-conserving model at N = 8 beat at about 1.6 times NM4's period.
 READING_PERIODS = 5.5

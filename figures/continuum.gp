@@ -1,7 +1,8 @@
 # The continuum study of one case (make continuum), against the number of
 # modes N for eqs. (3)-(4) and the two completions: (a) the beat period,
 # with the extrapolated limit (dashed) of each model whose differences are
-# in the asymptotic range; (b) the matched sigma, with the published sigma
+# in the asymptotic range, and with the static correction (open points,
+# thin dashes: N modes and the correction); (b) the matched sigma, with the published sigma
 # (grey, its printed tolerance dotted, often within the line's width); (c) the change of the beat period
 # from half as many modes, the error estimate of the smaller N.  A
 # vertical dash-dot line marks the paper's mode count (NM4).  Make passes the case;
@@ -10,6 +11,7 @@ width = 16; height = 20
 load "figures/style.gp"
 models = "nm lagrangian arclength"
 table(i) = sprintf("data/continuum/%s-%s.dat", case, word(models, i))
+corrected(i) = sprintf("data/continuum/%s-%s-static.dat", case, word(models, i))
 datum(file, key) = real(system(sprintf("bin/datum '%s' '%s'", file, key)))
 # Each model its own point, so that the completions, often within a
 # point's width of each other, both show: the open square of lagrangian
@@ -48,6 +50,8 @@ set label 1 "(a)" at graph -0.12, graph 1.06
 plot for [i = 1:3] table(i) using "N":"tau" with linespoints lw 1.5 pt point(i) ps size(i) lc rgb ramp(i, 3) \
          title word(models, i), \
      for [i = 1:3] L[i] with lines dt 2 lc rgb ramp(i, 3) title limit_title(i), \
+     for [i = 1:3] corrected(i) using "N":"tau" with linespoints lw 1 dt 3 pt 6 ps 1.2 lc rgb ramp(i, 3) \
+         title word(models, i)." + static", \
      NaN with lines dt 4 lc rgb "#000000" title paper_title
 
 set ylabel "{/Symbol s}"
@@ -67,5 +71,7 @@ set datafile missing "NaN"
 change(v) = (column(0) == 0 ? (prev = v, NaN) : (d = abs(v - prev), prev = v, d > 0 ? d : NaN))
 plot for [i = 1:3] table(i) using "N":(change(column("tau"))) \
          with linespoints lw 1.5 pt point(i) ps size(i) lc rgb ramp(i, 3) title word(models, i), \
+     for [i = 1:3] corrected(i) using "N":(change(column("tau"))) \
+         with linespoints lw 1 dt 3 pt 6 ps 1.2 lc rgb ramp(i, 3) title word(models, i)." + static", \
      NaN with lines dt 4 lc rgb "#000000" title paper_title
 unset multiplot

@@ -32,8 +32,11 @@ continuum_fits() {
     if [ "$(value "$f" '#asymptotic')" != 1 ]; then echo "not a limit"; return; fi
     echo "{{ abs($f:#sigma_limit - tests/published.tsv:published:file=data/$1-match.dat&column=#sigma) <= tests/published.tsv:tolerance:file=data/$1-match.dat&column=#sigma + $f:#sigma_limit_error ? yes : }}" | "$DATUM" -t -
 }
-# continuum_built CASE...: whether every table of the study exists.
+# continuum_built CASE...: whether every table of the study exists, with
+# and without the static correction.
 continuum_built() {
-    for c; do for m in $CONTINUUM_MODELS; do [ -f "data/continuum/$c-$m.dat" ] || return 1; done; done
+    for c; do for m in $CONTINUUM_MODELS; do
+        [ -f "data/continuum/$c-$m.dat" ] && [ -f "data/continuum/$c-$m-static.dat" ] || return 1
+    done; done
 }
 CONTINUUM_MODELS="nm lagrangian arclength"
