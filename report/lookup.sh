@@ -32,6 +32,15 @@ continuum_fits() {
     if [ "$(value "$f" '#asymptotic')" != 1 ]; then echo "not a limit"; return; fi
     echo "{{ abs($f:#sigma_limit - tests/published.tsv:published:file=data/$1-match.dat&column=#sigma) <= tests/published.tsv:tolerance:file=data/$1-match.dat&column=#sigma + $f:#sigma_limit_error ? yes : }}" | "$DATUM" -t -
 }
+# continuum_agrees CASE MODEL: whether the static correction's estimate
+# (data/continuum/CASE-MODEL-static.dat: its limit, or its last value where
+# not in range, with its error) meets the modes' limit within the sum of
+# the two errors: "yes" or "no", or "-" where the modes have no limit.
+continuum_agrees() {
+    f=data/continuum/$1-$2.dat s=data/continuum/$1-$2-static.dat
+    if [ "$(value "$f" '#asymptotic')" != 1 ]; then echo "-"; return; fi
+    echo "{{ abs($s:#tau_limit - $f:#tau_limit) <= $s:#tau_limit_error + $f:#tau_limit_error ? yes : no }}" | "$DATUM" -t -
+}
 # continuum_built CASE...: whether every table of the study exists, with
 # and without the static correction.
 continuum_built() {
