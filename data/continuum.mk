@@ -21,13 +21,15 @@ $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),$(foreach n,$(call continuu
     $(call reading_rules,$c,$m-$n,data/continuum/runs/$c-$m-$n,data/continuum/$c-$m-$n-match.dat)))))
 
 # The second discretisation (issue 22, item 3): each model with the static
-# correction (galerkin-integrate correction=static), at the mode counts
-# CONTINUUM_STATIC_MODES or a case's own; Figures 14-15 and 2-3, whose
-# modes have limits to check it against, go to N = 16.
-CONTINUUM_STATIC_MODES = 1 2 4 8
-CONTINUUM_STATIC_MODES_fig14-15 = 1 2 4 8 16
-CONTINUUM_STATIC_MODES_fig02-03 = 1 2 4 8 16
-static_modes = $(or $(CONTINUUM_STATIC_MODES_$1),$(CONTINUUM_STATIC_MODES))
+# correction (galerkin-integrate correction=static), for the cases
+# CONTINUUM_STATIC_CASES at the mode counts CONTINUUM_STATIC_MODES: the
+# two beam-started cases, whose modes have limits to check it against.
+# Not the mass-started ones: the correction's curvature has a corner at
+# s_e, which their mass crosses on every swing, and there the certificate's
+# tight runs cost up to thirty times the first (Figures 4-5, N = 4).
+CONTINUUM_STATIC_CASES = fig14-15 fig02-03
+CONTINUUM_STATIC_MODES = 1 2 4 8 16
+static_modes = $(if $(filter $1,$(CONTINUUM_STATIC_CASES)),$(CONTINUUM_STATIC_MODES))
 static_match = data/continuum/$1-$2-$3-static-match.dat
 $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),$(foreach n,$(call static_modes,$c),$(eval \
     $(call reading_rules,$c,$m-$n-static,data/continuum/runs/$c-$m-$n-static,$(call static_match,$c,$m,$n))))))
@@ -52,21 +54,25 @@ data/continuum/$1-$2-static.dat: data/continuum.sh $(foreach n,$(call static_mod
 	$$(call markdown,data/continuum.sh $1 $2-static $(CONTINUUM_PAPER_MODES) $(CONTINUUM_NEAR) \
 	    $(foreach n,$(call static_modes,$1),$n=$(call static_match,$1,$2,$n)))
 endef
-$(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),$(eval $(call static_table,$c,$m))))
-CONTINUUM_DATA = $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),data/continuum/$c-$m.dat data/continuum/$c-$m-static.dat))
+$(foreach c,$(CONTINUUM_STATIC_CASES),$(foreach m,$(CONTINUUM_MODELS),$(eval $(call static_table,$c,$m))))
+CONTINUUM_DATA = $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),data/continuum/$c-$m.dat)) \
+    $(foreach c,$(CONTINUUM_STATIC_CASES),$(foreach m,$(CONTINUUM_MODELS),data/continuum/$c-$m-static.dat))
 
 continuum_plot = $(call step,PLOT,sh figures/plot.sh $1 $@ figures/continuum.gp case=$*)
-CONTINUUM_FIGURE_DATA = figures/continuum.gp figures/style.gp tests/published.tsv \
-    $(foreach m,$(CONTINUUM_MODELS),data/continuum/%-$m.dat data/continuum/%-$m-static.dat)
-figures/continuum/%.png: $(CONTINUUM_FIGURE_DATA)
+# A case's figure draws its corrected series where it has one.
+continuum_figure_data = figures/continuum.gp figures/style.gp tests/published.tsv \
+    $(foreach m,$(CONTINUUM_MODELS),data/continuum/$1-$m.dat $(if $(call static_modes,$1),data/continuum/$1-$m-static.dat))
+$(foreach c,$(CASES),$(foreach t,png pdf,$(eval figures/continuum/$c.$t: $(call continuum_figure_data,$c))))
+figures/continuum/%.png:
 	$(call continuum_plot,png)
-figures/continuum/%.pdf: $(CONTINUUM_FIGURE_DATA)
+figures/continuum/%.pdf:
 	$(call continuum_plot,pdf)
 
 # The cost first (data/continuum-cost.awk), from the last build's times.
 continuum:
 	@awk -v plan='$(foreach c,$(CASES),$c:$(subst $() ,$(comma),$(call continuum_extra,$c)))' \
-	    -v corrected='$(foreach c,$(CASES),$c:$(subst $() ,$(comma),$(call static_modes,$c)))' -v cores=$(ATLAS_CORES) \
+	    -v corrected='$(foreach c,$(CONTINUUM_STATIC_CASES),$c:$(subst $() ,$(comma),$(call static_modes,$c)))' \
+	    -v cores=$(ATLAS_CORES) \
 	    -f data/continuum-cost.awk build/steps.log 2>/dev/null || :
 	+@$(MAKE) --no-print-directory continuum-tables
 continuum-tables: $(CONTINUUM_DATA) $(foreach c,$(CASES),figures/continuum/$c.png figures/continuum/$c.pdf)

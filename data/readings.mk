@@ -22,7 +22,10 @@ reading_span = t_end=$$$$(awk -v k=$($(call reading_periods,$1)) '$$$$3 == "tau_
 
 # $(call reading_rules,CASE,READING,RUNS,MATCH): the run of READING on
 # CASE, its certificate's two runs (RUNS.dat, RUNS-tight.dat,
-# RUNS-second.dat) and their match MATCH.
+# RUNS-second.dat) and their match MATCH.  The runs are removed once
+# their match is made, but they are secondary, not intermediate: make -j
+# starts the runs of many matches before it makes the first match, and
+# an interrupted make would delete every intermediate run it had made.
 define reading_rules
 $3.dat: params/$1.par data/$1-match.dat $$(BIN)/galerkin-integrate \
         $$(call setting,$(call reading_periods,$1)) $$(call setting,RUN_COLUMNS)
@@ -35,7 +38,8 @@ $3-second.dat: params/$1.par data/$1-match.dat $$(BIN)/galerkin-integrate \
 	$$(call integrate,$$<,$(call reading_args,$2) $(call reading_span,$1) columns='$$(RUN_COLUMNS)' $$(CERTIFICATE_SECOND))
 $4: params/$1.par $3.dat $3-tight.dat $3-second.dat $$(BIN)/sigma-match data/certified.sh $$(call setting,RTOL_FLOOR)
 	$$(call match,$3.dat,$3-tight.dat,$3-second.dat,$(call reading_args,$2) $(call reading_span,$1) columns='$$(RUN_COLUMNS)')
-.INTERMEDIATE: $3.dat $3-tight.dat $3-second.dat
+	@rm -f $3.dat $3-tight.dat $3-second.dat
+.SECONDARY: $3.dat $3-tight.dat $3-second.dat
 endef
 $(foreach c,$(CASES),$(foreach r,$(call readings_of,$c),\
     $(eval $(call reading_rules,$c,$r,data/runs/$c-reading-$r,data/$c-reading-$r-match.dat))))

@@ -12,6 +12,12 @@ load "figures/style.gp"
 models = "nm lagrangian arclength"
 table(i) = sprintf("data/continuum/%s-%s.dat", case, word(models, i))
 corrected(i) = sprintf("data/continuum/%s-%s-static.dat", case, word(models, i))
+# The cases that make continuum runs with the correction have its tables.
+with_static = int(system(sprintf("test -f '%s' && echo 1 || echo 0", corrected(1))))
+# Their curves, as plot elements (macros), empty for the other cases.
+static_style = 'with linespoints lw 1 dt 3 pt 6 ps 1.2 lc rgb ramp(i, 3) title word(models, i)." + static",'
+static_tau = with_static ? 'for [i = 1:3] corrected(i) using "N":"tau" '.static_style : ''
+static_change = with_static ? 'for [i = 1:3] corrected(i) using "N":(change(column("tau"))) '.static_style : ''
 datum(file, key) = real(system(sprintf("bin/datum '%s' '%s'", file, key)))
 # Each model its own point, so that the completions, often within a
 # point's width of each other, both show: the open square of lagrangian
@@ -50,8 +56,7 @@ set label 1 "(a)" at graph -0.12, graph 1.06
 plot for [i = 1:3] table(i) using "N":"tau" with linespoints lw 1.5 pt point(i) ps size(i) lc rgb ramp(i, 3) \
          title word(models, i), \
      for [i = 1:3] L[i] with lines dt 2 lc rgb ramp(i, 3) title limit_title(i), \
-     for [i = 1:3] corrected(i) using "N":"tau" with linespoints lw 1 dt 3 pt 6 ps 1.2 lc rgb ramp(i, 3) \
-         title word(models, i)." + static", \
+     @static_tau \
      NaN with lines dt 4 lc rgb "#000000" title paper_title
 
 set ylabel "{/Symbol s}"
@@ -71,7 +76,6 @@ set datafile missing "NaN"
 change(v) = (column(0) == 0 ? (prev = v, NaN) : (d = abs(v - prev), prev = v, d > 0 ? d : NaN))
 plot for [i = 1:3] table(i) using "N":(change(column("tau"))) \
          with linespoints lw 1.5 pt point(i) ps size(i) lc rgb ramp(i, 3) title word(models, i), \
-     for [i = 1:3] corrected(i) using "N":(change(column("tau"))) \
-         with linespoints lw 1 dt 3 pt 6 ps 1.2 lc rgb ramp(i, 3) title word(models, i)." + static", \
+     @static_change \
      NaN with lines dt 4 lc rgb "#000000" title paper_title
 unset multiplot

@@ -41,6 +41,7 @@ echo "| case | model | modes | beat period at each N | estimate | in range | mod
 echo "|---|---|---|---|---|---|---|---|"
 agree= disagree= checked=0
 for c; do
+    continuum_corrected "$c" || continue
     for m in $CONTINUUM_MODELS; do
         f=data/continuum/$c-$m.dat s=data/continuum/$c-$m-static.dat
         modes=$(awk '!/^#/ && $1 != "N" { printf "%s%s", sep, $1; sep = ", " }' "$s")

@@ -41,11 +41,15 @@ continuum_agrees() {
     if [ "$(value "$f" '#asymptotic')" != 1 ]; then echo "-"; return; fi
     echo "{{ abs($s:#tau_limit - $f:#tau_limit) <= $s:#tau_limit_error + $f:#tau_limit_error ? yes : no }}" | "$DATUM" -t -
 }
-# continuum_built CASE...: whether every table of the study exists, with
-# and without the static correction.
+# continuum_built CASE...: whether every table of the study exists, and
+# the static correction's of the cases that have one.  make passes the
+# study's CONTINUUM_MODELS and CONTINUUM_STATIC_CASES (report/report.mk).
 continuum_built() {
-    for c; do for m in $CONTINUUM_MODELS; do
-        [ -f "data/continuum/$c-$m.dat" ] && [ -f "data/continuum/$c-$m-static.dat" ] || return 1
+    for c; do for m in ${CONTINUUM_MODELS:?set by make}; do
+        [ -f "data/continuum/$c-$m.dat" ] || return 1
+        ! continuum_corrected "$c" || [ -f "data/continuum/$c-$m-static.dat" ] || return 1
     done; done
 }
-CONTINUUM_MODELS="nm lagrangian arclength"
+# continuum_corrected CASE: whether the study runs the case with the
+# static correction too.
+continuum_corrected() { case " ${CONTINUUM_STATIC_CASES?set by make} " in *" $1 "*) return 0;; esac; return 1; }

@@ -43,6 +43,9 @@ REPORT_CONTINUUM = $(if $(filter $(words $(CONTINUUM_DATA)),$(words $(wildcard $
 # The atlas the report shows: the default one where make atlas has built
 # it, else the quick one, which the report builds (report/atlas-section.sh).
 REPORT_ATLAS = $(if $(wildcard report/atlas.md),report/atlas,report/atlas-quick)
+# The continuum study's models and corrected cases, for its scripts.
+report/report.md: export CONTINUUM_MODELS := $(CONTINUUM_MODELS)
+report/report.md: export CONTINUUM_STATIC_CASES := $(CONTINUUM_STATIC_CASES)
 report/report.md: report/make-report.sh report/lookup.sh report/figures.tsv report/paper.tsv tests/published.tsv \
                   tests/check-published.sh $(BIN)/datum report/atlas-section.sh report/environment.sh \
                   $(wildcard report/text/*.md) $(foreach f,$(FIGURES),report/judgements/$f.md) \
