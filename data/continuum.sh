@@ -14,7 +14,8 @@
 # N) have one sign and each is smaller than the one before, so that both
 # triples are in range and the error always holds the limit's change;
 # elsewhere the extrapolation is not in its asymptotic range and the limit
-# is only the last value.
+# is only the last value, with the larger of the last two changes as its
+# error (one change alone can be a lucky small step).
 # paper_relative is the beat period at PAPER modes (the paper's NM4)
 # relative to the limit, and paper_near whether it is within NEAR of it.
 # Usage: sh data/continuum.sh CASE MODEL PAPER NEAR N=MATCH... > data/continuum/CASE-MODEL.dat
@@ -32,6 +33,7 @@ for arg; do echo "# N = ${arg%%=*}: ${arg#*=}"; done
 awk -v paper="$paper" -v near="$near" 'NR == 1 { next }
     { n++; N[n] = $1; t[n] = $2; s[n] = $3; c[n] = $4; cert[n] = $5 }
     function abs(x) { return x < 0 ? -x : x }
+    function larger(x, y) { return x > y ? x : y }
     function extrapolate(v, k,    d1, d2, r) {   # over k-2, k-1, k
         d1 = v[k - 1] - v[k - 2]; d2 = v[k] - v[k - 1]
         if (d2 != 0 && d1 * d2 > 0 && (d2 < 0 ? -d2 : d2) < (d1 < 0 ? -d1 : d1)) {
@@ -49,11 +51,11 @@ awk -v paper="$paper" -v near="$near" 'NR == 1 { next }
         extrapolate(t, n - 1); tl0 = lim; ta0 = asym; pred = t[n - 1] + next_d; perr = abs(next_d) + c[n]
         extrapolate(s, n - 1); sl0 = lim
         extrapolate(t, n); tl = lim; te = err; to = ord; ta = asym && ta0
-        if (!ta) { tl = t[n]; te = abs(t[n] - t[n - 1]); to = 0 }
+        if (!ta) { tl = t[n]; te = larger(abs(t[n] - t[n - 1]), abs(t[n - 1] - t[n - 2])); to = 0 }
         else if (abs(tl - tl0) > te) te = abs(tl - tl0)
         te += c[n]
         extrapolate(s, n); sl = lim; se = err
-        if (!ta) { sl = s[n]; se = abs(s[n] - s[n - 1]) }
+        if (!ta) { sl = s[n]; se = larger(abs(s[n] - s[n - 1]), abs(s[n - 1] - s[n - 2])) }
         else if (abs(sl - sl0) > se) se = abs(sl - sl0)
         held = (t[n] - pred < 0 ? pred - t[n] : t[n] - pred) <= perr
         printf "# result tau_limit = %.17g\n# result tau_limit_error = %.17g\n", tl, te

@@ -5,7 +5,8 @@
 # thin dashes: N modes and the correction); (b) the matched sigma, with the published sigma
 # (grey, its printed tolerance dotted, often within the line's width); (c) the change of the beat period
 # from half as many modes, the error estimate of the smaller N.  A
-# vertical dash-dot line marks the paper's mode count (NM4).  Make passes the case;
+# vertical dash-dot line marks the paper's mode count (NM4), where its
+# run has that many.  Make passes the case;
 # the tables are data/continuum/CASE-MODEL.dat.
 width = 16; height = 20
 load "figures/style.gp"
@@ -47,26 +48,29 @@ set logscale x 2
 set xrange [1 : modes_last]
 set xlabel "modes N"
 set key outside right top
-set arrow 1 from first paper, graph 0 to first paper, graph 1 nohead dt 4 lc rgb "#000000"
-# The line's key entry: a curve with no points, in the line's style.
-paper_title = sprintf("N = %d (NM%d)", paper, paper)
+# The paper's mode count, where its run has that many modes (a case of
+# eq. (9) is one mode), and the line's key entry: a curve with no
+# points, in the line's style.
+one_mode = system(sprintf("bin/datum data/%s-numerical.dat @model", case)) eq "nm1"
+if (!one_mode) { set arrow 1 from first paper, graph 0 to first paper, graph 1 nohead dt 4 lc rgb "#000000" }
+paper_line = one_mode ? '' : sprintf('NaN with lines dt 4 lc rgb "#000000" title "N = %d (NM%d)", ', paper, paper)
 
 set ylabel "{/Symbol t}_b"
 set label 1 "(a)" at graph -0.12, graph 1.06
 plot for [i = 1:3] table(i) using "N":"tau" with linespoints lw 1.5 pt point(i) ps size(i) lc rgb ramp(i, 3) \
          title word(models, i), \
      for [i = 1:3] L[i] with lines dt 2 lc rgb ramp(i, 3) title limit_title(i), \
-     @static_tau \
-     NaN with lines dt 4 lc rgb "#000000" title paper_title
+     @static_tau @paper_line \
+     NaN notitle
 
 set ylabel "{/Symbol s}"
 set label 1 "(b)"
 plot for [i = 1:3] table(i) using "N":"sigma" with linespoints lw 1.5 pt point(i) ps size(i) lc rgb ramp(i, 3) \
          title word(models, i), \
      for [i = 1:3] S[i] with lines dt 2 lc rgb ramp(i, 3) title limit_title(i), \
-     P with lines lw 2 lc rgb "#7a7a7a" title "published", \
+     P with lines lw 2 lc rgb "#7a7a7a" title (one_mode ? "published (NM1)" : "published"), \
      P - P_tol with lines dt 3 lc rgb "#7a7a7a", P + P_tol with lines dt 3 lc rgb "#7a7a7a", \
-     NaN with lines dt 4 lc rgb "#000000" title paper_title
+     @paper_line NaN notitle
 
 set logscale y
 set ylabel "|{/Symbol t}_N - {/Symbol t}_{N/2}|"
@@ -76,6 +80,6 @@ set datafile missing "NaN"
 change(v) = (column(0) == 0 ? (prev = v, NaN) : (d = abs(v - prev), prev = v, d > 0 ? d : NaN))
 plot for [i = 1:3] table(i) using "N":(change(column("tau"))) \
          with linespoints lw 1.5 pt point(i) ps size(i) lc rgb ramp(i, 3) title word(models, i), \
-     @static_change \
-     NaN with lines dt 4 lc rgb "#000000" title paper_title
+     @static_change @paper_line \
+     NaN notitle
 unset multiplot

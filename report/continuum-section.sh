@@ -18,16 +18,25 @@ echo "| case | model | modes | beat period at each N | limit | order | in range 
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 for c; do
     pub=$(published "data/$c-match.dat" '#sigma')
+    # A case of eq. (9): its N-mode runs keep the one-mode omega, so their
+    # sigma is another detuning, and the paper's run is NM1, not NM4.
+    one_mode=; [ "$(value "data/$c-numerical.dat" @model)" != nm1 ] || one_mode=1
     for m in $CONTINUUM_MODELS; do
         f=data/continuum/$c-$m.dat
         modes=$(awk '!/^#/ && $1 != "N" { printf "%s%s", sep, $1; sep = ", " }' "$f")
         taus=$(awk '!/^#/ && $1 != "N" { printf "%s%.6g", sep, $2; sep = ", " }' "$f")
         limit=$(echo "{{ $f:#tau_limit | %.6g }} +- {{ $f:#tau_limit_error | %.2g }}" | "$DATUM" -t -)
         sigma=$(echo "{{ $f:#sigma_limit | %.6f }} +- {{ $f:#sigma_limit_error | %.1g }}" | "$DATUM" -t -)
-        # A limit outside the asymptotic range is only the last value: no fit.
+        # Outside the asymptotic range, the last values in brackets: no limit.
+        if [ "$(value "$f" '#asymptotic')" != 1 ]; then limit="[$limit]" sigma="[$sigma]"; fi
         fits=$(continuum_fits "$c" "$m"); fits=${fits:-no}
-        near=$(echo "{{ 100 * $f:#paper_relative | %+.2g }}% ({{ $f:#paper_near > 0 ? within : not within }} {{ 100 * $f:#near | %g }}%)" | "$DATUM" -t -)
+        # within or not, or undecided where the limit's error spans the margin
+        near=$(awk -v r="$(value "$f" '#paper_relative')" -v l="$(value "$f" '#tau_limit')" -v e="$(value "$f" '#tau_limit_error')" \
+            -v near="$(value "$f" '#near')" 'BEGIN { a = r < 0 ? -r : r; u = e / (l < 0 ? -l : l)
+            w = a + u <= near ? "within" : a - u > near ? "not within" : "undecided: the limit'"'"'s error spans"
+            printf "%+.2g%% +- %.2g%% (%s %g%%)", 100 * r, 100 * u, w, 100 * near }')
         [ "$(value "$f" '#asymptotic')" = 1 ] || near=-
+        if [ -n "$one_mode" ]; then near="- (NM1)" pub="- (another detuning)" fits=-; fi
         order=$(echo "{{ $f:#asymptotic > 0 ? {{ORDER}} : - }}" | sed "s/{{ORDER}}/$(printf '%.2g' "$(value "$f" '#order')")/" | "$DATUM" -t -)
         inrange=$(echo "{{ $f:#asymptotic > 0 ? yes : no }}" | "$DATUM" -t -)
         check=$(echo "{{ $f:#prediction_holds > 0 ? holds : fails }}" | "$DATUM" -t -)
@@ -37,9 +46,9 @@ done
 echo
 "$DATUM" -t report/text/continuum-static.md
 echo
-echo "| case | model | modes | beat period at each N | estimate | in range | modes' limit | agrees |"
-echo "|---|---|---|---|---|---|---|---|"
-agree= disagree= checked=0
+echo "| case | model | modes | beat period at each N | estimate | in range | modes' limit | agrees | sigma at the largest N |"
+echo "|---|---|---|---|---|---|---|---|---|"
+agree= disagree= within= checked=0
 for c; do
     continuum_corrected "$c" || continue
     for m in $CONTINUUM_MODELS; do
@@ -53,9 +62,14 @@ for c; do
         if [ "$agrees" != - ]; then
             limit=$(echo "{{ $f:#tau_limit | %.6g }} +- {{ $f:#tau_limit_error | %.2g }}" | "$DATUM" -t -)
             checked=$((checked + 1))
-            if [ "$agrees" = yes ]; then agree="$agree $c"; else disagree="$disagree $c"; fi
+            # how tight the check was: the two errors against the limit
+            width=$(echo "{{ 100 * ($s:#tau_limit_error + $f:#tau_limit_error) / $f:#tau_limit | %.2g }}" | "$DATUM" -t -)
+            if [ "$agrees" = yes ]; then agree="$agree $c" within="$within|$c $m within $width%"
+            else disagree="$disagree $c"; fi
         fi
-        echo "| $c | $m + static | $modes | $taus | $estimate | $inrange | $limit | $agrees |"
+        [ "$inrange" = yes ] || estimate="[$estimate]"
+        sigma=$(echo "{{ $s:sigma:last | %.6f }}" | "$DATUM" -t -)
+        echo "| $c | $m + static | $modes | $taus | $estimate | $inrange | $limit | $agrees | $sigma |"
     done
 done
 echo
@@ -63,15 +77,17 @@ cases() { printf '%s\n' $1 | sort -u | paste -sd ' ' | sed 's/ /, /g'; }
 n_agree=$(printf '%s\n' $agree | grep -c . || :)
 n_cases=$(printf '%s\n' $agree | sort -u | grep -c . || :)
 printf 'Where the modes have a limit (%s case and model pairs), the corrected estimate agrees with it in %s' "$checked" "$n_agree"
-[ -z "$agree" ] || printf ' (%s)' "$(cases "$agree")"
+[ -z "$within" ] || printf ' (%s)' "$(echo "${within#|}" | sed 's/|/; /g')"
 [ -z "$disagree" ] || printf ' and disagrees in %s (%s)' "$(printf '%s\n' $disagree | grep -c .)" "$(cases "$disagree")"
 if [ -z "$disagree" ] && [ "$n_cases" -ge 2 ]; then
-    printf ': the second discretisation has its check on %s cases, so its estimates may stand where the modes have no limit.\n' "$n_cases"
+    printf ': the second discretisation passes its check on %s cases, each to the width given. No verdict of this report rests on it: where the modes have no limit, its values are shown beside theirs, in brackets where they are not limits either.\n' "$n_cases"
 else
     printf ': the second discretisation is not checked on two cases without a disagreement, so no number here rests on it.\n'
 fi
 echo
 for c; do
     echo "[![Continuum, $c](../figures/continuum/$c.png)](../figures/continuum/$c.png)"
+    echo
+    sed "s|CASE|$c|g" report/text/continuum-caption.md | "$DATUM" -t -
     echo
 done

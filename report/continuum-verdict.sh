@@ -52,7 +52,7 @@ last=$(echo "{{ $f:N:last }}" | "$DATUM" -t -)
 pub=$(published "data/$c-match.dat" '#sigma')
 printf '**Against the continuum limit** (`make continuum`, N up to %s):' "$last"
 [ -z "$limits" ] || printf ' as N grows, the matched sigma tends to %s.' "$(list "$limits")"
-[ -z "$unsettled" ] || printf ' For %s the beat period has not settled by the largest N (its differences in N do not shrink steadily), so there is no limit; the matched sigma there is given in brackets.' "$(list "$unsettled")"
+[ -z "$unsettled" ] || printf ' For %s the beat period has not settled by the largest N (its differences in N do not shrink steadily), so there is no limit; the matched sigma at the largest N is given in parentheses.' "$(list "$unsettled")"
 if [ -z "$limits" ]; then
     printf ' No limit can be compared with the published sigma, %s.\n' "$pub"
     exit 0

@@ -45,8 +45,8 @@ for n in 2 4 8 16; do
     match $n "$(awk -v n=$n 'BEGIN { print (n == 2 ? 100 : n == 4 ? 103 : n == 8 ? 102 : 101.5) }')" -0.001
 done
 sh data/continuum.sh test nm 4 0.01 $args > "$dir/t.dat"
-[ "$(r asymptotic)" = 0 ] && awk -v l="$(r tau_limit)" 'BEGIN { exit !(l == 101.5) }' &&
-    pass "an in-range last triple after one that changes sign: not in the asymptotic range" ||
+[ "$(r asymptotic)" = 0 ] && awk -v l="$(r tau_limit)" -v e="$(r tau_limit_error)" 'BEGIN { exit !(l == 101.5 && e - 1 < 2e-9 && e - 1 > 0) }' &&
+    pass "an in-range last triple after one that changes sign: not in the asymptotic range, the last value with the larger of the last two changes (1, and the certificate's 1e-9) as its error" ||
     fail "last triple alone: asymptotic $(r asymptotic), limit $(r tau_limit)"
 # The error is the larger of the correction and the limit's change: with
 # tau = 110, 104, 102, 101.5 at N = 2 to 16 the triple (2, 4, 8) gives the
