@@ -37,24 +37,32 @@ static void run(const double *y0, double t_end, double dt, double rtol,
         printf("FAIL integration: %s\n", why);
 }
 
+/* The linear part of (4) with the basis of g and the mass at rest at se,
+ * diag(k^4) v = w^2 (I + m phi(se) phi(se)^T) v: the squared frequencies
+ * in w, ascending, and with jobz 'V' the vectors v in the columns of K
+ * (g.n by g.n). */
+static void linear_modes(double m, double se, char jobz, double *K, double *w)
+{
+    int n = g.n;
+    double M[MODES_MAX * MODES_MAX];
+    double phi[MODES_MAX], dphi[MODES_MAX], ddphi[MODES_MAX];
+    galerkin_shapes(&g, se, phi, dphi, ddphi);
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            K[i * n + j] = i == j ? g.k4[i] : 0;
+            M[i * n + j] = (i == j) + m * phi[i] * phi[j];
+        }
+    LAPACKE_dsygv(LAPACK_ROW_MAJOR, 1, jobz, 'U', n, K, n, M, n, w);
+}
+
 /* Small amplitudes along a linear mode: alpha(t) = eps v cos(w t), with w
  * and v from the generalised eigenproblem of the Galerkin frequencies. */
 static void linear_limit(void)
 {
     const int n = 4;
-    double m = 1, se = 0.5, K[16] = {0}, M[16], w[4];
+    double m = 1, se = 0.5, K[16], w[4];
     galerkin_init(&g, MODEL_NM, n, m, se, 7.0);
-    double phi[4];
-    for (int i = 0; i < n; i++) {
-        double d[4];
-        mode_eval(&g.mode[i], se, d);
-        phi[i] = d[0];
-        K[i * n + i] = g.k4[i];
-    }
-    for (int i = 0; i < n; i++)
-        for (int j = 0; j < n; j++)
-            M[i * n + j] = (i == j) + m * phi[i] * phi[j];
-    LAPACKE_dsygv(LAPACK_ROW_MAJOR, 1, 'V', 'U', n, K, n, M, n, w);
+    linear_modes(m, se, 'V', K, w);
     double ref[4];
     galerkin_frequencies(m, se, n, n, ref);
     for (int k = 0; k < 2; k++) {
@@ -279,7 +287,7 @@ static void grid_free(const char *name, enum integrate_method method)
 }
 
 /* The static correction (galerkin.h), by Gauss-Legendre quadrature on
- * each side of xi, where every shape is smooth: unit mass, orthogonal to
+ * each side of se, where every shape is smooth: unit mass, orthogonal to
  * the modes in mass, its stiffness int psi''^2 the k^4 it is given.
  * Tolerance: psi = G - c . phi cancels about log10(G(xi) / psi(xi)) digits
  * (4 to 5 here), so 1e-9 leaves a margin of about a thousand.
@@ -289,7 +297,7 @@ static double product(int i, int j, int curvature)
     gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(200);
     double sum = 0;
     for (int side = 0; side < 2; side++) {
-        double lo = side ? g.xi : 0, hi = side ? 1 : g.xi;
+        double lo = side ? g.se : 0, hi = side ? 1 : g.se;
         for (size_t k = 0; k < t->n; k++) {
             double x, wq, phi[MODES_MAX], dphi[MODES_MAX], ddphi[MODES_MAX];
             gsl_integration_glfixed_point(lo, hi, k, &x, &wq, t);
@@ -318,27 +326,18 @@ static void correction_shape(int n)
               n, cross);
 }
 
-/* omega_1 of the beam with the mass at rest at se, from the linear part of
- * (4) with the basis of g: the generalised eigenproblem of linear_limit. */
+/* omega_1 of the beam with the mass at rest at se, in the basis of g. */
 static double linear_omega1(double m, double se)
 {
-    int n = g.n;
-    double K[MODES_MAX * MODES_MAX] = {0}, M[MODES_MAX * MODES_MAX], w[MODES_MAX];
-    double phi[MODES_MAX], dphi[MODES_MAX], ddphi[MODES_MAX];
-    galerkin_shapes(&g, se, phi, dphi, ddphi);
-    for (int i = 0; i < n; i++) {
-        K[i * n + i] = g.k4[i];
-        for (int j = 0; j < n; j++)
-            M[i * n + j] = (i == j) + m * phi[i] * phi[j];
-    }
-    LAPACKE_dsygv(LAPACK_ROW_MAJOR, 1, 'N', 'U', n, K, n, M, n, w);
+    double K[MODES_MAX * MODES_MAX], w[MODES_MAX];
+    linear_modes(m, se, 'N', K, w);
     return sqrt(w[0]);
 }
 
 /* The correction is the missing modes' static flexibility at se, so with
  * the mass at se the tail sum_{i>N} phi_i(se)^2 / (k_i^4 - omega^2) of the
- * frequency equation is matched to second order in omega^2 / k_{N+1}^4
- * instead of dropped: omega_1's error falls from about N^-3 to about
+ * frequency equation is matched through first order in omega^2 /
+ * k_{N+1}^4, its error of second order, instead of dropped: omega_1's error falls from about N^-3 to about
  * N^-11.  Checked against the exact frequency equation. */
 static void correction_frequency(void)
 {

@@ -57,19 +57,24 @@ static void green(double x, double xi, double d[3])
     }
 }
 
-/* The correction's phi, phi', phi'' at x from the modes' there. */
-static void correction_eval(const struct galerkin *g, double x,
-                            const double *phi, const double *dphi,
-                            const double *ddphi, double d[3])
+/* The correction's phi, phi', phi'' at x, in the last slot of the arrays,
+ * from the modes' there; nothing without the correction. */
+static void add_correction(const struct galerkin *g, double x, double *phi,
+                           double *dphi, double *ddphi)
 {
-    green(x, g->xi, d);
+    if (!g->corrected)
+        return;
+    double d[3];
+    green(x, g->se, d);
     for (int i = 0; i < g->modes; i++) {
         d[0] -= g->c[i] * phi[i];
         d[1] -= g->c[i] * dphi[i];
         d[2] -= g->c[i] * ddphi[i];
     }
-    for (int k = 0; k < 3; k++)
-        d[k] *= g->norm;
+    int last = g->n - 1;
+    phi[last] = g->norm * d[0];
+    dphi[last] = g->norm * d[1];
+    ddphi[last] = g->norm * d[2];
 }
 
 /* k_i and phi_i(x) of any mode i: mode_init and mode_eval where their
@@ -102,13 +107,7 @@ void galerkin_shapes(const struct galerkin *g, double x, double *phi,
         dphi[i] = d[1];
         ddphi[i] = d[2];
     }
-    if (g->corrected) {
-        double d[3];
-        correction_eval(g, x, phi, dphi, ddphi, d);
-        phi[g->n - 1] = d[0];
-        dphi[g->n - 1] = d[1];
-        ddphi[g->n - 1] = d[2];
-    }
+    add_correction(g, x, phi, dphi, ddphi);
 }
 
 void galerkin_correct(struct galerkin *g)
@@ -128,7 +127,6 @@ void galerkin_correct(struct galerkin *g)
         psi_xi -= d[0] * g->c[i];
     }
     g->corrected = 1;
-    g->xi = xi;
     g->norm = 1 / sqrt(mass);
     g->k4[n] = psi_xi / mass;
     g->n = n + 1;
@@ -175,13 +173,7 @@ static void at_mass(struct galerkin *g, const double *y, double *w1,
     const double *a = y + 2, *ad = y + 2 + n;
     *w1 = *w2 = *w1dot = 0;
     modes_near_eval(&g->near, g->mode, y[0], g->phi, g->dphi, g->ddphi);
-    if (g->corrected) {
-        double d[3];
-        correction_eval(g, y[0], g->phi, g->dphi, g->ddphi, d);
-        g->phi[n - 1] = d[0];
-        g->dphi[n - 1] = d[1];
-        g->ddphi[n - 1] = d[2];
-    }
+    add_correction(g, y[0], g->phi, g->dphi, g->ddphi);
     for (int i = 0; i < n; i++) {
         *w1 += g->dphi[i] * a[i];
         *w2 += g->ddphi[i] * a[i];

@@ -65,9 +65,9 @@ struct galerkin {
     int n;             /* basis functions (1 for nm1) */
     int modes;         /* of them cantilever modes: n, or n - 1 corrected */
     /* the static correction, basis function n - 1: psi(x) / sqrt(M) =
-     * norm (G(x, xi) - c . phi(x)) */
+     * norm (G(x, se) - c . phi(x)) */
     int corrected;
-    double xi, norm, c[MODES_MAX];
+    double norm, c[MODES_MAX];
     double m, se, omega;
     double c1, c2, omega1; /* nm1: eq. (10) */
     struct mode mode[MODES_MAX];
