@@ -11,19 +11,18 @@
 # plan, corrected: each case and the mode counts the study runs for it,
 # without and with the correction.
 $2 ~ /-reading-(nm|lagrangian|arclength)-[48](-tight|-second)?\.dat$/ { t[$2] = $3 }
+# Each CASE:N,N... of a plan into counts[CASE], and its words into all.
+function read_plan(list, counts, words,    cases, item, part, c) {
+    cases = split(list, item, " ")
+    for (c = 1; c <= cases; c++) {
+        split(item[c], part, ":")
+        counts[part[1]] = part[2]
+        all = all (all == "" ? "" : "; ") part[1] " N = " part[2] words
+    }
+}
 END {
-    cases = split(plan, item, " ")
-    for (c = 1; c <= cases; c++) {
-        split(item[c], part, ":")
-        modes[part[1]] = part[2]
-        all = all (all == "" ? "" : "; ") part[1] " N = " part[2]
-    }
-    cases = split(corrected, item, " ")
-    for (c = 1; c <= cases; c++) {
-        split(item[c], part, ":")
-        fixed[part[1]] = part[2]
-        all = all "; " part[1] " N = " part[2] " corrected"
-    }
+    read_plan(plan, modes, "")
+    read_plan(corrected, fixed, " corrected")
     for (k in t) {
         i = match(k, /-8(-tight|-second)?\.dat$/)
         if (!i) continue

@@ -34,27 +34,24 @@ static_match = data/continuum/$1-$2-$3-static-match.dat
 $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),$(foreach n,$(call static_modes,$c),$(eval \
     $(call reading_rules,$c,$m-$n-static,data/continuum/runs/$c-$m-$n-static,$(call static_match,$c,$m,$n))))))
 
-# $(call continuum_table,CASE,MODEL): the table of one case and model,
-# which also says whether the paper's mode count (NM4) is within
-# CONTINUUM_NEAR of the limit.
+# $(call continuum_table,CASE,MODEL,VARIANT): the table of one case and
+# model, data/continuum/CASE-MODEL.dat, or with VARIANT static the
+# corrected runs' data/continuum/CASE-MODEL-static.dat; it also says
+# whether the paper's mode count (NM4) is within CONTINUUM_NEAR of the
+# limit.  continuum_modes and continuum_match, or static_modes and
+# static_match, name its rows.
 CONTINUUM_PAPER_MODES = 4
 CONTINUUM_NEAR = 0.01
 SETTINGS += CONTINUUM_PAPER_MODES CONTINUUM_NEAR
 define continuum_table
-data/continuum/$1-$2.dat: data/continuum.sh $(foreach n,$(call continuum_modes,$1),$(call continuum_match,$1,$2,$n)) \
+data/continuum/$1-$2$(if $3,-$3).dat: data/continuum.sh \
+        $(foreach n,$(call $(or $3,continuum)_modes,$1),$(call $(or $3,continuum)_match,$1,$2,$n)) \
         $(call setting,CONTINUUM_PAPER_MODES) $(call setting,CONTINUUM_NEAR)
-	$$(call markdown,data/continuum.sh $1 $2 $(CONTINUUM_PAPER_MODES) $(CONTINUUM_NEAR) \
-	    $(foreach n,$(call continuum_modes,$1),$n=$(call continuum_match,$1,$2,$n)))
+	$$(call markdown,data/continuum.sh $1 $2$(if $3,-$3) $(CONTINUUM_PAPER_MODES) $(CONTINUUM_NEAR) \
+	    $(foreach n,$(call $(or $3,continuum)_modes,$1),$n=$(call $(or $3,continuum)_match,$1,$2,$n)))
 endef
 $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),$(eval $(call continuum_table,$c,$m))))
-# The same table of the corrected runs: data/continuum/CASE-MODEL-static.dat.
-define static_table
-data/continuum/$1-$2-static.dat: data/continuum.sh $(foreach n,$(call static_modes,$1),$(call static_match,$1,$2,$n)) \
-        $(call setting,CONTINUUM_PAPER_MODES) $(call setting,CONTINUUM_NEAR)
-	$$(call markdown,data/continuum.sh $1 $2-static $(CONTINUUM_PAPER_MODES) $(CONTINUUM_NEAR) \
-	    $(foreach n,$(call static_modes,$1),$n=$(call static_match,$1,$2,$n)))
-endef
-$(foreach c,$(CONTINUUM_STATIC_CASES),$(foreach m,$(CONTINUUM_MODELS),$(eval $(call static_table,$c,$m))))
+$(foreach c,$(CONTINUUM_STATIC_CASES),$(foreach m,$(CONTINUUM_MODELS),$(eval $(call continuum_table,$c,$m,static))))
 CONTINUUM_DATA = $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),data/continuum/$c-$m.dat)) \
     $(foreach c,$(CONTINUUM_STATIC_CASES),$(foreach m,$(CONTINUUM_MODELS),data/continuum/$c-$m-static.dat))
 
