@@ -18,24 +18,24 @@ echo "| case | model | modes | beat period at each N | limit | order | in range 
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 for c; do
     pub=$(published "data/$c-match.dat" '#sigma')
-    # A case of eq. (9): its N-mode runs keep the one-mode omega, so their
-    # sigma is another detuning, and the paper's run is NM1, not NM4.
-    one_mode=; [ "$(value "data/$c-numerical.dat" @model)" != nm1 ] || one_mode=1
+    one_mode=; ! continuum_one_mode "$c" || one_mode=1
     for m in $CONTINUUM_MODELS; do
         f=data/continuum/$c-$m.dat
-        modes=$(awk '!/^#/ && $1 != "N" { printf "%s%s", sep, $1; sep = ", " }' "$f")
-        taus=$(awk '!/^#/ && $1 != "N" { printf "%s%.6g", sep, $2; sep = ", " }' "$f")
-        limit=$(echo "{{ $f:#tau_limit | %.6g }} +- {{ $f:#tau_limit_error | %.2g }}" | "$DATUM" -t -)
+        modes=$(continuum_rows "$f" N %s)
+        taus=$(continuum_rows "$f" tau %.6g)
+        limit=$(continuum_limit "$f")
         sigma=$(echo "{{ $f:#sigma_limit | %.6f }} +- {{ $f:#sigma_limit_error | %.1g }}" | "$DATUM" -t -)
-        # Outside the asymptotic range, the last values in brackets: no limit.
-        if [ "$(value "$f" '#asymptotic')" != 1 ]; then limit="[$limit]" sigma="[$sigma]"; fi
         fits=$(continuum_fits "$c" "$m"); fits=${fits:-no}
-        # within or not, or undecided where the limit's error spans the margin
-        near=$(awk -v r="$(value "$f" '#paper_relative')" -v l="$(value "$f" '#tau_limit')" -v e="$(value "$f" '#tau_limit_error')" \
-            -v near="$(value "$f" '#near')" 'BEGIN { a = r < 0 ? -r : r; u = e / (l < 0 ? -l : l)
-            w = a + u <= near ? "within" : a - u > near ? "not within" : "undecided: the limit'"'"'s error spans"
-            printf "%+.2g%% +- %.2g%% (%s %g%%)", 100 * r, 100 * u, w, 100 * near }')
-        [ "$(value "$f" '#asymptotic')" = 1 ] || near=-
+        if [ "$(value "$f" '#asymptotic')" != 1 ]; then
+            # the last values in brackets: no limit, nothing to be near
+            sigma="[$sigma]" near=-
+        else
+            # within or not, or undecided where the limit's error spans the margin
+            near=$(awk -v r="$(value "$f" '#paper_relative')" -v l="$(value "$f" '#tau_limit')" -v e="$(value "$f" '#tau_limit_error')" \
+                -v near="$(value "$f" '#near')" 'BEGIN { a = r < 0 ? -r : r; u = e / (l < 0 ? -l : l)
+                w = a + u <= near ? "within" : a - u > near ? "not within" : "undecided: the limit'"'"'s error spans"
+                printf "%+.2g%% +- %.2g%% (%s %g%%)", 100 * r, 100 * u, w, 100 * near }')
+        fi
         if [ -n "$one_mode" ]; then near="- (NM1)" pub="- (another detuning)" fits=-; fi
         order=$(echo "{{ $f:#asymptotic > 0 ? {{ORDER}} : - }}" | sed "s/{{ORDER}}/$(printf '%.2g' "$(value "$f" '#order')")/" | "$DATUM" -t -)
         inrange=$(echo "{{ $f:#asymptotic > 0 ? yes : no }}" | "$DATUM" -t -)
@@ -53,21 +53,20 @@ for c; do
     continuum_corrected "$c" || continue
     for m in $CONTINUUM_MODELS; do
         f=data/continuum/$c-$m.dat s=data/continuum/$c-$m-static.dat
-        modes=$(awk '!/^#/ && $1 != "N" { printf "%s%s", sep, $1; sep = ", " }' "$s")
-        taus=$(awk '!/^#/ && $1 != "N" { printf "%s%.6g", sep, $2; sep = ", " }' "$s")
-        estimate=$(echo "{{ $s:#tau_limit | %.6g }} +- {{ $s:#tau_limit_error | %.2g }}" | "$DATUM" -t -)
+        modes=$(continuum_rows "$s" N %s)
+        taus=$(continuum_rows "$s" tau %.6g)
+        estimate=$(continuum_limit "$s")
         inrange=$(echo "{{ $s:#asymptotic > 0 ? yes : no }}" | "$DATUM" -t -)
         agrees=$(continuum_agrees "$c" "$m")
         limit=-
         if [ "$agrees" != - ]; then
-            limit=$(echo "{{ $f:#tau_limit | %.6g }} +- {{ $f:#tau_limit_error | %.2g }}" | "$DATUM" -t -)
+            limit=$(continuum_limit "$f")
             checked=$((checked + 1))
             # how tight the check was: the two errors against the limit
             width=$(echo "{{ 100 * ($s:#tau_limit_error + $f:#tau_limit_error) / $f:#tau_limit | %.2g }}" | "$DATUM" -t -)
             if [ "$agrees" = yes ]; then agree="$agree $c" within="$within|$c $m within $width%"
             else disagree="$disagree $c"; fi
         fi
-        [ "$inrange" = yes ] || estimate="[$estimate]"
         sigma=$(echo "{{ $s:sigma:last | %.6f }}" | "$DATUM" -t -)
         echo "| $c | $m + static | $modes | $taus | $estimate | $inrange | $limit | $agrees | $sigma |"
     done

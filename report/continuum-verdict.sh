@@ -16,7 +16,7 @@ if ! continuum_built "$c"; then
 fi
 # A case of eq. (9) keeps its omega in the N-mode runs, twice the one-mode
 # omega_1, not twice their own fundamental: their sigma is another detuning.
-if [ "$(value "data/$c-numerical.dat" @model)" = nm1 ]; then
+if continuum_one_mode "$c"; then
     sed "s|CASE|$c|g" report/text/continuum-verdict-nm1.md | "$DATUM" -t -
     exit 0
 fi

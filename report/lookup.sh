@@ -50,6 +50,22 @@ continuum_built() {
         ! continuum_corrected "$c" || [ -f "data/continuum/$c-$m-static.dat" ] || return 1
     done; done
 }
+# continuum_one_mode CASE: whether the case's paper run is eq. (9), one
+# mode: the study's N-mode runs keep its omega, so their sigma is another
+# detuning, and the paper's mode count is not NM4.
+continuum_one_mode() { [ "$(value "data/$1-numerical.dat" @model)" = nm1 ]; }
+# continuum_rows TABLE COLUMN FORMAT: a column of a continuum table, its
+# rows joined by commas.
+continuum_rows() {
+    awk -v c="$2" -v f="$3" '!/^#/ && $1 == "N" { for (i = 1; i <= NF; i++) if ($i == c) k = i; next }
+        !/^#/ && k { printf "%s" f, sep, $k; sep = ", " }' "$1"
+}
+# continuum_limit TABLE: its limit and error, or its last value and error
+# in brackets where that is not in the asymptotic range.
+continuum_limit() {
+    l=$(echo "{{ $1:#tau_limit | %.6g }} +- {{ $1:#tau_limit_error | %.2g }}" | "$DATUM" -t -)
+    if [ "$(value "$1" '#asymptotic')" = 1 ]; then echo "$l"; else echo "[$l]"; fi
+}
 # continuum_corrected CASE: whether the study runs the case with the
 # static correction too.
 continuum_corrected() { case " ${CONTINUUM_STATIC_CASES?set by make} " in *" $1 "*) return 0;; esac; return 1; }
