@@ -133,7 +133,7 @@ echo "## Discrepancies"
 for k in slip solver model; do
     echo
     echo "### Differences that are $(kind_words $k)"
-    rows tests/published.tsv | while IFS=$us read -r id source quantity published digits tol status file column row reason kind printed; do
+    rows tests/published.tsv | while IFS=$us read -r id source quantity published digits tol status file column row reason kind printed documented; do
         [ "$kind" = "$k" ] || continue
         printf '%s\n' "$reason" > "$judged/reason.md"
         printf '%s\n' "$quantity" > "$judged/quantity.md"

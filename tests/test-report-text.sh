@@ -19,27 +19,30 @@ tail -n +2 tests/published.tsv | tr '\t' "$us" |
         printf 'tests/published.tsv, %s quantity: %s\n' "$id" "$quantity"
         [ -n "$reason" ] && printf 'tests/published.tsv, %s reason: %s\n' "$id" "$reason"
     done >> "$dir/lines"
-perl -ne '
-    my ($where, $text) = /^(.*?: )(.*)$/;
-    $text =~ s/\{\{.*?\}\}//g;                                  # filled from the data
-    $text =~ s/\]\([^)]*\)/]/g; $text =~ s{https?://\S+}{}g;      # link targets
-    $text =~ s/`[^`]*[A-Za-z][^`]*`//g;                          # names in code
-    $text =~ s{\S*[A-Za-z]\S*/\S*}{}g;                            # paths
-    $text =~ s/\b(Figures?|Figs?\.|Tables?|Sections?|Algorithm|eqs?\.)\s*\(?\d+(\.\d+)?\)?(\s*(-|,|and|or)\s*\(?\d+\)?)*//g;
-    $text =~ s/\(\d+\)(-\(\d+\))?//g;                            # equation numbers
-    $text =~ s/\b1:2\b//g;
-    $text =~ s/\b\d (?=[A-Za-z]+[\d_])//g;                       # 2 omega_1, 2 p20
-    $text =~ s/\b[A-Za-z_]+\d[A-Za-z0-9_]*//g;                   # identifiers
-    print "$where$text\n" if $text =~ /\d/;
-' "$dir/lines" > "$dir/typed"
+perl tests/typed-numbers.pl "$dir/lines" > "$dir/typed"
 n=$(wc -l < "$dir/lines")
 if [ -s "$dir/typed" ]; then
     fail "report text: digits outside {{ }} and names:"; cat "$dir/typed"
 else
     pass "report text: $n lines of templates and reasons, no number typed by hand"
 fi
-# The check itself: a typed number in a template is found.
-printf 'agrees to 2e-12, see Figure 3 and `nm-4`\n' > "$dir/probe"
-perl -ne 's/\b(Figures?)\s*\d+//g; s/`[^`]*[A-Za-z][^`]*`//g; print if /\d/' "$dir/probe" | grep -q 2e-12 &&
-    pass "report text: the check finds a typed number beside a reference and a name" ||
-    fail "report text: the check misses a typed number"
+# The check itself, the same filter: each made-up line holds a typed
+# number beside the things it may take out, and must be found; each
+# clean one must not.
+cat > "$dir/probe" <<'EOT'
+probe: agrees to 2e-12, see Figure 3 and `nm-4`
+probe: the period {{data/x.dat:#tau}} is 12% longer than NM4's
+probe: as in eq. (9), 0.5 of the mass
+probe: [the data](data/fig02-03-match.dat) gives 85.07
+EOT
+cat > "$dir/clean" <<'EOT'
+clean: Figures 2-5 and Table 3, eq. (9), (3)-(4), the 1:2 resonance at 2 omega_1
+clean: NM4 and s10 in `params/fig02-03.par`, {{data/x.dat:#tau | %.3g}}
+EOT
+found=$(perl tests/typed-numbers.pl "$dir/probe" | wc -l)
+[ "$found" -eq "$(wc -l < "$dir/probe")" ] &&
+    pass "report text: the check finds each of $found made-up typed numbers" ||
+    fail "report text: the check finds $found of $(wc -l < "$dir/probe") made-up typed numbers: $(perl tests/typed-numbers.pl "$dir/probe")"
+[ -z "$(perl tests/typed-numbers.pl "$dir/clean")" ] &&
+    pass "report text: the check passes references, names and filled values" ||
+    fail "report text: the check flags clean text: $(perl tests/typed-numbers.pl "$dir/clean")"
