@@ -10,6 +10,26 @@ MAKEFLAGS += --no-builtin-rules --no-print-directory
 ifneq ($(V),1)
 MAKEFLAGS += -s
 endif
+# Every core, unless the command line says -jN (which wins); sub-makes
+# share the top level's jobs.
+CORES := $(shell nproc 2>/dev/null || echo 1)
+ifeq ($(MAKELEVEL),0)
+MAKEFLAGS += -j$(CORES)
+endif
+
+# `make deps GOAL...`: deps alone first, then the goals in a make of their
+# own, so that no step of theirs (a compile, a plot, pandoc) starts before
+# the packages it needs are installed, with or without -j.  That make is
+# the top level's for its progress count (TOP_MAKELEVEL).
+AFTER_DEPS = $(filter-out deps,$(MAKECMDGOALS))
+ifneq ($(and $(filter deps,$(MAKECMDGOALS)),$(AFTER_DEPS)),)
+deps $(AFTER_DEPS): deps-then-goals
+	@:
+deps-then-goals:
+	+@$(MAKE) deps
+	+@TOP_MAKELEVEL=$$(($(MAKELEVEL) + 1)) $(MAKE) $(AFTER_DEPS)
+.PHONY: deps $(AFTER_DEPS) deps-then-goals
+else
 
 include solvers/build.mk
 include solvers/deps.mk
@@ -20,7 +40,7 @@ include figures/figures.mk
 include report/report.mk
 include data/atlas.mk
 include tests/check.mk
-$(write_settings)
+$(settings_rules)
 
 .PHONY: all figures histories readings report clean
 
@@ -31,3 +51,4 @@ clean:
 	    report/table*.md report/report.md report/report.html report/timings.md report/timings.html report/reading-notes.html report/atlas*.html \
 	    $(wildcard report/atlas*.md) \
 	    $(filter-out $(SUNDIALS) $(SUNDIALS).log,$(wildcard build/*))
+endif

@@ -77,8 +77,7 @@ $(ATLAS_DIR)/runs/%.tight.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integra
 $(ATLAS_DIR)/runs/%.second.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(call setting,ATLAS_COLUMNS) $(CERTIFICATE)
 	$(call atlas_run,$(CERTIFICATE_SECOND))
 $(ATLAS_DIR)/points/%.dat: $(ATLAS_DIR)/points/%.par $(ATLAS_DIR)/runs/%.run.dat \
-        $(ATLAS_DIR)/runs/%.tight.dat $(ATLAS_DIR)/runs/%.second.dat $(BIN)/atlas-point \
-        data/certified.sh $(call setting,RTOL_FLOOR)
+        $(ATLAS_DIR)/runs/%.tight.dat $(ATLAS_DIR)/runs/%.second.dat $(BIN)/atlas-point $(CERTIFIED_TOOLS)
 	@$(call certified,atlas-point,$@,$<,$(ATLAS_DIR)/runs/$*.run.dat,$(ATLAS_DIR)/runs/$*.tight.dat,$(ATLAS_DIR)/runs/$*.second.dat,columns='$(ATLAS_COLUMNS)')
 	@echo "atlas $(ATLAS_NAME): $(atlas_done) of $(ATLAS_TODO), $*:" \
 	    $$(awk -f report/atlas-progress.awk $@)
@@ -154,7 +153,7 @@ atlas-locked:
 	exit $$status
 atlas-quick:
 	+@$(MAKE) atlas ATLAS=quick
-ATLAS_CORES = $(shell nproc 2>/dev/null || echo 1)
+ATLAS_CORES = $(CORES)
 
 # The quick atlas for the report, by its own make (data/atlas.mk) with
 # this one's settings; not by $$(MAKE), which make -n would run.
@@ -165,7 +164,7 @@ QUICK_ATLAS_INPUTS = params/atlas-quick.par $(ATLAS_FAMILY_FILES.quick) \
     data/certified.sh report/make-atlas-report.sh report/atlas-findings.awk report/text/atlas-method.md figures/atlas.gp \
     figures/style.gp $(HTML_PAGE) data/settings.dat
 report/atlas-quick.md report/atlas-quick.html &: $(QUICK_ATLAS_INPUTS)
-	@env -u MAKEFLAGS -u MAKELEVEL -u PROGRESS_FILE -u PROGRESS_TOTAL make --no-print-directory -j$(ATLAS_CORES) atlas ATLAS=quick \
+	@$(as_top_level) make --no-print-directory -j$(ATLAS_CORES) atlas ATLAS=quick \
 	    LAUNCH='$(LAUNCH)' $(foreach v,$(SETTINGS),$v='$($v)')
 endif
 

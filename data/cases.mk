@@ -39,6 +39,8 @@ RTOL_FLOOR = 1e-15
 SETTINGS += RTOL_FLOOR
 # $(call certified,PROGRAM,OUT,PAR,RUN,TIGHT,SECOND,ARGS): OUT measured by
 # PROGRAM, refined until certified; ARGS make a refined run of PAR.
+# What data/certified.sh runs besides PROGRAM, for the rules that call it.
+CERTIFIED_TOOLS = data/certified.sh $(BIN)/datum $(BIN)/galerkin-integrate $(call setting,RTOL_FLOOR)
 certified = env BIN=$(BIN) LAUNCH='$(LAUNCH)' CERTIFICATE_TIGHT='$(CERTIFICATE_TIGHT)' \
     CERTIFICATE_SECOND='$(CERTIFICATE_SECOND)' FLOOR=$(RTOL_FLOOR) sh data/certified.sh $1 $2 $3 $4 $5 $6 $7
 # $(call match,RUN,TIGHT,SECOND,ARGS): the match $@ of the run of $<.
@@ -55,7 +57,7 @@ data/runs/%-tight.dat: params/%.par $(BIN)/galerkin-integrate $(CERTIFICATE) $(c
 data/runs/%-second.dat: params/%.par $(BIN)/galerkin-integrate $(CERTIFICATE) $(call setting,RUN_COLUMNS)
 	$(call integrate,$<,columns='$(RUN_COLUMNS)' $(CERTIFICATE_SECOND))
 data/%-match.dat: params/%.par data/%-numerical.dat data/runs/%-tight.dat data/runs/%-second.dat $(BIN)/sigma-match \
-                  data/certified.sh $(call setting,RTOL_FLOOR)
+                  $(CERTIFIED_TOOLS)
 	$(call match,data/$*-numerical.dat,data/runs/$*-tight.dat,data/runs/$*-second.dat,columns='$(RUN_COLUMNS)')
 
 # What the figures draw of a history is its envelope (solvers/envelope.c):

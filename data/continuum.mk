@@ -44,7 +44,7 @@ CONTINUUM_PAPER_MODES = 4
 CONTINUUM_NEAR = 0.01
 SETTINGS += CONTINUUM_PAPER_MODES CONTINUUM_NEAR
 define continuum_table
-data/continuum/$1-$2$(if $3,-$3).dat: data/continuum.sh \
+data/continuum/$1-$2$(if $3,-$3).dat: data/continuum.sh $(BIN)/datum \
         $(foreach n,$(call $(or $3,continuum)_modes,$1),$(call $(or $3,continuum)_match,$1,$2,$n)) \
         $(call setting,CONTINUUM_PAPER_MODES) $(call setting,CONTINUUM_NEAR)
 	$$(call markdown,data/continuum.sh $1 $2$(if $3,-$3) $(CONTINUUM_PAPER_MODES) $(CONTINUUM_NEAR) \
@@ -57,7 +57,7 @@ CONTINUUM_DATA = $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),data/conti
 
 continuum_plot = $(call step,PLOT,sh figures/plot.sh $1 $@ figures/continuum.gp case=$*)
 # A case's figure draws its corrected series where it has one.
-continuum_figure_data = figures/continuum.gp figures/style.gp tests/published.tsv \
+continuum_figure_data = figures/continuum.gp figures/style.gp tests/published.tsv $(BIN)/datum \
     $(foreach m,$(CONTINUUM_MODELS),data/continuum/$1-$m.dat $(if $(call static_modes,$1),data/continuum/$1-$m-static.dat))
 $(foreach c,$(CASES),$(foreach t,png pdf,$(eval figures/continuum/$c.$t: $(call continuum_figure_data,$c))))
 figures/continuum/%.png:

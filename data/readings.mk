@@ -5,7 +5,11 @@
 # reading its parameter file names, and not repeated.
 READINGS = nm1 nm-1 nm-2 nm-4 nm-8 lagrangian-1 lagrangian-2 lagrangian-4 lagrangian-8 \
            arclength-1 arclength-2 arclength-4 arclength-8
-native = $(if $(filter nm1,$(shell sed -n 's/^model *= *//p' params/$1.par)),nm1,nm-4)
+# Each case's own model, as its parameter file names it: one process for
+# every case, as the Makefile is read, not one a call.
+CASE_MODELS := $(shell awk '/^model *=/ { sub(/^model *= */, ""); f = FILENAME; \
+    sub(/^params\//, "", f); sub(/\.par$$/, "", f); print f ":" $$0 }' $(CASES:%=params/%.par))
+native = $(if $(filter $1:nm1,$(CASE_MODELS)),nm1,nm-4)
 readings_of = $(filter-out $(call native,$1),$(READINGS))
 # READING: MODEL, MODEL-N, or MODEL-N-static (the continuum study's runs
 # with the static correction).
@@ -36,7 +40,7 @@ $3-tight.dat: params/$1.par data/$1-match.dat $$(BIN)/galerkin-integrate \
 $3-second.dat: params/$1.par data/$1-match.dat $$(BIN)/galerkin-integrate \
         $$(call setting,$(call reading_periods,$1)) $$(call setting,RUN_COLUMNS) $$(CERTIFICATE)
 	$$(call integrate,$$<,$(call reading_args,$2) $(call reading_span,$1) columns='$$(RUN_COLUMNS)' $$(CERTIFICATE_SECOND))
-$4: params/$1.par $3.dat $3-tight.dat $3-second.dat $$(BIN)/sigma-match data/certified.sh $$(call setting,RTOL_FLOOR)
+$4: params/$1.par $3.dat $3-tight.dat $3-second.dat $$(BIN)/sigma-match $$(CERTIFIED_TOOLS)
 	$$(call match,$3.dat,$3-tight.dat,$3-second.dat,$(call reading_args,$2) $(call reading_span,$1) columns='$$(RUN_COLUMNS)')
 	@rm -f $3.dat $3-tight.dat $3-second.dat
 .SECONDARY: $3.dat $3-tight.dat $3-second.dat

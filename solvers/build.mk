@@ -5,12 +5,6 @@
 # solvers/source-id.sh), not the commit, so that a commit which leaves a
 # program's sources alone reruns none of its outputs.
 
-# Every core, unless the command line says -jN (which wins); sub-makes
-# share the top level's jobs.
-ifeq ($(MAKELEVEL),0)
-MAKEFLAGS += -j$(shell nproc 2>/dev/null || echo 1)
-endif
-
 CFLAGS = -std=c11 -O2 -Wall -Wextra -pedantic -D_XOPEN_SOURCE=700
 # CVODE from Debian's own source package, optimised (solvers/sundials.sh):
 # its headers and static libraries, never the system's.
@@ -41,9 +35,6 @@ CORE_HEADERS = $(wildcard solvers/core/*.h)
 
 all: $(addprefix $(BIN)/,$(PROGRAMS))
 
-# `make deps` first, when it is among the goals (solvers/deps.mk).
-DEPS_FIRST = $(if $(filter deps,$(MAKECMDGOALS)),| deps)
-
 # $(call step,LABEL,COMMAND): COMMAND makes $@ (in a directory made for
 # it); one line "LABEL $@" when it is done, with its time when that is
 # long, and k of n when make was asked for a whole goal (solvers/step.sh).
@@ -55,12 +46,17 @@ step = sh solvers/step.sh $1 $@ $2
 endif
 # k of n: a make at the top level that is to do its work (not -n or -q)
 # first counts the steps of its goals with a dry run; each step then adds
-# one line to PROGRESS_FILE.  Sub-makes share both.
+# one line to PROGRESS_FILE.  Sub-makes share both.  The top level is
+# make's own, or the one that `make deps GOAL...` starts (TOP_MAKELEVEL).
 make_flags = $(filter-out -%,$(firstword $(MAKEFLAGS)))
 # The atlas (data/atlas.mk) counts its own points; a dry run of it would
 # plan it.
 counted_goal = $(filter-out atlas atlas-locked atlas-quick atlas-points atlas-tables check-slurm bench% fuzz clean,$(or $(MAKECMDGOALS),all))
-ifeq ($(MAKELEVEL)$(V)$(findstring n,$(make_flags))$(findstring q,$(make_flags))$(if $(counted_goal),,none),0)
+ifeq ($(MAKELEVEL)$(V)$(findstring n,$(make_flags))$(findstring q,$(make_flags))$(if $(counted_goal),,none),$(or $(TOP_MAKELEVEL),0))
+# A make that is a user's at the top level, with its own jobs and
+# progress, not a sub-make of this one (the quick atlas, check-slurm's and
+# bench-pipeline's makes): none of this make's own variables.
+as_top_level = env -u MAKEFLAGS -u MAKELEVEL -u PROGRESS_FILE -u PROGRESS_TOTAL -u TOP_MAKELEVEL
 export PROGRESS_TOTAL := $(shell $(MAKE) -n $(MAKECMDGOALS) 2>/dev/null | grep -c '^sh solvers/step.sh')
 export PROGRESS_FILE := build/progress/$(shell echo $$PPID)
 $(shell mkdir -p build/progress && : > $(PROGRESS_FILE))
@@ -72,7 +68,7 @@ endif
 BUILD_FLAGS = $(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) $(LDLIBS_CORE)
 $(shell sh solvers/source-id.sh $(BUILD) '$(BUILD_FLAGS)' $(PROGRAMS) tests)
 
-$(BUILD)/core/%.o: solvers/core/%.c $(CORE_HEADERS) $(BUILD)/flags.stamp $(DEPS_FIRST)
+$(BUILD)/core/%.o: solvers/core/%.c $(CORE_HEADERS) $(BUILD)/flags.stamp
 	$(call step,CC,$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<)
 # The only file that includes SUNDIALS' headers.
 $(BUILD)/core/integrate.o: $(SUNDIALS_STAMP)
@@ -80,31 +76,39 @@ $(BUILD)/core/integrate.o: $(SUNDIALS_STAMP)
 $(BUILD)/libcore.a: $(CORE_OBJ)
 	$(call step,AR,$(AR) rcs $@ $^)
 
-$(BUILD)/%.o: solvers/%.c $(CORE_HEADERS) $(BUILD)/flags.stamp $(DEPS_FIRST)
+$(BUILD)/%.o: solvers/%.c $(CORE_HEADERS) $(BUILD)/flags.stamp
 	$(call step,CC,$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<)
 
 # The program's source id, as solvers/core/version.c reports it.
-$(BUILD)/id/%.o: solvers/core/version.c $(BUILD)/id/%.id $(DEPS_FIRST)
+$(BUILD)/id/%.o: solvers/core/version.c $(BUILD)/id/%.id
 	$(call step,CC,$(CC) $(CPPFLAGS) $(CFLAGS) -DPROJECT_VERSION='"sources:'$$(cat $(BUILD)/id/$*.id)'"' -c -o $@ $<)
 
 $(BIN)/%: $(BUILD)/%.o $(BUILD)/id/%.o $(BUILD)/libcore.a $(SUNDIALS_STAMP)
 	$(call step,LD,$(CC) $(LDFLAGS) -o $@ $(filter %.o %.a,$^) $(LDLIBS_CORE))
 
-$(BUILD)/tests/%.o: tests/%.c tests/check.h $(CORE_HEADERS) $(BUILD)/flags.stamp $(DEPS_FIRST)
+$(BUILD)/tests/%.o: tests/%.c tests/check.h $(CORE_HEADERS) $(BUILD)/flags.stamp
 	$(call step,CC,$(CC) $(CPPFLAGS) -Itests $(CFLAGS) -c -o $@ $<)
 
 $(BUILD)/tests/%: $(BUILD)/tests/%.o $(BUILD)/id/tests.o $(BUILD)/libcore.a $(SUNDIALS_STAMP)
 	$(call step,LD,$(CC) $(LDFLAGS) -o $@ $(filter %.o %.a,$^) -lquadmath $(LDLIBS_CORE))
 
-$(SUNDIALS_STAMP): solvers/sundials.sh $(DEPS_FIRST)
+$(SUNDIALS_STAMP): solvers/sundials.sh
 	$(call step,BUILD,sh solvers/sundials.sh $(SUNDIALS))
 
 # $(call setting,NAME): the stamp of the Makefile variable NAME, a recipe's
 # own setting (certificate scales, reading spans, spectral windows), named
-# in SETTINGS.  Each stamp is rewritten as the Makefile is read, when the
-# value changes (the Makefile's last line), so that what is made with it
-# depends on its value, not on the Makefile's text: `make PSD_SEGMENT=4096`
-# reruns the spectra, and only them.
+# in SETTINGS.  A stamp holds its setting's value and is remade only when
+# the value changes (settings_rules, the Makefile's last line), so that
+# what is made with it depends on its value, not on the Makefile's text:
+# `make PSD_SEGMENT=4096` reruns the spectra, and only them.  Nothing is
+# written while make reads the Makefile: under -n a changed stamp is
+# listed and under -q it answers 1, as any other target.  The value
+# reaches the shell through the environment, never inside the command.
 setting = build/settings/$1
-write_settings = $(foreach v,$(SETTINGS),$(shell mkdir -p build/settings && \
-    { printf '%s\n' '$($v)' | cmp -s - build/settings/$v || printf '%s\n' '$($v)' > build/settings/$v; }))
+same_text = $(and $(findstring x$1,x$2),$(findstring x$2,x$1))
+settings_rules = $(foreach v,$(SETTINGS),$(eval build/settings/$v: \
+    $(if $(call same_text,$(file <build/settings/$v),$($v)),,setting-changed)))
+build/settings/%: export SETTING_VALUE = $($*)
+build/settings/%:
+	@mkdir -p $(@D) && printf '%s\n' "$$SETTING_VALUE" > $@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+.PHONY: setting-changed

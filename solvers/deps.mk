@@ -1,8 +1,11 @@
 # make deps: the Debian packages that are missing, with apt-get (through
 # sudo when not root), and CVODE built from Debian's source package
 # (solvers/sundials.sh; it needs cmake and dpkg-dev).  Named with other
-# goals (`make deps figures report`), it comes first: everything that is
-# compiled waits for it (DEPS_FIRST).
+# goals (`make deps figures report`), it comes first and alone: the goals
+# are made after it, by a make of their own (the Makefile's top).
+# Without recommends: nothing here needs them, and with them apt-get
+# installed 288 packages (avahi, cups, imagemagick, ...) where these are
+# about 130.
 DEBIAN_PACKAGES = build-essential cmake dpkg-dev libfftw3-dev libgsl-dev \
                   liblapacke-dev gnuplot-nox fonts-dejavu-core pandoc \
                   python3-scipy clang libclang-rt-14-dev valgrind chromium \
@@ -21,7 +24,7 @@ install_missing = missing=$$(for p in $1; do \
 	    sudo=; [ "$$(id -u)" = 0 ] || sudo=sudo; \
 	    echo "installing:" $$missing; \
 	    $$sudo apt-get update -q && \
-	    DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -q $$missing; \
+	    DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -q --no-install-recommends $$missing; \
 	fi
 deps:
 	@$(call install_missing,$(DEBIAN_PACKAGES))

@@ -4,12 +4,20 @@
 C_TESTS = test-modes test-frequencies test-perturb test-galerkin test-spectrum \
           test-beats test-out
 FUZZERS = fuzz-params fuzz-table
-SH_TESTS = test-datum test-report-text test-params test-tables test-outputs test-stft \
+SH_TESTS = test-datum test-report-text test-checks test-params test-tables test-outputs test-stft \
            test-sigma-match test-envelope test-atlas test-continuum test-robust test-repeat test-make
 # Tests of the pipeline's outputs in data/ and report/ (release build only;
 # test-browser loads the report in headless Chromium), and of the CVODE
 # build against Debian's library.
 PIPELINE_TESTS = check-published check-certificates test-browser test-sundials
+# A new user's first run, in clean trees of its own (release build only):
+# `make deps GOAL` installs before any step starts, and the cheap goals
+# the README names build alone (GOALS_CHEAP; make check-goals builds every
+# documented goal so, GOALS_DOCUMENTED).
+TREE_TESTS = test-first-run
+GOALS_CHEAP = fig01 table3 fig06
+GOALS_DOCUMENTED = all fig01 fig06 fig14 table1 table2 table3 table4 histories readings figures report \
+    atlas-quick check-fast bench-quick data/continuum/fig02-03-nm.dat
 
 # Every output that tests/published.tsv compares against, and every
 # certified match.
@@ -24,8 +32,8 @@ check-suite: check-fast
 else
 check-suite: all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(PUBLISHED_DATA) $(CERTIFIED_DATA) \
              report/report.html report/timings.html report/reading-notes.html
-	BIN=$(BIN) TESTBIN=$(BUILD)/tests CERTIFIED='$(CERTIFIED_DATA)' \
-	    sh tests/run.sh $(C_TESTS) $(SH_TESTS) $(PIPELINE_TESTS)
+	BIN=$(BIN) TESTBIN=$(BUILD)/tests CERTIFIED='$(CERTIFIED_DATA)' GOALS_CHEAP='$(GOALS_CHEAP)' \
+	    sh tests/run.sh $(C_TESTS) $(SH_TESTS) $(PIPELINE_TESTS) $(TREE_TESTS)
 check-suite: $(BUILD)/debian-cvode/galerkin-integrate
 endif
 
@@ -47,21 +55,26 @@ $(BUILD)/debian-cvode/galerkin-integrate: $(BUILD)/galerkin-integrate.o $(BUILD)
 check-fuzz: $(addprefix build/fuzz/,$(FUZZERS))
 	FUZZ_SECONDS=$(FUZZ_SHORT) FUZZERS="$(FUZZERS)" sh tests/run.sh fuzz
 
-# make check: the suite, the suite again under ASan and UBSan, and a short
-# fuzz run, closing with one "N passed, N failed" line for all of them.
+# make check: the suite, a short fuzz run and the replay of every input
+# that ever crashed a fuzzer, closing with one "N passed, N failed" line
+# for all of them; within two minutes in a built tree.  make check-all:
+# the same with the suite again under ASan and UBSan
+# and FUZZ_LONG seconds of each fuzzer, the repeats that make check
+# leaves out for its time (about five minutes more).
 # make check SANITIZE=1: the sanitizer suite alone.
-FUZZ_SHORT = 15
+FUZZ_SHORT = 3
+FUZZ_LONG = 15
 ifeq ($(SANITIZE),1)
 check: check-suite
 else
 # The pipeline's outputs are the release suite's prerequisites; after it,
 # nothing of make check may touch them (tests/outputs-unchanged.sh).
-check:
+check check-all:
 	@mkdir -p build && rm -f build/check-counts
 	+@$(MAKE) check-suite COUNTS=$(CURDIR)/build/check-counts
 	@sh tests/outputs-unchanged.sh snapshot build/outputs.before
-	+@$(MAKE) check-suite SANITIZE=1 COUNTS=$(CURDIR)/build/check-counts
-	+@$(MAKE) check-fuzz COUNTS=$(CURDIR)/build/check-counts
+	$(if $(filter check-all,$@),+@$(MAKE) check-suite SANITIZE=1 COUNTS=$(CURDIR)/build/check-counts)
+	+@$(MAKE) check-fuzz COUNTS=$(CURDIR)/build/check-counts FUZZ_SHORT=$(if $(filter check-all,$@),$(FUZZ_LONG),$(FUZZ_SHORT))
 	@sh tests/outputs-unchanged.sh compare build/outputs.before >> build/check-counts
 	@awk '{ p += $$1; f += $$2 } END { print "total: " p " passed, " f " failed"; exit f > 0 }' build/check-counts
 endif
@@ -86,7 +99,7 @@ bench: $(BENCH_BIN)
 	    && echo "bench: work-precision figure in build/bench/work-precision.png" || status=1; exit $$status
 # Its makes, too, are a user's at the top level (see check-slurm).
 bench-pipeline:
-	env -u MAKEFLAGS -u MAKELEVEL sh tests/bench-pipeline.sh
+	$(as_top_level) sh tests/bench-pipeline.sh
 
 # libFuzzer (clang) with ASan and UBSan on the two parsers that read user
 # files.  `make fuzz` runs each for FUZZ_SECONDS; inputs that ever crashed
@@ -103,6 +116,18 @@ fuzz: $(addprefix build/fuzz/,$(FUZZERS))
 	sh tests/fuzz.sh $(FUZZ_SECONDS) $(FUZZERS)
 
 
+# make check-goals: every documented goal built alone, each in a clean
+# clone of HEAD of its own (tests/goals-alone.sh; about ten minutes).
+check-goals:
+	@sh tests/goals-alone.sh $(GOALS_DOCUMENTED)
+# make check-fresh: the README's two commands in a fresh minimal Debian
+# root (tests/check-fresh.sh, logs in build/fresh/): before any change to
+# the dependencies, the quick start or CI.  It downloads and installs
+# several hundred packages and runs the whole suite: not part of check.
+check-fresh:
+	@$(call install_missing,debootstrap)
+	@sh tests/check-fresh.sh
+
 # make check-slurm: the quick atlas on a real single-node Slurm started
 # here (tests/check-slurm.sh): -j1, -j2 and Slurm outputs byte-identical,
 # and a job cancelled with scancel costs exactly its point on a rerun.
@@ -112,6 +137,6 @@ fuzz: $(addprefix build/fuzz/,$(FUZZERS))
 check-slurm: $(if $(filter check,$(MAKECMDGOALS)),check)
 	+@$(MAKE) all
 	@$(call install_missing,$(SLURM_PACKAGES))
-	@env -u MAKEFLAGS -u MAKELEVEL -u PROGRESS_FILE -u PROGRESS_TOTAL sh tests/check-slurm.sh
+	@$(as_top_level) sh tests/check-slurm.sh
 
-.PHONY: check check-fast check-suite check-fuzz check-slurm bench bench-quick bench-pipeline fuzz
+.PHONY: check check-all check-fast check-suite check-fuzz check-slurm check-goals check-fresh bench bench-quick bench-pipeline fuzz

@@ -20,3 +20,25 @@ refuses() {
         fail "$name: status $rc, files left: '$left', stderr: $(cat "$dir/stderr")"
     fi
 }
+# clean_tree DEST: a new user's tree in DEST: a clone of the committed
+# HEAD, or with WORKTREE=1 the work tree's files (those git tracks and the
+# untracked ones it does not ignore, as they are now, with their times).
+# It shares one thing with this tree: the CVODE build (build/sundials,
+# solvers/sundials.sh), copied in where it exists, since it takes about
+# twenty seconds, nothing changes it and check-fresh builds it from
+# nothing.
+# user_make ARG...: make as a user runs it at the top level, with its own
+# jobs and progress, not as a sub-make of the make that runs the tests
+# (as solvers/build.mk's as_top_level).
+user_make() { env -u MAKEFLAGS -u MAKELEVEL -u PROGRESS_FILE -u PROGRESS_TOTAL -u TOP_MAKELEVEL make "$@"; }
+clean_tree() {
+    if [ "${WORKTREE:-}" = 1 ]; then
+        mkdir -p "$1" && git ls-files -z --cached --others --exclude-standard |
+            xargs -0 cp -p --parents -t "$1"
+    else
+        git clone -q . "$1"
+    fi || return
+    if [ -f build/sundials/debian-version ]; then
+        mkdir -p "$1/build" && cp -a build/sundials "$1/build/" && touch "$1/build/sundials/debian-version"
+    fi
+}

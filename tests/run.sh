@@ -1,5 +1,6 @@
 #!/bin/sh
-# Runs every test and ends with the line "N passed, N failed".
+# Runs every test and ends with the line "N passed, N failed"; each test's
+# own line gives its time.
 # Test binaries and scripts print one "PASS ..." or "FAIL ..." line a check.
 # Usage: BIN=bin TESTBIN=build/release/tests sh tests/run.sh NAME...
 # With COUNTS=FILE the totals are also appended to FILE.
@@ -9,6 +10,7 @@ log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 status=0
 for t in "$@"; do
+    start=$(date +%s.%N)
     if [ -x "$TESTBIN/$t" ]; then
         "$TESTBIN/$t" >"$log" 2>&1
     elif [ "$t" = fuzz ]; then
@@ -22,7 +24,8 @@ for t in "$@"; do
     if [ "$rc" -ne 0 ] && [ "$f" -eq 0 ]; then
         echo "FAIL $t exited with status $rc:"; tail -n 5 "$log"; f=1
     fi
-    echo "$t: $p passed, $f failed"
+    took=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
+    echo "$t: $p passed, $f failed ($took s)"
     passed=$(( ${passed:-0} + p )); failed=$(( ${failed:-0} + f ))
 done
 echo "${passed:-0} passed, ${failed:-0} failed"
