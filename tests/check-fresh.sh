@@ -38,8 +38,9 @@ mirror=$(
     { cat /etc/apt/sources.list.d/*.sources 2>/dev/null; } | awk 'BEGIN { RS = ""; FS = "\n" }
         /(^|\n)Types:[^\n]*deb/ && /(^|\n)URIs:[^\n]*\/debian\/?(\n|$)/ {
             for (i = 1; i <= NF; i++) if ($i ~ /^URIs:/) { split($i, u, " "); print u[2]; exit } }'
-    [ -f /etc/apt/sources.list ] && awk '$1 == "deb" && $0 !~ /security/ {
-        print ($2 ~ /^\[/ ? $3 : $2); exit }' /etc/apt/sources.list
+    if [ -f /etc/apt/sources.list ]; then
+        awk '$1 == "deb" && $0 !~ /security/ { print ($2 ~ /^\[/ ? $3 : $2); exit }' /etc/apt/sources.list
+    fi
 )
 mirror=$(printf '%s\n' "$mirror" | sed -n 1p)
 [ -n "$suite" ] && [ -n "$mirror" ] ||
