@@ -2,17 +2,23 @@
 # make check-slurm: the quick atlas on a real single-node Slurm.
 #
 # Starts munged, slurmctld and slurmd as root on this host from a
-# slurm.conf written into a temporary directory (ports away from the
-# defaults, state, spool, logs and pids there too), then:
-#   1. make -j1 atlas-quick, and again with -j2: byte-identical outputs;
-#   2. make -j4 atlas-quick LAUNCH='srun -n1 -c1 --quiet': identical again;
-#   3. the same run (each job slowed at its start) with one running job
-#      cancelled by scancel: that point fails, the others complete; a
-#      rerun computes exactly the missing points and the outputs are
-#      identical again;
-# and stops the daemons by their pids.  Each run starts from no atlas
-# outputs at all.  Prints PASS/FAIL lines and "N passed, N failed".
-: "${BIN:=bin}"
+# slurm.conf written into a temporary directory (ports SLURM_PORTS, away
+# from the defaults; state, spool, logs and pids there too), then:
+#   1. make -j atlas-quick inside one allocation (salloc), each program a
+#      job step (LAUNCH='srun --exclusive -n1 -c1 --quiet'): byte-identical
+#      to the quick atlas that make built without Slurm (the reference,
+#      which make check-slurm makes first);
+#   2. a small atlas of its own (ATLAS_SMALL points), each program its own
+#      job (LAUNCH='srun -n1 -c1 --quiet', slowed at its start), with one
+#      running job cancelled by scancel: that point fails, the others
+#      complete; a rerun computes exactly the missing points, and the
+#      outputs are byte-identical to the same atlas made without Slurm,
+#      at -j1 and at -j2;
+# and stops the daemons by their pids.  Job steps in one allocation wait
+# for no scheduling pass, which separate jobs do: the whole quick atlas
+# runs as steps, and only the cancellation, which needs jobs, runs as jobs
+# on a few points.  Prints PASS/FAIL lines and "N passed, N failed".
+: "${BIN:=bin}" "${SLURM_PORTS:=26817-26818}"
 T=$(mktemp -d /tmp/check-slurm.XXXXXX)
 chmod 755 "$T"
 passed=0 failed=0
@@ -66,8 +72,8 @@ SelectTypeParameters=CR_Core
 ReturnToService=2
 MpiDefault=none
 SchedulerParameters=sched_interval=1,batch_sched_delay=0
-SlurmctldPort=26817
-SlurmdPort=26818
+SlurmctldPort=${SLURM_PORTS%-*}
+SlurmdPort=${SLURM_PORTS#*-}
 StateSaveLocation=$T/state
 SlurmdSpoolDir=$T/spool
 SlurmctldLogFile=$T/slurmctld.log
@@ -94,17 +100,16 @@ srun -n1 -c1 --quiet true 2>"$T/srun.err" && pass "srun runs a job" ||
     { fail "srun: $(cat "$T/srun.err")"; finish; }
 
 # --------------------------------------------------------------- runs ---
-LAUNCH_SLURM='srun -n1 -c1 --quiet'
-outputs() { # copies the atlas's outputs to $1
-    mkdir -p "$1"
-    cp -r data/atlas/quick figures/atlas/quick "$1/" && cp report/atlas-quick.md report/atlas-quick.html "$1/"
-    rm -f "$1/quick/started.stamp"
+outputs() { # NAME COPY: the atlas NAME's outputs, copied to COPY
+    mkdir -p "$2"
+    cp -r "data/atlas/$1" "figures/atlas/$1" "$2/" && cp "report/atlas-$1.md" "report/atlas-$1.html" "$2/"
+    rm -f "$2/$1/started.stamp"
 }
-fresh() { rm -rf data/atlas/quick figures/atlas/quick report/atlas-quick.md report/atlas-quick.html; }
+fresh() { rm -rf "data/atlas/$1" "data/atlas/$1.lock" "figures/atlas/$1" "report/atlas-$1.md" "report/atlas-$1.html"; }
 run() { # name, make arguments...; the wall time in $seconds
     name=$1; shift
     start=$(date +%s)
-    make --no-print-directory "$@" atlas-quick >"$T/$name.log" 2>&1; rc=$?
+    "$@" >"$T/$name.log" 2>&1; rc=$?
     seconds=$(( $(date +%s) - start ))
     return $rc
 }
@@ -116,36 +121,57 @@ same() { # reference copy, copy, what
     fi
 }
 
-fresh
-run j1 -j1 && outputs "$T/j1" && pass "make -j1 atlas-quick, $seconds s: $(tail -1 "$T/j1.log")" ||
-    { fail "make -j1 atlas-quick: $(tail -3 "$T/j1.log")"; finish; }
-fresh
-run j2 -j2 && outputs "$T/j2" && pass "make -j2 atlas-quick, $seconds s: $(tail -1 "$T/j2.log")" ||
-    fail "make -j2 atlas-quick: $(tail -3 "$T/j2.log")"
-same "$T/j1" "$T/j2" "-j1 and -j2 outputs"
-fresh
-run slurm -j4 LAUNCH="$LAUNCH_SLURM" && outputs "$T/slurm" &&
-    pass "make -j4 atlas-quick LAUNCH='$LAUNCH_SLURM', $seconds s: $(tail -1 "$T/slurm.log")" ||
-    fail "Slurm run: $(tail -3 "$T/slurm.log")"
-jobs=$(grep -c 'JobId=.* done' "$T/slurmctld.log")
-[ "$jobs" -gt 100 ] && pass "the Slurm run went through slurmctld: $jobs jobs completed" ||
-    fail "only $jobs jobs in the controller's log"
-same "$T/j1" "$T/slurm" "-j1 and Slurm outputs"
+# 1. The quick atlas as job steps of one allocation, against make's own.
+# The pipeline's quick atlas is put back as it was, times and all, at the
+# end, so that the report built from it stays up to date.
+[ -f report/atlas-quick.html ] && outputs quick "$T/reference" ||
+    { fail "no quick atlas to compare with (make check-slurm makes it first)"; finish; }
+mkdir -p "$T/kept/data" "$T/kept/figures" "$T/kept/report"
+cp -a data/atlas/quick "$T/kept/data/" && cp -a figures/atlas/quick "$T/kept/figures/" &&
+    cp -a report/atlas-quick.md report/atlas-quick.html "$T/kept/report/" || { fail "could not keep the quick atlas"; finish; }
+restore() {
+    fresh quick
+    cp -a "$T/kept/data/quick" data/atlas/ && cp -a "$T/kept/figures/quick" figures/atlas/ &&
+        cp -a "$T/kept/report/atlas-quick.md" "$T/kept/report/atlas-quick.html" report/
+}
+trap 'restore; stop' EXIT
+cpus=$(nproc)
+STEPS="srun --exclusive -n1 -c1 --quiet"
+fresh quick
+run steps salloc -N1 -n"$cpus" --quiet make --no-print-directory -j"$cpus" atlas-quick LAUNCH="$STEPS" &&
+    outputs quick "$T/steps" && pass "salloc -n$cpus make -j$cpus atlas-quick LAUNCH='$STEPS', $seconds s: $(tail -1 "$T/steps.log")" ||
+    fail "the run in one allocation: $(tail -3 "$T/steps.log")"
+steps=$(grep -c 'launch task StepId=' "$T/slurmd.log")
+[ "$steps" -gt 100 ] && pass "the run went through slurmd as job steps: $steps steps launched" ||
+    fail "only $steps job steps in slurmd's log"
+# Its data and figures: the page also records the commit it was built at.
+same "$T/reference/quick" "$T/steps/quick" "make's own and the job steps' quick atlas (data and figures)"
 
-# One running job cancelled: once a few points are done, the first job
-# that is running is cancelled.  An atlas-quick run takes a fraction of a
-# second, so a job can end between squeue and scancel, or be cancelled as
-# it completes with its work done (the controller then records CANCELLED
-# and srun still succeeds: seen in CI once CVODE was built optimised).  So
-# in this run each job sleeps half a second before its program starts
+# 2. One running job cancelled, on a small atlas of the quick atlas's
+# kind: once a point is done, the first job that is running is
+# cancelled.  A run takes a fraction of a second, so a job can end
+# between squeue and scancel, or be cancelled as it completes with its
+# work done (the controller then records CANCELLED and srun still
+# succeeds).  So each job sleeps half a second before its program starts
 # (slow-start; the outputs are the same), and only a cancellation the
 # controller records counts; otherwise the next running job is tried.
-# Each run is its own job and make -j4 starts the runs of several points
-# before it finishes one, so the first points take a minute or more: the
-# loop waits up to 3 minutes.
+ATLAS_SMALL=6
+sed -e 's/^families *=.*/families = params\/pm1-sigma-beam.par/' -e "s/^sigma_points *=.*/sigma_points = $ATLAS_SMALL/" \
+    -e 's/^m_list *=.*/m_list = 0.4/' params/atlas-quick.par > "$T/atlas-slurmcheck.par"
+small=slurmcheck
+trap 'fresh $small; restore; stop' EXIT
+fresh $small
+run small make --no-print-directory -j1 atlas ATLAS="$T/atlas-$small.par" && outputs $small "$T/small" ||
+    { fail "the small atlas without Slurm, -j1: $(tail -3 "$T/small.log")"; finish; }
+fresh $small
+run small-j2 make --no-print-directory -j2 atlas ATLAS="$T/atlas-$small.par" && outputs $small "$T/small-j2" ||
+    fail "the small atlas without Slurm, -j2: $(tail -3 "$T/small-j2.log")"
+same "$T/small" "$T/small-j2" "the small atlas at -j1 and -j2"
+points=$(grep -c '^ATLAS_POINTS += ' data/atlas/$small/points.mk)
 printf '#!/bin/sh\nsleep 0.5\nexec "$@"\n' > "$T/slow-start"
 chmod 755 "$T/slow-start"
-LAUNCH_CANCEL="srun -n1 -c1 --quiet --job-name=atlas-step $T/slow-start"
+JOBS="srun -n1 -c1 --quiet"
+LAUNCH_CANCEL="$JOBS --job-name=atlas-step $T/slow-start"
 settled() { # JOB: its state once it has stopped running
     k=0
     while [ $k -lt 50 ]; do
@@ -155,21 +181,21 @@ settled() { # JOB: its state once it has stopped running
         sleep 0.1
     done
 }
-fresh
-make --no-print-directory -j4 atlas-quick LAUNCH="$LAUNCH_CANCEL" >"$T/cancel.log" 2>&1 &
+fresh $small
+make --no-print-directory -j4 atlas ATLAS="$T/atlas-$small.par" LAUNCH="$LAUNCH_CANCEL" >"$T/cancel.log" 2>&1 &
 make_pid=$!
 cancelled=
 i=0
-while [ -z "$cancelled" ] && [ $i -lt 1800 ]; do
+while [ -z "$cancelled" ] && [ $i -lt 1200 ] && kill -0 $make_pid 2>/dev/null; do
     i=$((i + 1))
     sleep 0.1
-    [ "$(find data/atlas/quick/points -name '*.dat' 2>/dev/null | wc -l)" -ge 2 ] || continue
+    [ "$(find data/atlas/$small/points -name '*.dat' 2>/dev/null | wc -l)" -ge 1 ] || continue
     job=$(squeue -h -t R -n atlas-step -o %i | head -n 1)
     [ -n "$job" ] && scancel "$job" 2>/dev/null &&
         [ "$(settled "$job")" = CANCELLED ] && cancelled=$job
 done
 wait $make_pid; status=$?
-missing=$(sed -n 's/^ATLAS_POINTS += \(.*\)/\1.dat/p' data/atlas/quick/points.mk | while read -r f; do [ -e "$f" ] || echo "$f"; done)
+missing=$(sed -n 's/^ATLAS_POINTS += \(.*\)/\1.dat/p' data/atlas/$small/points.mk | while read -r f; do [ -e "$f" ] || echo "$f"; done)
 nmissing=$(echo "$missing" | sed '/^$/d' | wc -l)
 if [ -n "$cancelled" ] && [ $status -ne 0 ] && [ "$nmissing" -ge 1 ] &&
    grep -q "$nmissing failed" "$T/cancel.log"; then
@@ -177,18 +203,19 @@ if [ -n "$cancelled" ] && [ $status -ne 0 ] && [ "$nmissing" -ge 1 ] &&
 else
     fail "cancel: job '$cancelled', status $status, $nmissing missing; $(tail -2 "$T/cancel.log")"
 fi
-awk '!/^#/ && NF > 4 && $4 == 0 { n++ } END { exit !(n >= 1) }' data/atlas/quick/*.dat &&
+awk '!/^#/ && NF > 4 && $4 == 0 { n++ } END { exit !(n >= 1) }' data/atlas/$small/*.dat &&
     pass "the collector keeps the missing point as a row with computed = 0" ||
     fail "the collector dropped the missing point"
 touch "$T/before-rerun"
 sleep 1
-run rerun -j4 LAUNCH="$LAUNCH_SLURM" && outputs "$T/rerun" || fail "rerun: $(tail -3 "$T/rerun.log")"
-recomputed=$(find data/atlas/quick/points -name '*.dat' -newer "$T/before-rerun" | sort)
+run rerun make --no-print-directory -j4 atlas ATLAS="$T/atlas-$small.par" LAUNCH="$JOBS" && outputs $small "$T/rerun" ||
+    fail "rerun: $(tail -3 "$T/rerun.log")"
+recomputed=$(find data/atlas/$small/points -name '*.dat' -newer "$T/before-rerun" | sort)
 if [ "$recomputed" = "$(echo "$missing" | sed '/^$/d' | sort)" ] &&
-   grep -q ": $nmissing computed, 0 failed, $((40 - nmissing)) skipped as up to date" "$T/rerun.log"; then
+   grep -q ": $nmissing computed, 0 failed, $((points - nmissing)) skipped as up to date" "$T/rerun.log"; then
     pass "the rerun computed exactly the $nmissing missing point(s): $(tail -1 "$T/rerun.log")"
 else
     fail "rerun computed: $recomputed; missing were: $missing; $(tail -1 "$T/rerun.log")"
 fi
-same "$T/j1" "$T/rerun" "-j1 and the cancelled-then-rerun Slurm outputs"
+same "$T/small" "$T/rerun" "the small atlas without Slurm and cancelled-then-rerun under Slurm"
 finish

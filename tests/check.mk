@@ -129,13 +129,14 @@ check-fresh:
 	@sh tests/check-fresh.sh
 
 # make check-slurm: the quick atlas on a real single-node Slurm started
-# here (tests/check-slurm.sh): -j1, -j2 and Slurm outputs byte-identical,
+# here (tests/check-slurm.sh), as job steps of one allocation, identical to
+# make's own; and on a small atlas, -j1, -j2 and Slurm jobs byte-identical,
 # and a job cancelled with scancel costs exactly its point on a rerun.
 # Named with check (`make check check-slurm`), it runs after it: make -j
 # would otherwise run the two side by side.  Its makes are a user's, at
 # the top level, with their own jobs and progress, not sub-makes of this one.
 check-slurm: $(if $(filter check,$(MAKECMDGOALS)),check)
-	+@$(MAKE) all
+	+@$(MAKE) all report/atlas-quick.html
 	@$(call install_missing,$(SLURM_PACKAGES))
 	@$(as_top_level) sh tests/check-slurm.sh
 
