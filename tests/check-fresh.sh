@@ -49,6 +49,9 @@ mirror=$(printf '%s\n' "$mirror" | sed -n 1p)
 rm -rf "$out"
 mkdir -p "$out"
 root=$(mktemp -d "$top/build/fresh-root.XXXXXX")
+# The root's / as on any machine: mktemp's 0700 would keep every user but
+# root (munge's, apt's) out of the whole tree.
+chmod 755 "$root"
 mounted=
 cleanup() {
     status=$?
