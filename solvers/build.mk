@@ -112,3 +112,7 @@ build/settings/%: export SETTING_VALUE = $($*)
 build/settings/%:
 	@mkdir -p $(@D) && printf '%s\n' "$$SETTING_VALUE" > $@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 .PHONY: setting-changed
+# Their names, for tests/test-settings.sh.
+settings-names:
+	@echo $(SETTINGS)
+.PHONY: settings-names

@@ -48,7 +48,9 @@ mirror=$(printf '%s\n' "$mirror" | sed -n 1p)
 
 rm -rf "$out"
 mkdir -p "$out"
-root=$(mktemp -d "$top/build/fresh-root.XXXXXX")
+# Outside the work tree: nothing that walks or cleans it (make clean,
+# grep -r) may reach the root's bind mounts of /dev, /proc and /sys.
+root=$(mktemp -d "${TMPDIR:-/var/tmp}/check-fresh-root.XXXXXX")
 # The root's / as on any machine: mktemp's 0700 would keep every user but
 # root (munge's, apt's) out of the whole tree.
 chmod 755 "$root"
