@@ -57,7 +57,7 @@ chmod 755 "$root"
 mounted=
 cleanup() {
     status=$?
-    for m in $mounted; do umount -l "$m" 2>/dev/null || true; done
+    for m in $mounted; do umount -R -l "$m" 2>/dev/null || true; done
     if [ "${FRESH_KEEP:-}" = 1 ]; then echo "check-fresh: the root is kept in $root"
     else rm -rf --one-file-system "$root"; fi
     exit $status
@@ -80,18 +80,14 @@ echo "check-fresh: the root in $(elapsed "$start")"
 git clone -q --no-local "$top" "$root/root/repo"
 git -C "$root/root/repo" checkout -q "$(git rev-parse HEAD)"
 cp /etc/resolv.conf "$root/etc/resolv.conf"
-# Innermost last, so that the reversed list unmounts in order.
-for m in proc sys dev dev/pts; do
-    case $m in
-    proc) mount -t proc proc "$root/proc" ;;
-    sys) mount -t sysfs sys "$root/sys" ;;
-    *) mount --bind "/$m" "$root/$m" ;;
-    esac
-    mounted="$root/$m $mounted"
+# /proc of its own; /sys and /dev as the machine has them, with what is
+# mounted below them (/sys/fs/cgroup, which slurmd needs; /dev/pts and
+# /dev/shm, which chromium needs), as slaves, so that unmounting them
+# here never reaches the machine's.
+mount -t proc proc "$root/proc" && mounted="$root/proc"
+for m in sys dev; do
+    mount --rbind "/$m" "$root/$m" && mount --make-rslave "$root/$m" && mounted="$root/$m $mounted"
 done
-mkdir -p "$root/dev/shm"
-mount -t tmpfs -o mode=1777 shm "$root/dev/shm"
-mounted="$root/dev/shm $mounted"
 
 status=0 k=0
 readme_commands > "$out/commands"

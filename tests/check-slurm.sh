@@ -84,8 +84,11 @@ NodeName=$host CPUs=$(nproc) RealMemory=$memory State=UNKNOWN
 PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF2
 export SLURM_CONF="$T/slurm.conf"
-slurmctld 2>"$T/slurmctld.err" || { fail "slurmctld did not start: $(cat "$T/slurmctld.err")"; finish; }
-slurmd 2>"$T/slurmd.err" || { fail "slurmd did not start: $(cat "$T/slurmd.err")"; finish; }
+slurmctld 2>"$T/slurmctld.err" ||
+    { fail "slurmctld did not start: $(cat "$T/slurmctld.err"; tail -n 3 "$T/slurmctld.log" 2>/dev/null)"; finish; }
+# Without /sys/fs/cgroup slurmd exits at once and says why only in its log.
+slurmd 2>"$T/slurmd.err" ||
+    { fail "slurmd did not start: $(cat "$T/slurmd.err"; tail -n 3 "$T/slurmd.log" 2>/dev/null)"; finish; }
 i=0
 until [ "$(sinfo -h -n "$host" -o %T 2>/dev/null)" = idle ]; do
     i=$((i + 1))

@@ -30,7 +30,7 @@ CERTIFIED_DATA = $(foreach c,$(CASES),data/$c-match.dat) $(READING_DATA)
 ifeq ($(SANITIZE),1)
 check-suite: check-fast
 else
-check-suite: all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(PUBLISHED_DATA) $(CERTIFIED_DATA) \
+check-suite: test-deps all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(PUBLISHED_DATA) $(CERTIFIED_DATA) \
              report/report.html report/timings.html report/reading-notes.html
 	BIN=$(BIN) TESTBIN=$(BUILD)/tests CERTIFIED='$(CERTIFIED_DATA)' GOALS_CHEAP='$(GOALS_CHEAP)' \
 	    sh tests/run.sh $(C_TESTS) $(SH_TESTS) $(PIPELINE_TESTS) $(TREE_TESTS)
@@ -39,7 +39,7 @@ endif
 
 # make check-fast: the unit and program tests alone, no pipeline output
 # needed (seconds: the edit-test loop).
-check-fast: all $(addprefix $(BUILD)/tests/,$(C_TESTS))
+check-fast: test-deps all $(addprefix $(BUILD)/tests/,$(C_TESTS))
 	BIN=$(BIN) TESTBIN=$(BUILD)/tests sh tests/run.sh $(C_TESTS) $(SH_TESTS)
 
 # tests/test-sundials.sh: galerkin-integrate linked against Debian's CVODE
@@ -49,7 +49,7 @@ check-fast: all $(addprefix $(BUILD)/tests/,$(C_TESTS))
 DEBIAN_CVODE = -l:libsundials_cvode.so.6 -l:libsundials_sunlinsoldense.so.4.4.1 \
                -l:libsundials_sunmatrixdense.so.4 -l:libsundials_nvecserial.so.6
 $(BUILD)/debian-cvode/galerkin-integrate: $(BUILD)/galerkin-integrate.o $(BUILD)/id/galerkin-integrate.o \
-        $(BUILD)/libcore.a
+        $(BUILD)/libcore.a | test-deps
 	$(call step,LD,$(CC) $(LDFLAGS) -o $@ $^ $(DEBIAN_CVODE) $(filter-out $(SUNDIALS_LIBS),$(LDLIBS_CORE)))
 
 check-fuzz: $(addprefix build/fuzz/,$(FUZZERS))
@@ -109,7 +109,7 @@ FUZZ_SECONDS = 120
 FUZZ_CORE = $(filter-out solvers/core/version.c,$(wildcard solvers/core/*.c))
 FUZZ_CFLAGS = -std=c11 -D_XOPEN_SOURCE=700 -g -O1 -fsanitize=fuzzer,address,undefined \
               -fno-sanitize-recover=all
-build/fuzz/%: tests/fuzz/%.c tests/fuzz/fuzz.h $(FUZZ_CORE) $(CORE_HEADERS) $(SUNDIALS_STAMP)
+build/fuzz/%: tests/fuzz/%.c tests/fuzz/fuzz.h $(FUZZ_CORE) $(CORE_HEADERS) $(SUNDIALS_STAMP) | test-deps
 	$(call step,FUZZ,clang $(FUZZ_CFLAGS) $(CPPFLAGS) -o $@ $< $(FUZZ_CORE) solvers/core/version.c $(LDLIBS_CORE))
 
 fuzz: $(addprefix build/fuzz/,$(FUZZERS))
