@@ -18,6 +18,12 @@
 # certificate's settings, data/cases.mk), FLOOR.
 program=$1 out=$2 par=$3 run=$4 tight=$5 second=$6
 shift 6
+# The temporaries' names are fixed, since the refined runs' names are
+# recorded in the measurement's header: two makes of one measurement at
+# once take turns instead (flock on OUT.lock, in build/locks/), and each
+# makes the whole of its own.
+lock=build/locks/$(printf '%s' "$out" | tr '/' '_').lock
+mkdir -p build/locks && exec 9> "$lock" && flock 9 || exit 2
 try=$out.try
 trap 'rm -f "$try" "$out".refined-*' EXIT
 trap 'exit 1' HUP INT TERM

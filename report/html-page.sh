@@ -5,7 +5,13 @@
 # "Figure N" captions, numbers in tables kept whole (report/numbers.lua),
 # and report/report.css.
 # Usage: sh report/html-page.sh TITLE INPUT OUTPUT
+# Through a temporary of this process's own, as report/markdown.sh.
 command -v pandoc >/dev/null || { echo "pandoc not installed: no HTML page $3"; exit 0; }
+tmp=$3.tmp.$$
+trap 'rm -f "$tmp"' EXIT
+trap 'exit 129' HUP
+trap 'exit 130' INT
+trap 'exit 143' TERM
 pandoc -s --toc --toc-depth=2 --shift-heading-level-by=-1 -f markdown-implicit_figures \
     --lua-filter=report/numbers.lua \
-    --metadata pagetitle="$1" --css report.css -o "$3" "$2"
+    --metadata pagetitle="$1" --css report.css -o "$tmp" "$2" && mv "$tmp" "$3"

@@ -15,6 +15,9 @@ PIPELINE_TESTS = check-published check-certificates test-browser test-sundials
 # the README names build alone (GOALS_CHEAP; make check-goals builds every
 # documented goal so, GOALS_DOCUMENTED).
 TREE_TESTS = test-first-run
+# Tests that make check-all adds to the release suite for their time:
+# twenty tries of two makes at once in one tree.
+SLOW_TESTS = test-concurrent
 GOALS_CHEAP = fig01 table3 fig06
 GOALS_DOCUMENTED = all fig01 fig06 fig14 table1 table2 table3 table4 histories readings figures report \
     atlas-quick check-fast bench-quick data/continuum/fig02-03-nm.dat
@@ -33,7 +36,7 @@ else
 check-suite: test-deps all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(PUBLISHED_DATA) $(CERTIFIED_DATA) \
              report/report.html report/timings.html report/reading-notes.html
 	BIN=$(BIN) TESTBIN=$(BUILD)/tests CERTIFIED='$(CERTIFIED_DATA)' GOALS_CHEAP='$(GOALS_CHEAP)' \
-	    sh tests/run.sh $(C_TESTS) $(SH_TESTS) $(PIPELINE_TESTS) $(TREE_TESTS)
+	    sh tests/run.sh $(C_TESTS) $(SH_TESTS) $(PIPELINE_TESTS) $(TREE_TESTS) $(CHECK_SLOW)
 check-suite: $(BUILD)/debian-cvode/galerkin-integrate
 endif
 
@@ -58,9 +61,9 @@ check-fuzz: $(addprefix build/fuzz/,$(FUZZERS))
 # make check: the suite, a short fuzz run and the replay of every input
 # that ever crashed a fuzzer, closing with one "N passed, N failed" line
 # for all of them; within two minutes in a built tree.  make check-all:
-# the same with the suite again under ASan and UBSan
-# and FUZZ_LONG seconds of each fuzzer, the repeats that make check
-# leaves out for its time (about five minutes more).
+# the same with SLOW_TESTS, the suite again under ASan and UBSan and
+# FUZZ_LONG seconds of each fuzzer: what make check leaves out for its
+# time (about five minutes more).
 # make check SANITIZE=1: the sanitizer suite alone.
 FUZZ_SHORT = 3
 FUZZ_LONG = 15
@@ -71,7 +74,7 @@ else
 # nothing of make check may touch them (tests/outputs-unchanged.sh).
 check check-all:
 	@mkdir -p build && rm -f build/check-counts
-	+@$(MAKE) check-suite COUNTS=$(CURDIR)/build/check-counts
+	+@$(MAKE) check-suite COUNTS=$(CURDIR)/build/check-counts $(if $(filter check-all,$@),CHECK_SLOW='$(SLOW_TESTS)')
 	@sh tests/outputs-unchanged.sh snapshot build/outputs.before
 	$(if $(filter check-all,$@),+@$(MAKE) check-suite SANITIZE=1 COUNTS=$(CURDIR)/build/check-counts)
 	+@$(MAKE) check-fuzz COUNTS=$(CURDIR)/build/check-counts FUZZ_SHORT=$(if $(filter check-all,$@),$(FUZZ_LONG),$(FUZZ_SHORT))
