@@ -43,6 +43,9 @@ enum { RESULTS = sizeof results / sizeof results[0], COLUMNS = RESULTS + 4 };
 static const char *point_invalid(const char *path, const char *dir,
                                  const char *stem)
 {
+    const char *why = input_refusal(path);
+    if (why)
+        return why;
     FILE *fp = fopen(path, "r");
     if (!fp)
         return "cannot be read";

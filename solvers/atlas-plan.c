@@ -24,6 +24,7 @@
 #include "core/atlas.h"
 #include "core/cli.h"
 #include "core/err.h"
+#include "core/textin.h"
 #include "core/out.h"
 
 static const struct par_use use[] = {
@@ -70,7 +71,7 @@ static void make_dirs(const char *path)
 /* Writes text to path unless the file already holds exactly it. */
 static void write_if_changed(const char *path)
 {
-    FILE *fp = fopen(path, "r");
+    FILE *fp = input_refusal(path) ? NULL : fopen(path, "r");
     if (fp) {
         static char old[sizeof text + 1];
         size_t n = fread(old, 1, sizeof old, fp);

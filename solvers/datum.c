@@ -35,6 +35,7 @@
 
 #include "core/alloc.h"
 #include "core/err.h"
+#include "core/textin.h"
 #include "core/version.h"
 
 static const char usage[] =
@@ -90,6 +91,9 @@ static struct file *file_read(const char *path)
             return files[i];
     if (nfiles == FILES_MAX)
         die_input("%smore than %d files", where, FILES_MAX);
+    const char *why = input_refusal(path);
+    if (why)
+        die_input("%s%s: %s", where, path, why);
     FILE *in = fopen(path, "r");
     if (!in)
         die_input("%scannot open %s", where, path);
@@ -100,10 +104,14 @@ static struct file *file_read(const char *path)
     char *line = NULL;
     size_t cap = 0;
     ssize_t got;
+    long lineno = 0;
     while ((got = getline(&line, &cap, in)) > 0) {
+        lineno++;
+        if (memchr(line, '\0', (size_t)got))
+            die_input("%s%s:%ld: binary data (a NUL byte)", where, path, lineno);
         while (got > 0 && (line[got - 1] == '\n' || line[got - 1] == '\r'))
             line[--got] = '\0';
-        char *copy = xstrdup(line);
+        char *copy = xstrdup(lineno == 1 ? skip_bom(line) : line);
         if (copy[0] == '#') { /* results may follow the rows */
             f->header = xrealloc(f->header, (f->nheader + 1) * sizeof *f->header);
             f->header[f->nheader++] = copy;
@@ -112,9 +120,14 @@ static struct file *file_read(const char *path)
         } else {
             int n;
             char **cell = split(copy, tabs, &n);
+            /* A table's empty last fields are empty cells; a data file's
+             * row is whole or it is not a row. */
+            if (n != f->ncol && !(tabs && n < f->ncol))
+                die_input("%s%s:%ld: %d cells where the columns are %d", where, path,
+                          lineno, n, f->ncol);
             cell = xrealloc(cell, (f->ncol > n ? f->ncol : n) * sizeof *cell);
             while (n < f->ncol)
-                cell[n++] = ""; /* a table's empty last fields */
+                cell[n++] = "";
             f->rows = xrealloc(f->rows, (f->nrow + 1) * sizeof *f->rows);
             f->rows[f->nrow++] = cell;
         }
@@ -139,6 +152,7 @@ static const char *header_value(const struct file *f, const char *prefix,
                                 const char *name)
 {
     static char value[TEXT_MAX];
+    int found = 0;
     for (int i = 0; i < f->nheader; i++) {
         const char *h = f->header[i] + 1, *v;
         h += strspn(h, " ");
@@ -156,12 +170,16 @@ static const char *header_value(const struct file *f, const char *prefix,
         n = end ? (size_t)(end - v) : strlen(v);
         if (n >= sizeof value)
             die_input("%s%s: the value of '%s' is too long", where, f->path, name);
+        if (found++)
+            die_input("%s%s: %s '%s' is given twice", where, f->path,
+                      *prefix ? "result" : "parameter line", name);
         memcpy(value, v, n);
         value[n] = '\0';
-        return value;
     }
-    die_input("%s%s has no %s '%s'", where, f->path,
-              *prefix ? "result" : "parameter line", name);
+    if (!found)
+        die_input("%s%s has no %s '%s'", where, f->path,
+                  *prefix ? "result" : "parameter line", name);
+    return value;
 }
 
 static long row_of(const struct file *f, const char *row)
@@ -204,16 +222,27 @@ static long row_of(const struct file *f, const char *row)
     return r - 1;
 }
 
+/* A value is printed exactly as the file has it; one that reads as a
+ * number but is not finite (inf, nan) is refused, never printed. */
+static const char *finite_or_text(const char *path, const char *key, const char *v)
+{
+    char *end;
+    double x = strtod(v, &end);
+    if (*v && !*end && !isfinite(x))
+        die_input("%s%s: %s is '%s', not a finite number", where, path, key, v);
+    return v;
+}
+
 static const char *lookup(const char *path, const char *key, const char *row)
 {
     const struct file *f = file_read(path);
     if ((key[0] == '#' || key[0] == '@') && row)
         die_input("%s%s: '%s' is a header line, and takes no row", where, path, key);
     if (key[0] == '#')
-        return header_value(f, "result ", key + 1);
+        return finite_or_text(path, key, header_value(f, "result ", key + 1));
     if (key[0] == '@')
-        return header_value(f, "", key + 1);
-    return f->rows[row_of(f, row)][column_of(f, key)];
+        return finite_or_text(path, key, header_value(f, "", key + 1));
+    return finite_or_text(path, key, f->rows[row_of(f, row)][column_of(f, key)]);
 }
 
 /* ---- templates ---- */
@@ -271,8 +300,12 @@ static void expect(const char *t)
         die_input("%sexpected '%s' before '%s'", where, t, pos);
 }
 
+/* Every result of arithmetic: a finite number, or an error (1 / 0 is not
+ * printed as inf, nor 0 / 0 as nan, nor chosen by a test on one). */
 static struct value number(double x)
 {
+    if (!isfinite(x))
+        die_input("%sthe expression's value is not a finite number (%g)", where, x);
     struct value v = {.numeric = 1, .x = x};
     snprintf(v.text, sizeof v.text, "%.17g", x);
     return v;
@@ -413,7 +446,23 @@ static struct value function(const char *name)
     die_input("%sno function %s of %d arguments", where, name, n);
 }
 
+/* Nesting (parentheses, signs, arguments) deeper than this is refused
+ * rather than overflowing the stack. */
+enum { DEPTH_MAX = 64 };
+static int depth;
+
+static struct value primary_at(void);
+
 static struct value primary(void)
+{
+    if (++depth > DEPTH_MAX)
+        die_input("%san expression nested deeper than %d", where, DEPTH_MAX);
+    struct value v = primary_at();
+    depth--;
+    return v;
+}
+
+static struct value primary_at(void)
 {
     char *t = next();
     if (strcmp(t, "(") == 0) {
@@ -480,6 +529,30 @@ static struct value expression(void)
     return v;
 }
 
+/* Whether the n characters of fmt are one printf conversion of a double
+ * and nothing else: %, flags from "-+ #0", a width and a precision of at
+ * most two digits each, and e, E, f, g or G.  (No length modifier, no *,
+ * no other conversion: the format's whole text is checked, not its last
+ * letter.) */
+static int is_format(const char *fmt, size_t n)
+{
+    size_t i = 1;
+    if (n < 2 || fmt[0] != '%')
+        return 0;
+    while (i < n && strchr("-+ #0", fmt[i]))
+        i++;
+    for (int d = 0; i < n && isdigit((unsigned char)fmt[i]); d++, i++)
+        if (d == 2)
+            return 0;
+    if (i < n && fmt[i] == '.') {
+        i++;
+        for (int d = 0; i < n && isdigit((unsigned char)fmt[i]); d++, i++)
+            if (d == 2)
+                return 0;
+    }
+    return i == n - 1 && strchr("eEfgG", fmt[i]) != NULL;
+}
+
 /* The text of one placeholder's body: EXPR [| FORMAT] [? TRUE : FALSE]. */
 static void fill(const char *body, FILE *out)
 {
@@ -504,9 +577,8 @@ static void fill(const char *body, FILE *out)
     if (*pos == '|') {
         const char *fmt = pos + 1 + strspn(pos + 1, " \t");
         size_t n = strcspn(fmt, " \t");
-        if (fmt[0] != '%' || n < 2 || !strchr("eEfgG", fmt[n - 1]) ||
-            strcspn(fmt + 1, "%") < n - 1 || fmt[n + strspn(fmt + n, " \t")])
-            die_input("%s'%s' is not a format %%[.N]e, f or g", where, fmt);
+        if (!is_format(fmt, n) || fmt[n + strspn(fmt + n, " \t")])
+            die_input("%s'%s' is not a format %%[flags][width][.N]e, f or g", where, fmt);
         char spec[32];
         snprintf(spec, sizeof spec, "%.*s", (int)n, fmt);
         fprintf(out, spec, numeric(v));
@@ -519,15 +591,21 @@ static void fill(const char *body, FILE *out)
 
 static void fill_template(const char *path)
 {
+    const char *why = strcmp(path, "-") == 0 ? NULL : input_refusal(path);
+    if (why)
+        die_input("%s: %s", path, why);
     FILE *in = strcmp(path, "-") == 0 ? stdin : fopen(path, "r");
     if (!in)
         die_input("cannot open %s", path);
     char *line = NULL;
     size_t cap = 0;
     long lineno = 0;
-    while (getline(&line, &cap, in) > 0) {
+    ssize_t got;
+    while ((got = getline(&line, &cap, in)) > 0) {
         lineno++;
         snprintf(where, sizeof where, "%.*s:%ld: ", TEXT_MAX, path, lineno);
+        if (memchr(line, '\0', (size_t)got))
+            die_input("%sbinary data (a NUL byte)", where);
         for (char *c = line, *open; *c; c = strstr(open, "}}") + 2) {
             open = strstr(c, "{{");
             if (!open) {

@@ -60,3 +60,44 @@ for bad in "x {{ $dir/d.dat:#nope }};in.md:1: .*has no result" "ok\nx {{ 1 + }};
     [ $rc -eq 2 ] && grep -q "$want" "$dir/err" && pass "a template refused: $want" ||
         fail "template '${bad%%;*}' gave status $rc: $(cat "$dir/err")"
 done
+
+# A reader that never prints a wrong number: every instance of the class
+# (issue 32, item 5), a template line or a data file that must fail with
+# status 2, the file, the line and why, and print nothing.
+printf '# t sources:0\n# result x = inf\n# result y = nan\na b\n1 2\n' > "$dir/inf.dat"
+printf '# t sources:0\n# result x = 1\n# result x = 2\na b\n1 2\n' > "$dir/twice.dat"
+printf '# t sources:0\na b\n1 2\n3\n' > "$dir/short.dat"
+deep=$(awk 'BEGIN { for (i = 0; i < 5000; i++) o = o "("; c = o; gsub(/\(/, ")", c); print "{{ " o "1" c " }}" }')
+while IFS='|' read -r what line want; do
+    printf '%s\n' "$line" | sed 's/¦/|/g' > "$dir/in.md"
+    d -t "$dir/in.md" > "$dir/out"; rc=$?
+    [ $rc -eq 2 ] && [ ! -s "$dir/out" ] && grep -q "in.md:1: .*$want" "$dir/err" && pass "a template refused, $what: $want" ||
+        fail "template $what gave status $rc, printed '$(cat "$dir/out")': $(cat "$dir/err")"
+done <<EOT
+1 / 0|{{ 1 / 0 }}|not a finite number
+0 / 0|{{ 0 / 0 }}|not a finite number
+0 / 0 as a choice|{{ 0 / 0 ? yes : no }}|not a finite number
+max with 0 / 0|{{ max(1, 0 / 0) }}|not a finite number
+%ng|{{ 2 ¦ %ng }}|is not a format
+%sg|{{ 2 ¦ %sg }}|is not a format
+%dg|{{ 2 ¦ %dg }}|is not a format
+%Lg|{{ 2 ¦ %Lg }}|is not a format
+%*g|{{ 2 ¦ %*g }}|is not a format
+a width of three digits|{{ 2 ¦ %100g }}|is not a format
+5000 nested parentheses|$deep|nested deeper than
+an infinite value in a file|{{ $dir/inf.dat:#x }}|not a finite number
+a nan in a file|{{ $dir/inf.dat:#y }}|not a finite number
+a result given twice|{{ $dir/twice.dat:#x }}|given twice
+a row shorter than its header|{{ $dir/short.dat:b:2 }}|1 cells where the columns are 2
+EOT
+# Inputs that are not data files, and a byte-order mark, which is not part
+# of the first line's text.
+for x in "$dir:a directory" "/dev/zero:a device"; do
+    d "${x%%:*}" '#x' > "$dir/out"; rc=$?
+    [ $rc -eq 2 ] && [ ! -s "$dir/out" ] && grep -q "${x#*:}" "$dir/err" && pass "refuses ${x#*:}: $(cat "$dir/err")" ||
+        fail "${x#*:} gave status $rc: $(cat "$dir/err")"
+done
+printf '\357\273\277# t sources:0\n# result x = 7\na b\n1 2\n' > "$dir/bom.dat"
+is "a byte-order mark before the first # line" "$(d "$dir/bom.dat" '#x')" 7
+printf '\357\273\277a\tb\n1\t2\n' > "$dir/bom.tsv"
+is "a byte-order mark before a table's column names" "$(d "$dir/bom.tsv" a 1)" 1

@@ -18,7 +18,7 @@ F=fem-frequencies
 par 'm = 1' 'se = 0.5'
 expect "missing file is named" "nosuch.par: cannot open" $F "$dir/nosuch.par"
 mkdir -p "$dir/adir.par"
-expect "unreadable file (a directory) is named" "adir.par: read error: Is a directory" $F "$dir/adir.par"
+expect "unreadable file (a directory) is named" "adir.par: not a regular file: a directory" $F "$dir/adir.par"
 rmdir "$dir/adir.par"
 expect "unknown option" "unknown option '-x'" $F -x "$dir/case.par"
 expect "unknown key on the command line" "argument 1: key 'mass': unknown key" $F "$dir/case.par" mass=2
@@ -125,7 +125,7 @@ printf 't tip\n0 1\n0.1 x2\n' > "$dir/text.dat"
 printf 'no column line, just a comment?\n' > "$dir/nocols.dat"
 awk 'BEGIN { print "t tip"; for (i = 0; i < 100; i++) printf "%.17g %.17g\n", 0.1 * i, sin(i) }' > "$dir/short.dat"
 expect "stft: missing input" "nosuch.dat: cannot open" $S in="$dir/nosuch.dat"
-expect "stft: unreadable input (a directory)" "read error: Is a directory" $S in="$dir"
+expect "stft: unreadable input (a directory)" "not a regular file: a directory" $S in="$dir"
 expect "stft: no data rows" "empty.dat: no data rows" $S in="$dir/empty.dat"
 expect "stft: a single row" "one.dat: a single row is not a time series" $S in="$dir/one.dat"
 expect "stft: non-uniform time step" "uneven.dat: data row 3: t = 0.25 where the time step 0.1.* puts 0.2" $S in="$dir/uneven.dat" segment=8

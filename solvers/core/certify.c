@@ -7,6 +7,7 @@
 
 #include "alloc.h"
 #include "err.h"
+#include "textin.h"
 
 static int same_file(const char *a, const char *b)
 {
@@ -29,6 +30,8 @@ static char *next_row(FILE *fp, char **line, size_t *cap)
  * of the run, not a run at other tolerances or with another integrator. */
 static int same_rows(const char *a, const char *b)
 {
+    if (input_refusal(a) || input_refusal(b))
+        return 0;
     FILE *fa = fopen(a, "r"), *fb = fopen(b, "r");
     int same = fa && fb;
     char *la = NULL, *lb = NULL;

@@ -152,6 +152,9 @@ static void assign(struct params *p, char *item, enum origin origin, int line)
 
 static void read_file(struct params *p, const char *file)
 {
+    const char *why = input_refusal(file);
+    if (why)
+        die_input("%s: %s", file, why);
     FILE *fp = reading = fopen(file, "r");
     if (!fp)
         die_input("%s: cannot open: %s", file, strerror(errno));

@@ -67,6 +67,9 @@ struct table *table_read(const char *path)
     if (reading)
         fclose(reading);
     table_free(building);
+    const char *why = input_refusal(path);
+    if (why)
+        die_input("%s: %s", path, why);
     FILE *fp = reading = fopen(path, "r");
     if (!fp)
         die_input("%s: cannot open: %s", path, strerror(errno));

@@ -1,7 +1,33 @@
 #include "textin.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
+
+const char *input_refusal(const char *path)
+{
+    static char why[128];
+    struct stat st;
+    if (stat(path, &st) != 0) {
+        snprintf(why, sizeof why, "cannot open: %s", strerror(errno));
+        return why;
+    }
+    if (!S_ISREG(st.st_mode)) {
+        snprintf(why, sizeof why, "not a regular file: %s",
+                 S_ISDIR(st.st_mode)    ? "a directory"
+                 : S_ISFIFO(st.st_mode) ? "a FIFO"
+                 : S_ISSOCK(st.st_mode) ? "a socket"
+                                        : "a device");
+        return why;
+    }
+    if ((uint64_t)st.st_size > INPUT_MAX) {
+        snprintf(why, sizeof why, "larger than the %llu bytes a reader takes",
+                 (unsigned long long)INPUT_MAX);
+        return why;
+    }
+    return NULL;
+}
 
 char *skip_bom(char *line)
 {

@@ -7,6 +7,12 @@
 #include <stddef.h>
 #include <stdint.h>
 
+/* Every reader's limit on what it opens: a regular file (not a directory,
+ * a FIFO, which would block, or a device such as /dev/zero, which never
+ * ends, however a link names it) of at most INPUT_MAX bytes. */
+#define INPUT_MAX (UINT64_C(2) << 30)
+/* NULL when path may be read, else why not ("not a regular file: a FIFO"). */
+const char *input_refusal(const char *path);
 /* line past a leading UTF-8 byte-order mark, which some editors write. */
 char *skip_bom(char *line);
 /* FNV-1a, 64 bits, of n bytes, continuing from h (TEXT_HASH_START first). */
