@@ -5,8 +5,8 @@
 # Builds a minimal Debian root (debootstrap --variant=minbase of the
 # running suite, from the system's own Debian mirror, with make, git,
 # ca-certificates and sudo added), clones the committed HEAD into it, and
-# runs there, inside chroot (proc, sys and dev mounted, resolv.conf
-# copied), the two commands of the README's "Quick start" block, in
+# runs there, inside chroot (proc, sys and dev mounted, resolv.conf,
+# hosts and hostname copied), the two commands of the README's "Quick start" block, in
 # order, each exactly as the README prints it.  Prints each command's exit
 # status and time; the logs stay under build/fresh/ (debootstrap.log,
 # command-1.log, command-2.log).  The mounts are undone and the root
@@ -79,7 +79,8 @@ echo "check-fresh: the root in $(elapsed "$start")"
 # The committed HEAD, as a new user's clone (no build/, no outputs).
 git clone -q --no-local "$top" "$root/root/repo"
 git -C "$root/root/repo" checkout -q "$(git rev-parse HEAD)"
-cp /etc/resolv.conf "$root/etc/resolv.conf"
+# The machine's own names, as a machine has them (debootstrap writes none).
+for f in resolv.conf hosts hostname; do cp "/etc/$f" "$root/etc/$f"; done
 # /proc of its own; /sys and /dev as the machine has them, with what is
 # mounted below them (/sys/fs/cgroup, which slurmd needs; /dev/pts and
 # /dev/shm, which chromium needs), as slaves, so that unmounting them

@@ -58,7 +58,9 @@ munged --force --key-file="$T/munge.key" --socket="$T/munge.socket" \
 # with a pass every second and no batching delay 4.6 s.
 cat > "$T/slurm.conf" <<EOF2
 ClusterName=checkslurm
-SlurmctldHost=$host
+# Loopback addresses: this host's name need not resolve (in a fresh
+# debootstrap root it did not: slurmd 'Unable to resolve').
+SlurmctldHost=$host(127.0.0.1)
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
@@ -80,7 +82,7 @@ SlurmctldLogFile=$T/slurmctld.log
 SlurmdLogFile=$T/slurmd.log
 SlurmctldPidFile=$T/slurmctld.pid
 SlurmdPidFile=$T/slurmd.pid
-NodeName=$host CPUs=$(nproc) RealMemory=$memory State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=$(nproc) RealMemory=$memory State=UNKNOWN
 PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF2
 export SLURM_CONF="$T/slurm.conf"
@@ -89,11 +91,12 @@ slurmctld 2>"$T/slurmctld.err" ||
 # Without /sys/fs/cgroup slurmd exits at once and says why only in its log.
 slurmd 2>"$T/slurmd.err" ||
     { fail "slurmd did not start: $(cat "$T/slurmd.err"; tail -n 3 "$T/slurmd.log" 2>/dev/null)"; finish; }
-i=0
-until [ "$(sinfo -h -n "$host" -o %T 2>/dev/null)" = idle ]; do
-    i=$((i + 1))
-    if [ $i -gt 60 ]; then
-        fail "the node did not come up idle in 30 s: $(sinfo 2>&1 | tail -1); $(tail -3 "$T/slurmctld.log")"
+# Up to 30 s of the clock, each look bounded too: a controller that does
+# not answer would make sinfo wait its own timeout at every look.
+deadline=$(( $(date +%s) + 30 ))
+until [ "$(timeout 3 sinfo -h -n "$host" -o %T 2>/dev/null)" = idle ]; do
+    if [ "$(date +%s)" -ge $deadline ]; then
+        fail "the node did not come up idle in 30 s: $(timeout 3 sinfo 2>&1 | tail -1); $(tail -n 3 "$T/slurmd.log")"
         finish
     fi
     sleep 0.5
