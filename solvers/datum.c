@@ -111,6 +111,8 @@ static struct file *file_read(const char *path)
             die_input("%s%s:%ld: binary data (a NUL byte)", where, path, lineno);
         while (got > 0 && (line[got - 1] == '\n' || line[got - 1] == '\r'))
             line[--got] = '\0';
+        if (got == 0 && f->names)
+            continue; /* a blank line between blocks (a sweep's) is no row */
         char *copy = xstrdup(lineno == 1 ? skip_bom(line) : line);
         if (copy[0] == '#') { /* results may follow the rows */
             f->header = xrealloc(f->header, (f->nheader + 1) * sizeof *f->header);
