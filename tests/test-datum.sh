@@ -101,3 +101,5 @@ printf '\357\273\277# t sources:0\n# result x = 7\na b\n1 2\n' > "$dir/bom.dat"
 is "a byte-order mark before the first # line" "$(d "$dir/bom.dat" '#x')" 7
 printf '\357\273\277a\tb\n1\t2\n' > "$dir/bom.tsv"
 is "a byte-order mark before a table's column names" "$(d "$dir/bom.tsv" a 1)" 1
+printf '# t sources:0\na b\n1 2\n\n3 4\n' > "$dir/blocks.dat"
+is "a blank line between a sweep's blocks is no row" "$(d "$dir/blocks.dat" a 2)" 3
