@@ -78,7 +78,7 @@ static const char *point_invalid(const char *path, const char *dir,
 
 int main(int argc, char **argv)
 {
-    struct cli cli;
+    struct cli cli = {0};
     cli_parse(argc, argv, synopsis, use, sizeof use / sizeof use[0], &cli);
     struct params *p = cli.par;
     struct atlas a;

@@ -187,7 +187,7 @@ static void depend_file(const char *dir, const struct atlas *a)
 
 int main(int argc, char **argv)
 {
-    struct cli cli;
+    struct cli cli = {.makes_output_dir = 1};
     cli_parse(argc, argv, synopsis, use, sizeof use / sizeof use[0], &cli);
     struct params *p = cli.par;
     if (!cli.output)

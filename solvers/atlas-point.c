@@ -99,7 +99,7 @@ static double relative(double numerical, double pm1)
 
 int main(int argc, char **argv)
 {
-    struct cli cli;
+    struct cli cli = {0};
     cli_parse(argc, argv, synopsis, use, sizeof use / sizeof use[0], &cli);
     struct params *p = cli.par;
     struct pm1_coef c;

@@ -36,7 +36,7 @@ enum { COLUMNS_MAX = 16, NAME_MAX_LEN = 32 };
 
 int main(int argc, char **argv)
 {
-    struct cli cli;
+    struct cli cli = {0};
     cli_parse(argc, argv, synopsis, use, sizeof use / sizeof use[0], &cli);
     struct params *p = cli.par;
     struct table *t = table_read(par_word(p, "in"));

@@ -39,7 +39,7 @@ static const char synopsis[] =
 
 int main(int argc, char **argv)
 {
-    struct cli cli;
+    struct cli cli = {0};
     cli_parse(argc, argv, synopsis, use, sizeof use / sizeof use[0], &cli);
     struct params *p = cli.par;
     double m = par_real(p, "m"), se = par_real(p, "se");

@@ -37,6 +37,7 @@
 #include "core/galerkin.h"
 #include "core/integrate.h"
 #include "core/out.h"
+#include "core/vocabulary.h"
 
 static const struct par_use use[] = {
     {"model", "nm"},          {"modes", "4"},
@@ -176,7 +177,7 @@ static double derived_omega(struct params *p, double m, double se)
 
 int main(int argc, char **argv)
 {
-    struct cli cli;
+    struct cli cli = {0};
     cli_parse(argc, argv, synopsis, use, sizeof use / sizeof use[0], &cli);
     struct params *p = cli.par;
     const char *name = par_word(p, "model");
@@ -198,10 +199,18 @@ int main(int argc, char **argv)
         .method = integrate_method_named(par_word(p, "method")),
         .progress = !cli.quiet,
     };
-    if (o.rtol < 1e-15)
-        par_die(p, "tolerance_scale", "rtol x tolerance_scale = %g is below "
-                                      "1e-15, near the rounding of doubles",
-                o.rtol);
+    /* The effective tolerances, not only their factors, within the ranges
+     * of rtol and atol themselves (rtol=0.1 tolerance_scale=1000 would
+     * integrate at rtol = 100). */
+    static const char *const tolerance[] = {"rtol", "atol"};
+    for (int k = 0; k < 2; k++) {
+        char why[160];
+        double v = k ? o.atol : o.rtol;
+        const char *bad = value_in_range(vocabulary_find(tolerance[k]), v, why, sizeof why);
+        if (bad)
+            par_die(p, "tolerance_scale", "%s x tolerance_scale = %g: %s",
+                    tolerance[k], v, bad);
+    }
     par_output_rows(p);
     double omega = derived_omega(p, m, se);
 

@@ -192,7 +192,7 @@ static void sweep(struct out *o, struct params *p, double p10, double p20)
 
 int main(int argc, char **argv)
 {
-    struct cli cli;
+    struct cli cli = {0};
     cli_parse(argc, argv, synopsis, use, sizeof use / sizeof use[0], &cli);
     struct params *p = cli.par;
     const char *run = par_word(p, "run");

@@ -52,7 +52,7 @@ expect "zero elements" "key 'elements' = '0': out of range" $F "$dir/case.par" e
 expect "too many frequencies" "key 'frequencies' = '41': out of range" $F "$dir/case.par" frequencies=41
 expect "fewer modes than frequencies" "key 'modes' = '2': .*at least as many modes" $F "$dir/case.par" modes=2
 expect "too few elements for the frequencies" "key 'elements' = '1': .*fewer unknowns" $F "$dir/case.par" elements=1 frequencies=4
-expect "unwritable output directory" "cannot create" $F "$dir/case.par" -o "$dir/no/such/dir/out"
+expect "unwritable output directory" "cannot take a file" $F "$dir/case.par" -o "$dir/no/such/dir/out"
 
 P=perturb-elliptic
 par 'm = 1' 'se = 0.5' 'sigma = -0.0002'
@@ -186,3 +186,24 @@ refuses "perturb-elliptic: dt_out > t_end" "key 'dt_out' = '20': longer than t_e
 grep -q 'model .*nm1|nm|lagrangian' "$dir/help" && grep -q 'method .*rk8pd|adams|bdf' "$dir/help" && grep -q -- '-o -' "$dir/help" &&
     pass "--help lists the word choices of each key and -o -" || fail "--help: $(grep -E 'model|method|-o' "$dir/help")"
 
+
+# Derived values are checked as they take effect, and the output's place
+# before any work (issue 32, item 8): the effective tolerance of every
+# program that scales one, and -o on every program.
+G=galerkin-integrate
+expect "rtol x tolerance_scale above rtol's range" "rtol x tolerance_scale = 100: out of range" \
+    $G params/fig02-03.par rtol=0.1 tolerance_scale=1000
+expect "rtol x tolerance_scale below rtol's range" "rtol x tolerance_scale = 1e-16: out of range" \
+    $G params/fig02-03.par rtol=1e-10 tolerance_scale=1e-6
+expect "atol x tolerance_scale above atol's range" "atol x tolerance_scale = 1000: out of range" \
+    $G params/fig02-03.par atol=1 tolerance_scale=1000
+for p in fem-frequencies perturb-elliptic galerkin-integrate stft sigma-match envelope atlas-plan atlas-point atlas-collect; do
+    "$BIN/$p" -o '' params/fig02-03.par > "$dir/stdout" 2> "$dir/stderr"; rc=$?
+    [ $rc -eq 2 ] && grep -q 'option -o needs a file name' "$dir/stderr" && pass "$p -o '': refused before any work" ||
+        fail "$p -o '': status $rc: $(cat "$dir/stderr")"
+    # atlas-plan makes its output's directory, as it makes its points'.
+    [ $p = atlas-plan ] && continue
+    "$BIN/$p" -o "$dir/none/x.dat" params/fig02-03.par > "$dir/stdout" 2> "$dir/stderr"; rc=$?
+    [ $rc -eq 2 ] && grep -q 'cannot take a file' "$dir/stderr" && pass "$p -o in a missing directory: refused before any work" ||
+        fail "$p -o in a missing directory: status $rc: $(cat "$dir/stderr")"
+done

@@ -1,8 +1,11 @@
 #include "cli.h"
 
+#include <errno.h>
+#include <libgen.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "err.h"
 #include "version.h"
@@ -47,7 +50,7 @@ void cli_parse(int argc, char **argv, const char *synopsis,
         } else if (options && strcmp(a, "-q") == 0) {
             cli->quiet = 1;
         } else if (options && strcmp(a, "-o") == 0) {
-            if (++i == argc)
+            if (++i == argc || argv[i][0] == '\0')
                 die_input("option -o needs a file name");
             cli->output = argv[i];
         } else if (options && a[0] == '-' && a[1] != '\0') {
@@ -60,6 +63,19 @@ void cli_parse(int argc, char **argv, const char *synopsis,
             die_input("unexpected argument '%s': parameters are key=value "
                       "and the parameter file comes first", a);
         }
+    }
+    /* Where the output will go, checked before any work (even before the
+     * parameters): its directory exists and takes a new file (out.c
+     * writes a temporary beside it). */
+    if (cli->output && strcmp(cli->output, "-") != 0 && !cli->makes_output_dir) {
+        char *copy = strdup(cli->output);
+        if (!copy)
+            die_runtime("out of memory");
+        const char *dir = dirname(copy);
+        if (access(dir, W_OK | X_OK) != 0)
+            die_input("-o %s: its directory %s cannot take a file: %s",
+                      cli->output, dir, strerror(errno));
+        free(copy);
     }
     cli->par = params_read(use, nuse, file, nargs, args);
     free(args);
