@@ -5,7 +5,9 @@
 # that it tests the change being made), `make -j2 GOAL` in it, and its
 # status and time.  A goal that works only after another goal (a rule
 # that does not name a program or file it uses) fails here.  Stops at the
-# first goal that fails, with the end of its log.
+# first goal that fails, with the end of its log.  Each make runs in its
+# tree as a user runs it there (cd, not -C, whose directory lines a test
+# of make's own output would count).
 # Usage: sh tests/goals-alone.sh GOAL...   (prints PASS/FAIL lines)
 SUITE=goals-alone
 . tests/lib.sh
@@ -15,7 +17,7 @@ for goal; do
     t=$dir/$(printf '%s' "$goal" | tr -c 'A-Za-z0-9_.-' _)
     clean_tree "$t" || { fail "make $goal: could not make a clean tree"; exit 1; }
     start=$(date +%s.%N)
-    user_make -C "$t" -j2 "$goal" > "$t.log" 2>&1 < /dev/null
+    (cd "$t" && user_make -j2 "$goal") > "$t.log" 2>&1 < /dev/null
     rc=$?
     took=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.0f s", b - a }')
     if [ $rc -ne 0 ]; then

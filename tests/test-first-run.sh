@@ -26,8 +26,8 @@ chmod +x "$dir/fake/apt-get"
 clean_tree "$dir/tree" || { fail "could not make a clean tree"; exit 1; }
 for j in 4 1; do
     rm -f "$dir/installed" "$dir/tree/figures/fig01.png" "$dir/tree/report/table1.md"
-    PATH=$dir/fake:$PATH user_make -C "$dir/tree" -j$j deps figures/fig01.png report/table1.md \
-        DEBIAN_PACKAGES=no-such-package-of-this-test > "$dir/log" 2>&1
+    (cd "$dir/tree" && PATH=$dir/fake:$PATH user_make -j$j deps figures/fig01.png report/table1.md \
+        DEBIAN_PACKAGES=no-such-package-of-this-test) > "$dir/log" 2>&1
     rc=$?
     if [ $rc -ne 0 ] || [ ! -f "$dir/installed" ]; then
         fail "make -j$j deps GOAL: status $rc, installed: $(cat "$dir/installed" 2>/dev/null): $(tail -n 3 "$dir/log")"
