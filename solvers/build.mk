@@ -44,6 +44,10 @@ step = mkdir -p $(@D) && $2
 else
 step = sh solvers/step.sh $1 $@ $2
 endif
+# A make that is a user's at the top level, with its own jobs and
+# progress, not a sub-make of this one (the quick atlas, check-slurm's and
+# bench-pipeline's makes): none of this make's own variables.
+as_top_level = env -u MAKEFLAGS -u MAKELEVEL -u PROGRESS_FILE -u PROGRESS_TOTAL -u TOP_MAKELEVEL
 # k of n: a make at the top level that is to do its work (not -n or -q)
 # first counts the steps of its goals with a dry run; each step then adds
 # one line to PROGRESS_FILE.  Sub-makes share both.  The top level is
@@ -53,10 +57,6 @@ make_flags = $(filter-out -%,$(firstword $(MAKEFLAGS)))
 # plan it.
 counted_goal = $(filter-out atlas atlas-locked atlas-quick atlas-points atlas-tables check-slurm bench% fuzz clean,$(or $(MAKECMDGOALS),all))
 ifeq ($(MAKELEVEL)$(V)$(findstring n,$(make_flags))$(findstring q,$(make_flags))$(if $(counted_goal),,none),$(or $(TOP_MAKELEVEL),0))
-# A make that is a user's at the top level, with its own jobs and
-# progress, not a sub-make of this one (the quick atlas, check-slurm's and
-# bench-pipeline's makes): none of this make's own variables.
-as_top_level = env -u MAKEFLAGS -u MAKELEVEL -u PROGRESS_FILE -u PROGRESS_TOTAL -u TOP_MAKELEVEL
 export PROGRESS_TOTAL := $(shell $(MAKE) -n $(MAKECMDGOALS) 2>/dev/null | grep -c '^sh solvers/step.sh')
 export PROGRESS_FILE := build/progress/$(shell echo $$PPID)
 $(shell mkdir -p build/progress && : > $(PROGRESS_FILE))

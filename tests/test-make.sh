@@ -133,3 +133,11 @@ n=$(make -n all $san | grep -vc "Nothing to be done")
 [ "$n" -eq 0 ] && pass "make -n all lists nothing to do" || fail "make -n all lists $n commands"
 make -n table1 >/dev/null 2>&1 && pass "make table1 has a rule" || fail "make table1: no rule"
 make -n clean | grep -q 'data/\*\.tmp\.\*' && pass "make clean removes data/*.tmp.*" || fail "make clean leaves data/*.tmp.*"
+# The quick atlas's make is a user's at every make level that builds the
+# report (make check builds it in a sub-make): as_top_level is defined at
+# every level, not only where make counts its progress.
+line=$(MAKELEVEL=1 make -n -B report/atlas-quick.html 2>/dev/null | grep 'atlas ATLAS=quick' | head -n 1)
+case $line in
+"env -u MAKEFLAGS -u MAKELEVEL"*) pass "the quick atlas's make drops the parent's MAKEFLAGS in a sub-make too" ;;
+*) fail "the quick atlas's make in a sub-make: '$line'" ;;
+esac
