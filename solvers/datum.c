@@ -97,12 +97,15 @@ static struct file *file_read(const char *path)
     FILE *in = fopen(path, "r");
     if (!in)
         die_input("%scannot open %s", where, path);
-    struct file *f = xrealloc(NULL, sizeof *f);
+    /* Registered at once, and each row kept before it is checked, so that
+     * an error part way (die_input exits) leaves nothing unreachable for
+     * the sanitizers' leak check to report. */
+    struct file *f = files[nfiles++] = xrealloc(NULL, sizeof *f);
     *f = (struct file){.path = xstrdup(path)};
     size_t len = strlen(path);
     int tabs = len > 4 && strcmp(path + len - 4, ".tsv") == 0;
-    char *line = NULL;
-    size_t cap = 0;
+    static char *line;
+    static size_t cap;
     ssize_t got;
     long lineno = 0;
     while ((got = getline(&line, &cap, in)) > 0) {
@@ -122,21 +125,21 @@ static struct file *file_read(const char *path)
         } else {
             int n;
             char **cell = split(copy, tabs, &n);
-            /* A table's empty last fields are empty cells; a data file's
-             * row is whole or it is not a row. */
-            if (n != f->ncol && !(tabs && n < f->ncol))
-                die_input("%s%s:%ld: %d cells where the columns are %d", where, path,
-                          lineno, n, f->ncol);
+            int given = n;
             cell = xrealloc(cell, (f->ncol > n ? f->ncol : n) * sizeof *cell);
             while (n < f->ncol)
                 cell[n++] = "";
             f->rows = xrealloc(f->rows, (f->nrow + 1) * sizeof *f->rows);
             f->rows[f->nrow++] = cell;
+            /* A table's empty last fields are empty cells; a data file's
+             * row is whole or it is not a row. */
+            if (given != f->ncol && !(tabs && given < f->ncol))
+                die_input("%s%s:%ld: %d cells where the columns are %d", where, path,
+                          lineno, given, f->ncol);
         }
     }
-    free(line);
     fclose(in);
-    return files[nfiles++] = f;
+    return f;
 }
 
 static int column_of(const struct file *f, const char *name)
