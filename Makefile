@@ -31,6 +31,9 @@ deps-then-goals:
 .PHONY: deps $(AFTER_DEPS) deps-then-goals
 else
 
+# Prerequisites may name what their stem computes ($$(call f,$$*)): the
+# rules of the cases take their parameter file from the registry so.
+.SECONDEXPANSION:
 include solvers/build.mk
 include solvers/deps.mk
 include data/cases.mk
@@ -47,7 +50,8 @@ $(settings_rules)
 # make clean keeps build/sundials, the CVODE build (solvers/sundials.sh),
 # which no change of ours alters.
 clean:
-	rm -rf bin data/*.dat data/*.tmp.* data/runs data/atlas data/continuum figures/atlas figures/continuum figures/*.pdf figures/*.png \
+	rm -rf bin data/*.dat data/*.tmp.* data/runs data/atlas data/continuum figures/atlas figures/continuum figures/cases \
+	    figures/*.pdf figures/*.png report/cases \
 	    report/table*.md report/report.md report/report.html report/timings.md report/timings.html report/reading-notes.html report/atlas*.html \
 	    $(wildcard report/atlas*.md) \
 	    $(filter-out $(SUNDIALS) $(SUNDIALS).log,$(wildcard build/*))

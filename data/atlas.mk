@@ -90,7 +90,6 @@ $(ATLAS_DIR)/curves/%.dat: $(ATLAS_DIR)/curves/%.par $(BIN)/perturb-elliptic
 # rule, over the families points.mk names: as a plain pattern rule,
 # whose prerequisites all exist, make would prefer it to the points'
 # rule, whose runs are still to be made.
-.SECONDEXPANSION:
 $(patsubst %,$(ATLAS_DIR)/%.dat,$(ATLAS_FAMILY_NAMES)): $(ATLAS_DIR)/%.dat: $(ATLAS_PAR) $(ATLAS_DIR)/plan.dat $(BIN)/atlas-collect \
                     $$(wildcard $(ATLAS_DIR)/points/%/*/*.dat $(ATLAS_DIR)/points/%/*/*.par)
 	$(call step,TABLE,$(LAUNCH) $(BIN)/atlas-collect -q -o $@ $(ATLAS_PAR) family=$*)
@@ -163,9 +162,12 @@ QUICK_ATLAS_INPUTS = params/atlas-quick.par $(ATLAS_FAMILY_FILES.quick) \
     $(addprefix $(BIN)/,atlas-plan atlas-point atlas-collect galerkin-integrate datum) \
     data/certified.sh report/make-atlas-report.sh report/atlas-findings.awk report/text/atlas-method.md figures/atlas.gp \
     figures/style.gp $(HTML_PAGE) data/settings.dat
+# Its make decides what to remake, on inputs of its own; the pages are
+# then as new as what this make asks of them, or this make would ask again.
 report/atlas-quick.md report/atlas-quick.html &: $(QUICK_ATLAS_INPUTS)
 	@$(as_top_level) make --no-print-directory -j$(ATLAS_CORES) atlas ATLAS=quick \
-	    LAUNCH='$(LAUNCH)' $(foreach v,$(SETTINGS),$v='$($v)')
+	    LAUNCH=$(call shell_quote,$(LAUNCH)) $(foreach v,$(SETTINGS),$(call shell_quote,$v=$($v))) && \
+	    touch report/atlas-quick.md report/atlas-quick.html
 endif
 
 

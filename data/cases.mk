@@ -1,14 +1,78 @@
 # The data of Table 3, of the perturbation sweeps of Figures 6-13, and of
-# the cases of Figures 2-5 and 14-17: one parameter file per case
-# (params/CASE.par) feeds the numerical model, the beat-period match
-# (Algorithm 4.1), the perturbation solution at the matched sigma, and the
-# spectra.
+# the cases.  A case is one parameter file: the registry's,
+# params/cases/NAME.par (the paper's Figures 2-5 and 14-17, and any case
+# put there), or a user's, `make case CASE=FILE`.  Each feeds the same
+# rules: its check (bin/case-check), its frequencies, the numerical model,
+# the beat-period match (Algorithm 4.1), the perturbation solution at the
+# matched sigma, the spectra, and its page (report/cases/NAME.html).
 
 data/table3-%.dat: params/table3-%.par $(BIN)/fem-frequencies
 	$(call step,FEM,$(BIN)/fem-frequencies -q -o $@ $<)
 
 data/pm1-%.dat: params/pm1-%.par $(BIN)/perturb-elliptic
 	$(call step,PM1,$(BIN)/perturb-elliptic -q -o $@ $<)
+
+# The registry, and what make reads of it (data/registry.awk): one
+# process as the Makefile is read.  CASE, where given, is a registry
+# case's name or a file anywhere (a path, or NAME.par).
+CASE_DIR = params/cases
+REGISTRY := $(sort $(wildcard $(CASE_DIR)/*.par))
+# The characters a CASE may hold, so that it reaches the shell as a word.
+CASE_CHARS = a b c d e f g h i j k l m n o p q r s t u v w x y z A B C D E F G H I J K L M N O P Q R S T U V W X Y Z \
+    0 1 2 3 4 5 6 7 8 9 _ . / -
+without_chars = $(if $2,$(call without_chars,$(subst $(firstword $2),,$1),$(wordlist 2,$(words $2),$2)),$1)
+ifneq ($(CASE),)
+ifneq ($(words $(CASE))$(call without_chars,$(CASE),$(CASE_CHARS)),1)
+$(error CASE '$(CASE)': a case's name or file is one word of letters, digits, '_', '.', '/' and '-')
+endif
+ifeq ($(findstring /,$(CASE))$(filter %.par,$(CASE)),)
+CASE_FILE := $(CASE_DIR)/$(CASE).par
+ifeq ($(filter $(CASE_FILE),$(REGISTRY)),)
+$(error CASE '$(CASE)': no case of that name in $(CASE_DIR)/ (a file of your own: CASE=PATH/NAME.par))
+endif
+else
+CASE_FILE := $(CASE)
+ifeq ($(wildcard $(CASE_FILE)),)
+$(error CASE '$(CASE)': no such file)
+endif
+ifneq ($(wildcard $(CASE_FILE)/.),)
+$(error CASE '$(CASE)': a directory, not a case's file)
+endif
+endif
+endif
+# The user's case: CASE_FILE where it is not a registry file.
+USER_CASE := $(if $(filter $(abspath $(CASE_FILE)),$(abspath $(REGISTRY))),,$(CASE_FILE))
+CASE_FACTS := $(shell awk -v user='$(USER_CASE)' -f data/registry.awk report/figures.tsv tests/published.tsv \
+    $(REGISTRY) $(USER_CASE))
+ifneq ($(filter error,$(CASE_FACTS)),)
+$(error the case files above are refused)
+endif
+# The registry's cases, which make figures, readings and report make, and
+# the case that make case makes (its file's name less .par).
+CASES := $(filter-out $(basename $(notdir $(USER_CASE))),$(patsubst case:%,%,$(filter case:%,$(CASE_FACTS))))
+CASE_NAME := $(basename $(notdir $(CASE_FILE)))
+# $(call case_fact,CASE,KEY): the value the case's file gives KEY, as words.
+case_fact = $(subst $(comma), ,$(patsubst $1:$2=%,%,$(filter $1:$2=%,$(CASE_FACTS))))
+# $(call case_par,CASE): its parameter file, or a name that no rule makes
+# (for a stem that is no case, so that the rule does not apply).
+case_par = $(or $(call case_fact,$1,file),no-such-case/$1.par)
+# $(call case_of_figure,FIG): the case a figure of the paper draws.
+case_of_figure = $(patsubst figure:$1=%,%,$(filter figure:$1=%,$(CASE_FACTS)))
+# $(call cases_of_table,N): the cases the paper's Table N compares.
+cases_of_table = $(foreach c,$(CASES),$(if $(filter $1,$(call case_fact,$c,table)),$c))
+# The case's native reading: its model, with its mode count but for NM1.
+native = $(call case_fact,$1,model)$(if $(filter nm1,$(call case_fact,$1,model)),,-$(call case_fact,$1,modes))
+comma := ,
+
+
+# The check of a case, first: every other step of it waits for it.
+data/%-case.dat: $$(call case_par,$$*) $(BIN)/case-check
+	$(call step,CASE,$(BIN)/case-check -q -o $@ $<)
+# The case's natural frequencies, finite elements beside the exact ones
+# and its model's Galerkin ones: four, or as many as its modes where fewer.
+case_frequencies = $(or $(filter 1 2 3,$(call case_fact,$1,modes)),4)
+data/%-frequencies.dat: $$(call case_par,$$*) $(BIN)/fem-frequencies | data/%-case.dat
+	$(call step,FEM,$(BIN)/fem-frequencies -q -o $@ $< frequencies=$(call case_frequencies,$*))
 
 # LAUNCH: a command prefix for the integrations and matches, empty here
 # (e.g. LAUNCH='srun -n1 -c1 --quiet' inside a Slurm allocation).
@@ -28,7 +92,6 @@ SETTINGS += CERTIFICATE_TIGHT CERTIFICATE_SECOND RUN_COLUMNS HISTORY_COLUMNS PSD
 CERTIFICATE = $(call setting,CERTIFICATE_TIGHT) $(call setting,CERTIFICATE_SECOND)
 # The runs keep only the column the beat detector reads.
 RUN_COLUMNS = tip
-comma := ,
 # $(call integrate,PARAMFILE,ARGS): the run $@.
 integrate = $(call step,RUN,$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@ $1 $2)
 # A measurement whose certificate fails is made again from runs at a
@@ -46,26 +109,18 @@ certified = env BIN=$(BIN) LAUNCH='$(LAUNCH)' CERTIFICATE_TIGHT='$(CERTIFICATE_T
 # $(call match,RUN,TIGHT,SECOND,ARGS): the match $@ of the run of $<.
 match = $(call step,MATCH,$(call certified,sigma-match,$@,$<,$1,$2,$3,$4))
 
-CASES = fig02-03 fig04-05 fig14-15 fig16-17
 # A history keeps only the columns its readers use: s and the tip
 # (sigma-match's `column`, the envelopes and the spectra).
 HISTORY_COLUMNS = s tip
-data/%-numerical.dat: params/%.par $(BIN)/galerkin-integrate $(call setting,HISTORY_COLUMNS)
+data/%-numerical.dat: $$(call case_par,$$*) $(BIN)/galerkin-integrate $(call setting,HISTORY_COLUMNS) | data/%-case.dat
 	$(call integrate,$<,columns='$(HISTORY_COLUMNS)')
-data/runs/%-tight.dat: params/%.par $(BIN)/galerkin-integrate $(CERTIFICATE) $(call setting,RUN_COLUMNS)
-	$(call integrate,$<,columns='$(RUN_COLUMNS)' $(CERTIFICATE_TIGHT))
-data/runs/%-second.dat: params/%.par $(BIN)/galerkin-integrate $(CERTIFICATE) $(call setting,RUN_COLUMNS)
-	$(call integrate,$<,columns='$(RUN_COLUMNS)' $(CERTIFICATE_SECOND))
-data/%-match.dat: params/%.par data/%-numerical.dat data/runs/%-tight.dat data/runs/%-second.dat $(BIN)/sigma-match \
-                  $(CERTIFIED_TOOLS)
-	$(call match,data/$*-numerical.dat,data/runs/$*-tight.dat,data/runs/$*-second.dat,columns='$(RUN_COLUMNS)')
 
 # What the figures draw of a history is its envelope (solvers/envelope.c):
 # least and greatest sample in each of 1000 time bins, about one a pixel
 # column of a figure's panel, which keeps every extremum and draws what the
 # dense line draws there.  The perturbation histories are kept only as
 # envelopes.
-data/%-numerical-envelope.dat: params/%.par data/%-numerical.dat $(BIN)/envelope
+data/%-numerical-envelope.dat: $$(call case_par,$$*) data/%-numerical.dat $(BIN)/envelope
 	$(call step,ENVEL,$(BIN)/envelope -q -o $@ $< in=data/$*-numerical.dat columns='s tip')
 
 # The perturbation history of the case at its matched sigma (with the
@@ -73,26 +128,26 @@ data/%-numerical-envelope.dat: params/%.par data/%-numerical.dat $(BIN)/envelope
 # envelope.
 perturbation = $(call step,PM1,$(BIN)/perturb-elliptic -q -o $@ $< $1 \
     sigma=$$($(BIN)/datum data/$*-match.dat '#sigma'))
-data/runs/%-perturbation.dat: params/%.par data/%-match.dat $(BIN)/perturb-elliptic $(BIN)/datum
-	$(call perturbation,)
-data/runs/%-eq41.dat: params/%.par data/%-match.dat $(BIN)/perturb-elliptic $(BIN)/datum
-	$(call perturbation,phases=eq41)
-data/%-perturbation-envelope.dat: params/%.par data/runs/%-perturbation.dat $(BIN)/envelope
+data/runs/%-perturbation.dat: $$(call case_par,$$*) data/%-match.dat $(BIN)/perturb-elliptic $(BIN)/datum
+	$(call perturbation,run=history)
+data/runs/%-eq41.dat: $$(call case_par,$$*) data/%-match.dat $(BIN)/perturb-elliptic $(BIN)/datum
+	$(call perturbation,run=history phases=eq41)
+data/%-perturbation-envelope.dat: $$(call case_par,$$*) data/runs/%-perturbation.dat $(BIN)/envelope
 	$(call step,ENVEL,$(BIN)/envelope -q -o $@ $< in=data/runs/$*-perturbation.dat columns='s1 tip phi1 phi2')
-data/%-eq41-envelope.dat: params/%.par data/runs/%-eq41.dat $(BIN)/envelope
+data/%-eq41-envelope.dat: $$(call case_par,$$*) data/runs/%-eq41.dat $(BIN)/envelope
 	$(call step,ENVEL,$(BIN)/envelope -q -o $@ $< in=data/runs/$*-eq41.dat columns='phi1 phi2')
 # The perturbation solution at the published sigma, which the figures draw
 # beside the one at our matched sigma, so that a reader sees which fits,
 # and the closed-form summaries (tau_b, amplitudes) at both.
 published_sigma = $(BIN)/perturb-elliptic -q -o $@ $< $1 \
     sigma=$$($(BIN)/datum tests/published.tsv published 'file=data/$*-match.dat&column=\#sigma')
-data/runs/%-published.dat: params/%.par tests/published.tsv $(BIN)/perturb-elliptic $(BIN)/datum
-	$(call step,PM1,$(published_sigma))
-data/%-published-summary.dat: params/%.par tests/published.tsv $(BIN)/perturb-elliptic $(BIN)/datum
+data/runs/%-published.dat: $$(call case_par,$$*) tests/published.tsv $(BIN)/perturb-elliptic $(BIN)/datum
+	$(call step,PM1,$(call published_sigma,run=history))
+data/%-published-summary.dat: $$(call case_par,$$*) tests/published.tsv $(BIN)/perturb-elliptic $(BIN)/datum
 	$(call step,PM1,$(call published_sigma,run=summary))
-data/%-matched-summary.dat: params/%.par data/%-match.dat $(BIN)/perturb-elliptic $(BIN)/datum
+data/%-matched-summary.dat: $$(call case_par,$$*) data/%-match.dat $(BIN)/perturb-elliptic $(BIN)/datum
 	$(call perturbation,run=summary)
-data/%-published-envelope.dat: params/%.par data/runs/%-published.dat $(BIN)/envelope
+data/%-published-envelope.dat: $$(call case_par,$$*) data/runs/%-published.dat $(BIN)/envelope
 	$(call step,ENVEL,$(BIN)/envelope -q -o $@ $< in=data/runs/$*-published.dat columns='s1 tip')
 
 # Spectrogram and power spectrum of the mass (column s) and of the tip.
@@ -100,30 +155,65 @@ data/%-published-envelope.dat: params/%.par data/runs/%-published.dat $(BIN)/env
 # spectrogram's: a resolution of about 0.01 omega_1 resolves the lines.
 PSD_SEGMENT = 8192
 stft = $(call step,STFT,$(BIN)/stft -q -o $@ $< in=data/$*-numerical.dat $1)
-data/%-spectrogram-mass.dat: params/%.par data/%-numerical.dat $(BIN)/stft
+data/%-spectrogram-mass.dat: $$(call case_par,$$*) data/%-numerical.dat $(BIN)/stft
 	$(call stft,column=s mode=spectrogram detrend=mean)
-data/%-spectrogram-tip.dat: params/%.par data/%-numerical.dat $(BIN)/stft
+data/%-spectrogram-tip.dat: $$(call case_par,$$*) data/%-numerical.dat $(BIN)/stft
 	$(call stft,column=tip mode=spectrogram)
-data/%-psd-mass.dat: params/%.par data/%-numerical.dat $(BIN)/stft $(call setting,PSD_SEGMENT)
+data/%-psd-mass.dat: $$(call case_par,$$*) data/%-numerical.dat $(BIN)/stft $(call setting,PSD_SEGMENT)
 	$(call stft,column=s mode=psd detrend=mean segment=$(PSD_SEGMENT))
-data/%-psd-tip.dat: params/%.par data/%-numerical.dat $(BIN)/stft $(call setting,PSD_SEGMENT)
+data/%-psd-tip.dat: $$(call case_par,$$*) data/%-numerical.dat $(BIN)/stft $(call setting,PSD_SEGMENT)
 	$(call stft,column=tip mode=psd segment=$(PSD_SEGMENT))
 
-case_data = $(foreach k,numerical numerical-envelope match perturbation-envelope published-envelope \
-              published-summary matched-summary \
-              spectrogram-mass spectrogram-tip psd-mass psd-tip,data/$1-$k.dat)
-# The eq. (41) phases only where a figure draws them (Figures 2-5).
-PHASE_CASES = fig02-03 fig04-05
-histories: $(foreach c,$(CASES),$(call case_data,$c)) \
-           $(foreach c,$(PHASE_CASES),data/$c-eq41-envelope.dat)
+# $(call case_data,CASE): the data of a case.  The published sigma's
+# solution where tests/published.tsv has one; the eq. (41) phases where
+# the case's figures draw them (Figures 2-5).
+case_data = $(foreach k,case frequencies numerical numerical-envelope match perturbation-envelope matched-summary \
+              spectrogram-mass spectrogram-tip psd-mass psd-tip \
+              $(if $(call case_fact,$1,published),published-envelope published-summary) \
+              $(if $(filter yes,$(call case_fact,$1,eq41_phases)),eq41-envelope),data/$1-$k.dat)
+histories: $(foreach c,$(CASES),$(call case_data,$c))
 
 # The settings that the report states, as a data file for datum: the
 # certificate's tolerance scales, the readings' spans and the atlas's bands.
 scale_of = $(patsubst tolerance_scale=%,%,$(filter tolerance_scale=%,$1))
-SETTINGS_DATA = CERTIFICATE_TIGHT CERTIFICATE_SECOND READING_PERIODS $(foreach c,$(CASES),READING_PERIODS_$c) \
-                ATLAS_CLOSE ATLAS_FAR RTOL_FLOOR
-data/settings.dat: data/settings.sh $(foreach v,$(SETTINGS_DATA),$(call setting,$v))
+SETTINGS_DATA = CERTIFICATE_TIGHT CERTIFICATE_SECOND READING_PERIODS ATLAS_CLOSE ATLAS_FAR RTOL_FLOOR
+data/settings.dat: data/settings.sh $(foreach v,$(SETTINGS_DATA),$(call setting,$v)) $(foreach c,$(CASES),$(call case_par,$c))
 	$(call markdown,data/settings.sh certificate_tight_scale=$(call scale_of,$(CERTIFICATE_TIGHT)) \
 	    certificate_second_scale=$(call scale_of,$(CERTIFICATE_SECOND)) reading_periods=$(READING_PERIODS) \
-	    $(foreach c,$(CASES),reading_periods_$c=$(or $(READING_PERIODS_$c),$(READING_PERIODS))) \
+	    $(foreach c,$(CASES),reading_periods_$c=$(call reading_periods,$c)) \
 	    atlas_close=$(ATLAS_CLOSE) atlas_far=$(ATLAS_FAR) rtol_floor=$(RTOL_FLOOR))
+
+# make case CASE=NAME|FILE: the whole analysis of one case, as the paper's
+# cases get it, ending with its page; READINGS=... (given on the command
+# line) adds those candidate readings, CONTINUUM=1 its continuum study.
+# A case of the paper's figures is drawn in them; any other in its own
+# mass and tip figures (figures/cases/NAME-mass.png, -tip.png).
+case_figures = $(or $(foreach f,$(call case_fact,$1,figures),figures/$f.png figures/$f.pdf),$(foreach \
+    p,mass tip,figures/cases/$1-$p.png figures/cases/$1-$p.pdf))
+case_pngs = $(filter %.png,$(call case_figures,$1))
+case_readings = $(if $(filter command line,$(origin READINGS)),$(foreach r,$(call readings_of,$1),data/$1-reading-$r-match.dat))
+case_continuum = $(if $(filter 1,$(CONTINUUM)),$(foreach m,$(CONTINUUM_MODELS),data/continuum/$1-$m.dat \
+    $(if $(call static_modes,$1),data/continuum/$1-$m-static.dat)) figures/continuum/$1.png figures/continuum/$1.pdf)
+report/cases/%.md: export CASE_DATA = $(call case_data,$*)
+report/cases/%.md: report/case-page.sh report/case-rows.sh report/lookup.sh $(BIN)/datum tests/published.tsv \
+                   $$(call case_data,$$*) $$(call case_figures,$$*)
+	$(call markdown,report/case-page.sh $* $(call case_pngs,$*))
+# The Markdown is kept beside its page, as the report's is.
+.PRECIOUS: report/cases/%.md
+report/cases/%.html: report/cases/%.md $(HTML_PAGE)
+	$(call html_page,Case $*,../report.css)
+ifneq ($(filter case,$(MAKECMDGOALS)),)
+ifeq ($(CASE_NAME),)
+$(error make case: which case? CASE=NAME (one of: $(CASES)) or CASE=FILE)
+endif
+endif
+CASE_GOALS = $(call case_data,$(CASE_NAME)) $(call case_figures,$(CASE_NAME)) $(call case_readings,$(CASE_NAME)) \
+    $(call case_continuum,$(CASE_NAME)) report/cases/$(CASE_NAME).md report/cases/$(CASE_NAME).html
+# The cost first (data/case-cost.awk), from the last build's times.
+case:
+	@awk -v name='$(CASE_NAME)' -v par='$(CASE_FILE)' -v cores=$(CORES) \
+	    -f data/case-cost.awk $(REGISTRY) $(CASE_FILE) $(wildcard build/steps.log)
+	+@$(MAKE) --no-print-directory case-goals
+	@echo "case $(CASE_NAME): report/cases/$(CASE_NAME).html"
+case-goals: $(CASE_GOALS)
+.PHONY: case case-goals

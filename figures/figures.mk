@@ -1,18 +1,37 @@
 # The figures: every one drawn twice by the same gnuplot script, once per
 # terminal; the PDF's creation date is pinned so that reruns are
 # byte-identical.  What each figure plots is listed in report/figures.tsv,
-# read here for the dependencies and by the report for the provenance.
+# read here for the dependencies (data/registry.awk) and by the report for
+# the provenance; CASE there stands for the case whose file lists the
+# figure (params/cases/), which make passes to the script.
 FIGURES = fig01 fig02 fig03 fig04 fig05 fig06 fig07 fig08 fig09 fig10 \
           fig11 fig12 fig13 fig14 fig15 fig16 fig17
-figures/%.pdf: figures/%.gp figures/style.gp
-	$(call step,PLOT,sh figures/plot.sh pdf $@ $<)
-figures/%.png: figures/%.gp figures/style.gp
-	$(call step,PLOT,sh figures/plot.sh png $@ $<)
+figure_inputs = $(subst CASE,$(call case_of_figure,$1),$(subst $(comma), ,$(patsubst inputs:$1=%,%,$(filter \
+    inputs:$1=%,$(CASE_FACTS)))))
+# What a response figure (figures/response.gp) of a case reads besides its
+# data, and the variables make gives it.
+RESPONSE_INPUTS = figures/response.gp figures/envelope.awk tests/published.tsv
+response_vars = case=$1 parfile=$(call case_par,$1) paper=$(if $(call case_fact,$1,published),1,0)
+figure_vars = $(if $(call case_of_figure,$1),$(call response_vars,$(call case_of_figure,$1)))
+figure_prerequisites = figures/$1.gp figures/style.gp report/figures.tsv $(call figure_inputs,$1) \
+    $(if $(call case_of_figure,$1),$(RESPONSE_INPUTS))
+figures/%.pdf: $$(call figure_prerequisites,$$*)
+	$(call step,PLOT,sh figures/plot.sh pdf $@ $< $(call figure_vars,$*))
+figures/%.png: $$(call figure_prerequisites,$$*)
+	$(call step,PLOT,sh figures/plot.sh png $@ $< $(call figure_vars,$*))
+
+# A case's own mass and tip figures (make case; figures/case.gp).
+case_figure_inputs = figures/case.gp figures/style.gp $(RESPONSE_INPUTS) $(call case_data,$1)
+case_part = $(lastword $(subst -, ,$1))
+case_of_part = $(patsubst %-$(call case_part,$1),%,$1)
+figures/cases/%.png: $$(call case_figure_inputs,$$(call case_of_part,$$*))
+	$(call step,PLOT,sh figures/plot.sh png $@ $< $(call response_vars,$(call case_of_part,$*)) part=$(call case_part,$*))
+figures/cases/%.pdf: $$(call case_figure_inputs,$$(call case_of_part,$$*))
+	$(call step,PLOT,sh figures/plot.sh pdf $@ $< $(call response_vars,$(call case_of_part,$*)) part=$(call case_part,$*))
 
 $(FIGURES): %: figures/%.pdf figures/%.png
-figure_inputs = $(shell awk -F '\t' -v f=$1 '$$1 == f { print $$2 }' report/figures.tsv)
-$(foreach f,$(FIGURES),$(eval figures/$f.pdf figures/$f.png: $(call figure_inputs,$f) report/figures.tsv))
-$(foreach f,fig02 fig03 fig04 fig05 fig14 fig15 fig16 fig17,$(eval figures/$f.pdf figures/$f.png: figures/response.gp figures/envelope.awk tests/published.tsv))
-figures: $(FIGURES) table1 table2 table3 table4
+# Every case of the registry is drawn: the paper's in their figures, any
+# other in its own.
+figures: $(FIGURES) table1 table2 table3 table4 $(foreach c,$(CASES),$(call case_figures,$c))
 
 .PHONY: $(FIGURES)

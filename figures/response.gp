@@ -1,5 +1,10 @@
-# Response figures 2-5 and 14-17, loaded by figNN.gp after it sets:
-#   case     the case name: params/CASE.par, data/CASE-*.dat
+# Response figures 2-5 and 14-17 and a case's own (figures/case.gp),
+# loaded by figNN.gp after make (figures/figures.mk) has set:
+#   case     the case name: data/CASE-*.dat
+#   parfile  its parameter file
+#   paper    1 where tests/published.tsv has its published sigma, whose
+#            solution (a) draws beside the matched one
+# and the script:
 #   part     "mass" (s - s_e) or "tip" (v(1, t))
 #   heading  the figure's title line
 #   bands    spectrogram panels: blank-separated "lo:hi" ranges of
@@ -18,7 +23,6 @@ eq41 = "data/".case."-eq41-envelope.dat"
 spec = "data/".case."-spectrogram-".part.".dat"
 psd = "data/".case."-psd-".part.".dat"
 match = "data/".case."-match.dat"
-parfile = "params/".case.".par"
 se = real(param(parfile, "se"))
 header(file, key) = real(system(sprintf("awk '$1 == \"#\" && $2 == \"%s\" && $3 == \"=\" {print $4; exit}' %s", key, file)))
 result(file, key) = real(system(sprintf("awk '$2 == \"result\" && $3 == \"%s\" {print $5; exit}' %s", key, file)))
@@ -28,6 +32,7 @@ w1 = header(run, "omega") / 2
 sigma = result(match, "sigma")
 published = system(sprintf("awk -F '\t' '$8 == \"%s\" && $9 == \"#sigma\" {print $4; exit}' tests/published.tsv", match))
 nb = words(bands)
+paper = int(paper)
 
 # The band of a history over one carrier period (figures/envelope.awk): the
 # time bins are shorter than the carrier period in some cases, and a band
@@ -55,7 +60,7 @@ place(h) = sprintf("set tmargin at screen %.5f; set bmargin at screen %.5f", 1 -
 # the key of a panel in the gap above its frame, out to the figure's right
 # edge (over the colour bars' margin, which is empty there)
 above = "set key at screen 1 - 0.2 / width, screen 1 - (cursor - 0.08) / height right bottom vertical maxrows 1 samplen 2 width -1"
-set multiplot title heading."\n{/*0.85 (a) perturbation solution at two {/Symbol s} (lines) over the numerical band; ".(phases ? "(b) its phases at the matched {/Symbol s}; " : "")."{/Symbol w}_1 = ".sprintf("%.6f", w1)."}"
+set multiplot title heading."\n{/*0.85 (a) perturbation solution at ".(paper ? "two {/Symbol s}" : "the matched {/Symbol s}")." (lines) over the numerical band; ".(phases ? "(b) its phases at the matched {/Symbol s}; " : "")."{/Symbol w}_1 = ".sprintf("%.6f", w1)."}"
 label = 0
 # stats keeps only the points inside the current ranges: it runs with
 # both autoscaled, before each panel sets its own.
@@ -70,7 +75,7 @@ time_range = sprintf("set xrange [%.17g : %.17g]", T_min - dt / 2, T_max + dt / 
 # The matched one is drawn last: where the two coincide it is the one seen.  One
 # symmetric range for all three, with room above and below.
 stats band(pert, pband, 0) using 2:3 name "PA" nooutput
-stats band(pub, pband, 0) using 2:3 name "PB" nooutput
+if (paper) { stats band(pub, pband, 0) using 2:3 name "PB" nooutput } else { PB_min_x = 0; PB_max_y = 0 }
 stats band(num, nband, offset) using 2:3 name "NB" nooutput
 big(a, b) = (a > b ? a : b)
 amp = 1.15 * big(big(big(abs(PA_min_x), PA_max_y), big(abs(PB_min_x), PB_max_y)), big(abs(NB_min_x), NB_max_y))
@@ -81,11 +86,17 @@ if (phases) {
 eval time_range; set yrange [-amp : amp]
 eval place(unit); eval letter(label = label + 1); eval above
 set ylabel (part eq "mass" ? "s_1, s - s_e" : "v(1,t)")
+if (paper) {
 plot band(num, nband, offset) using 1:2:3 with filledcurves fc rgb "#c4c4c4" fs solid noborder title "numerical", \
      band(pub, pband, 0) using 1:3 with lines ls 3 title "published {/Symbol s} = ".published, \
      band(pub, pband, 0) using 1:2 with lines ls 3, \
      band(pert, pband, 0) using 1:3 with lines ls 2 title sprintf("matched {/Symbol s} = %.4g", sigma), \
      band(pert, pband, 0) using 1:2 with lines ls 2
+} else {
+plot band(num, nband, offset) using 1:2:3 with filledcurves fc rgb "#c4c4c4" fs solid noborder title "numerical", \
+     band(pert, pband, 0) using 1:3 with lines ls 2 title sprintf("matched {/Symbol s} = %.4g", sigma), \
+     band(pert, pband, 0) using 1:2 with lines ls 2
+}
 unset key
 cursor = cursor + unit + gap
 

@@ -128,7 +128,18 @@ lines() { # psd case parity(0 even, 1 odd) prefix
             if (margin == "" || P[k] / n < margin) margin = P[k] / n }
         printf "# result %s_margin = %.3g\n# result %s_line11 = %.3g\n# result %s_multiples = %d\n", p, margin, p, P[11] / P[1], p, K }' "$1"
 }
-lines data/fig14-15-psd-mass.dat fig14-15 0 fig14
-lines data/fig14-15-psd-tip.dat fig14-15 1 fig15
-lines data/fig16-17-psd-mass.dat fig16-17 0 fig16
-lines data/fig16-17-psd-tip.dat fig16-17 1 fig17
+# The figures with a power spectrum are those that report/figures.tsv
+# lists with one; FIGURE_CASES (FIGURE=CASE ...) names their cases.
+tail -n +2 report/figures.tsv | while IFS='	' read -r fig inputs caption; do
+    for f in $inputs; do
+        case $f in
+        *-psd-mass.dat) part=mass parity=0;;
+        *-psd-tip.dat) part=tip parity=1;;
+        *) continue;;
+        esac
+        c=
+        for fc in $FIGURE_CASES; do [ "${fc%%=*}" != "$fig" ] || c=${fc#*=}; done
+        [ -n "$c" ] || { echo "report/figure-facts.sh: $fig: no case draws it (FIGURE_CASES)" >&2; exit 1; }
+        lines "data/$c-psd-$part.dat" "$c" "$parity" "$fig"
+    done
+done

@@ -4,7 +4,8 @@
 # only names the page, and it comes first, before the contents), a contents list, images without pandoc's repeated
 # "Figure N" captions, numbers in tables kept whole (report/numbers.lua),
 # and report/report.css.
-# Usage: sh report/html-page.sh TITLE INPUT OUTPUT
+# Usage: sh report/html-page.sh TITLE INPUT OUTPUT [CSS]   (CSS: the style
+# sheet's address from the page, report.css unless given)
 # Through a temporary of this process's own, as report/markdown.sh.
 command -v pandoc >/dev/null || { echo "pandoc not installed: no HTML page $3"; exit 0; }
 tmp=$3.tmp.$$
@@ -12,6 +13,6 @@ trap 'rm -f "$tmp"' EXIT
 trap 'exit 129' HUP
 trap 'exit 130' INT
 trap 'exit 143' TERM
-pandoc -s --toc --toc-depth=2 --shift-heading-level-by=-1 -f markdown-implicit_figures \
+pandoc -s -t html --toc --toc-depth=2 --shift-heading-level-by=-1 -f markdown-implicit_figures \
     --lua-filter=report/numbers.lua \
-    --metadata pagetitle="$1" --css report.css -o "$tmp" "$2" && mv "$tmp" "$3"
+    --metadata pagetitle="$1" --css "${4:-report.css}" -o "$tmp" "$2" && mv "$tmp" "$3"

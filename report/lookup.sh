@@ -7,6 +7,13 @@ value() { "$DATUM" "$@"; }
 # published FILE KEY [ROW]: the published value that tests/published.tsv
 # compares with that quantity, or nothing.
 published() { "$DATUM" tests/published.tsv published "file=$1&column=$2&row=${3:--}" 2>/dev/null || :; }
+# figure_numbers CASE SEPARATOR: the numbers of the paper's figures that
+# draw the case, as its file lists them (data/CASE-case.dat), joined by
+# SEPARATOR: "2, 3" or "2-3".
+figure_numbers() {
+    value "data/$1-case.dat" @figures |
+        awk -v sep="$2" '{ for (i = 1; i <= NF; i++) { n = $i; sub(/^fig0*/, "", n); printf "%s%s", (i > 1 ? sep : ""), n } }'
+}
 # certified MATCH: the certificate's verdict in words.
 certified() {
     case "$(value "$1" '#certified' 2>/dev/null)" in

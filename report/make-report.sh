@@ -38,15 +38,15 @@ echo
 # Each figure's judgement, filled once: the summary counts its verdicts.
 judged=$(mktemp -d)
 trap 'rm -rf "$judged"' EXIT
-# A figure of a case of the continuum study also has its verdict restated
-# against the limit.
-continuum_cases="fig14-15 fig16-17 fig02-03 fig04-05"
+# The cases (CASES, the registry's) and the one each figure draws
+# (FIGURE_CASES, FIGURE=CASE ...), from make.
+case_of_figure() { for fc in $FIGURE_CASES; do [ "${fc%%=*}" != "$1" ] || echo "${fc#*=}"; done; }
+# A figure of a case (each is in the continuum study) also has its verdict
+# restated against the limit.
 rows report/figures.tsv | while IFS=$us read -r fig inputs caption; do
     fill "report/judgements/$fig.md" > "$judged/$fig.md"
-    case=$(echo "$inputs" | sed -n 's|^params/\([^ ]*\)\.par.*|\1|p')
-    case " $continuum_cases " in
-    *" $case "*) { echo; sh report/continuum-verdict.sh "$case"; } >> "$judged/$fig.md";;
-    esac
+    case=$(case_of_figure "$fig")
+    [ -z "$case" ] || [ -z "$(published "data/$case-match.dat" '#sigma')" ] || { echo; sh report/continuum-verdict.sh "$case"; } >> "$judged/$fig.md"
 done
 verdict_of() { sed -n 's/^\*\*Verdict: \([a-z ]*\)\*\*.*/\1/p' "$judged/$1.md"; }
 
@@ -100,6 +100,9 @@ done
 echo "## Figures"
 echo
 fill report/text/figures.md
+echo
+printf 'Each case of the registry (`params/cases/`) also has its whole analysis on a page of its own (`make case CASE=NAME`): '
+for c in $CASES; do echo "[$c](cases/$c.html)"; done | paste -sd ',' | sed 's/,/, /g; s/$/./'
 rows report/figures.tsv | while IFS=$us read -r fig inputs caption; do
     n=$(figure_number "$fig")
     echo
@@ -117,7 +120,8 @@ rows report/figures.tsv | while IFS=$us read -r fig inputs caption; do
     echo
     echo "Drawn by [\`figures/$fig.gp\`](../figures/$fig.gp)$( [ -n "$inputs" ] && echo " from:" || echo .)"
     echo
-    for f in $inputs; do
+    case=$(case_of_figure "$fig")
+    for f in $(echo "$inputs" | sed "s/CASE/$case/g"); do
         case "$f" in
         params/*) echo "- [\`$f\`](../$f), the parameter file";;
         *) from=$(value "$f" '@parameter file' 2>/dev/null || :)
@@ -152,8 +156,9 @@ echo
 echo "| case | published | reading | beat period | change | energy | sigma | interval | fits |"
 echo "|---|---|---|---|---|---|---|---|---|"
 : > "$judged/fits"
-for c in fig02-03 fig04-05 fig14-15 fig16-17; do
+for c in $CASES; do
     pub=$(published "data/$c-match.dat" '#sigma')
+    [ -n "$pub" ] || continue # a case of the registry that the paper has not
     tol=$(value tests/published.tsv tolerance "file=data/$c-match.dat&column=#sigma")
     native=$(value "data/$c-numerical.dat" @model)
     [ "$native" = nm ] && native="nm-$(value "data/$c-numerical.dat" @modes)"
@@ -182,9 +187,10 @@ done
 echo
 echo "Which readings each published sigma fits, from the table above:"
 echo
-for c in fig02-03 fig04-05 fig14-15 fig16-17; do
+for c in $CASES; do
+    [ -n "$(published "data/$c-match.dat" '#sigma')" ] || continue
     list=$(sed -n "s/^$c //p" "$judged/fits" | paste -sd ',' | sed 's/,/, /g')
-    echo "- Figures $(echo "$c" | sed 's/fig0*//; s/-0*/-/'): ${list:-none of them}."
+    echo "- Figures $(figure_numbers "$c" -): ${list:-none of them}."
 done
 echo
 fill report/text/readings-after.md
@@ -196,7 +202,7 @@ fill report/text/beyond.md
 echo
 sh report/atlas-section.sh
 echo
-sh report/continuum-section.sh $continuum_cases
+sh report/continuum-section.sh $CASES
 echo
 echo "## Environment"
 echo

@@ -1,14 +1,6 @@
 # The tables and the report: Markdown generated from the data by the
-# scripts here, and HTML by pandoc.
-
-# $(call html_page,TITLE): the HTML page $@ of the Markdown $<
-# (report/html-page.sh).
-html_page = $(call step,HTML,sh report/html-page.sh '$1' $< $@)
-HTML_PAGE = report/html-page.sh report/numbers.lua report/report.css
-
-# $(call markdown,SCRIPT ARGS): the Markdown $@, the output of a report
-# script (through a temporary, so that a failed script leaves no page).
-markdown = $(call step,TEXT,sh report/markdown.sh $@ $1)
+# scripts here, and HTML by pandoc (markdown and html_page:
+# solvers/build.mk).
 
 TABLE3_DATA = data/table3-se0.9.dat data/table3-se0.5.dat
 report/table3.md: report/table3.sh report/lookup.sh $(BIN)/datum tests/published.tsv \
@@ -18,21 +10,26 @@ report/table1.md: report/table1.sh
 	$(call markdown,report/table1.sh)
 # The texts the table scripts fill, and what those texts read.
 CASES_TABLE_TEXT = report/text/cases-table.md data/settings.dat
-report/table2.md: report/cases-table.sh report/lookup.sh $(BIN)/datum tests/published.tsv $(CASES_TABLE_TEXT) \
-                  $(call case_data,fig02-03) $(call case_data,fig04-05)
-	$(call markdown,report/cases-table.sh 2 'Comparison between perturbation and numerical solutions: parameter set 1' fig02-03 fig04-05)
-report/table4.md: report/cases-table.sh report/lookup.sh $(BIN)/datum tests/published.tsv $(CASES_TABLE_TEXT) \
-                  $(call case_data,fig14-15) $(call case_data,fig16-17)
-	$(call markdown,report/cases-table.sh 4 'Comparison between perturbation and numerical solutions: parameter set 2' fig14-15 fig16-17)
+# Tables 2 and 4: the cases whose files name the table, in the
+# registry's order.
+CASES_TABLE_TITLE_2 = Comparison between perturbation and numerical solutions: parameter set 1
+CASES_TABLE_TITLE_4 = Comparison between perturbation and numerical solutions: parameter set 2
+report/table2.md report/table4.md: report/table%.md: report/cases-table.sh report/case-rows.sh report/lookup.sh $(BIN)/datum tests/published.tsv \
+        $(CASES_TABLE_TEXT) $$(foreach c,$$(call cases_of_table,$$*),$$(call case_data,$$c))
+	$(call markdown,report/cases-table.sh $* '$(CASES_TABLE_TITLE_$*)' $(call cases_of_table,$*))
 table1: report/table1.md
 table2: report/table2.md
 table3: report/table3.md
 table4: report/table4.md
 
 # The numbers that decide the figures' verdicts (report/judgements/).
+# The figures' cases, FIGURE=CASE, for the report's scripts.
+FIGURE_CASES = $(patsubst figure:%,%,$(filter figure:%,$(CASE_FACTS)))
+SPECTRUM_FIGURES = $(foreach f,$(FIGURES),$(if $(filter %-psd-mass.dat %-psd-tip.dat,$(call figure_inputs,$f)),$f))
 FIGURE_FACTS_DATA = $(foreach f,sigma-beam sigma-mass se-beam se-mass,data/pm1-$f.dat) \
-    $(foreach c,fig14-15 fig16-17,$(foreach k,psd-mass psd-tip numerical,data/$c-$k.dat))
-data/figure-facts.dat: report/figure-facts.sh $(BIN)/datum $(FIGURE_FACTS_DATA)
+    $(foreach f,$(SPECTRUM_FIGURES),$(filter %-psd-mass.dat %-psd-tip.dat %-numerical.dat,$(call figure_inputs,$f)))
+data/figure-facts.dat: export FIGURE_CASES := $(FIGURE_CASES)
+data/figure-facts.dat: report/figure-facts.sh report/figures.tsv $(BIN)/datum $(FIGURE_FACTS_DATA)
 	$(call markdown,report/figure-facts.sh)
 
 # The continuum study where make continuum has built it (all of its
@@ -44,6 +41,8 @@ REPORT_CONTINUUM = $(if $(filter $(words $(CONTINUUM_DATA)),$(words $(wildcard $
 # it, else the quick one, which the report builds (report/atlas-section.sh).
 REPORT_ATLAS = $(if $(wildcard report/atlas.md),report/atlas,report/atlas-quick)
 # The continuum study's models and corrected cases, for its scripts.
+report/report.md: export CASES := $(CASES)
+report/report.md: export FIGURE_CASES := $(FIGURE_CASES)
 report/report.md: export CONTINUUM_MODELS := $(CONTINUUM_MODELS)
 report/report.md: export CONTINUUM_STATIC_CASES := $(CONTINUUM_STATIC_CASES)
 report/report.md: report/make-report.sh report/lookup.sh report/figures.tsv report/paper.tsv tests/published.tsv \
@@ -65,6 +64,7 @@ report/timings.html: report/timings.md $(HTML_PAGE)
 	$(call html_page,Run times)
 report/reading-notes.html: report/reading-notes.md $(HTML_PAGE)
 	$(call html_page,Reading notes)
-report: report/report.md report/report.html report/timings.html report/reading-notes.html
+report: report/report.md report/report.html report/timings.html report/reading-notes.html \
+        $(foreach c,$(CASES),report/cases/$c.html)
 
 .PHONY: table1 table2 table3 table4

@@ -28,7 +28,7 @@ BIN = bin
 endif
 
 PROGRAMS = fem-frequencies perturb-elliptic galerkin-integrate stft sigma-match \
-           envelope atlas-plan atlas-point atlas-collect datum
+           envelope atlas-plan atlas-point atlas-collect datum case-check
 CORE_OBJ = $(patsubst solvers/core/%.c,$(BUILD)/core/%.o,\
              $(filter-out solvers/core/version.c,$(wildcard solvers/core/*.c)))
 CORE_HEADERS = $(wildcard solvers/core/*.h)
@@ -53,20 +53,37 @@ as_top_level = env -u MAKEFLAGS -u MAKELEVEL -u PROGRESS_FILE -u PROGRESS_TOTAL 
 # one line to PROGRESS_FILE.  Sub-makes share both.  The top level is
 # make's own, or the one that `make deps GOAL...` starts (TOP_MAKELEVEL).
 make_flags = $(filter-out -%,$(firstword $(MAKEFLAGS)))
+# $(call shell_quote,TEXT): TEXT as one word for the shell, whatever it holds.
+shell_quote = '$(subst ','\'',$1)'
+# The command line's variables, NAME=VALUE each quoted, for a make of its own.
+command_line_variables = $(foreach v,$(.VARIABLES),$(if $(filter command line,$(origin $v)),$(call \
+    shell_quote,$v=$(value $v))))
 # The atlas (data/atlas.mk) counts its own points; a dry run of it would
 # plan it.
 counted_goal = $(filter-out atlas atlas-locked atlas-quick atlas-points atlas-tables check-slurm bench% fuzz clean,$(or $(MAKECMDGOALS),all))
 ifeq ($(MAKELEVEL)$(V)$(findstring n,$(make_flags))$(findstring q,$(make_flags))$(if $(counted_goal),,none),$(or $(TOP_MAKELEVEL),0))
-export PROGRESS_TOTAL := $(shell $(MAKE) -n $(MAKECMDGOALS) 2>/dev/null | grep -c '^sh solvers/step.sh')
+# The dry run gets the command line's variables (CASE=..., a setting),
+# since $(shell) passes it no MAKEFLAGS.
+export PROGRESS_TOTAL := $(shell $(MAKE) -n $(MAKECMDGOALS) $(command_line_variables) 2>/dev/null | grep -c '^sh solvers/step.sh')
 export PROGRESS_FILE := build/progress/$(shell echo $$PPID)
 $(shell mkdir -p build/progress && : > $(PROGRESS_FILE))
 endif
 
-# The flags and each program's source id are stamps, rewritten as the
-# Makefile is read and only when they change: an up-to-date tree answers
-# `make -q` with 0, and a change rebuilds exactly what it reaches.
+# The flags and each program's source id are stamps, rewritten by their
+# rules only when they change, so that a change rebuilds exactly what it
+# reaches; nothing is written as the Makefile is read.  The flags' stamp
+# is out of date when its text differs from the flags (read without a
+# process); an id, when a source it hashes is newer.
+# $(call same_text,A,B): whether A and B are the same text.
+same_text = $(and $(findstring x$1,x$2),$(findstring x$2,x$1))
 BUILD_FLAGS = $(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) $(LDLIBS_CORE)
-$(shell sh solvers/source-id.sh $(BUILD) '$(BUILD_FLAGS)' $(PROGRAMS) tests)
+$(BUILD)/flags.stamp: export SETTING_VALUE = $(BUILD_FLAGS)
+$(BUILD)/flags.stamp: $(if $(call same_text,$(file <$(BUILD)/flags.stamp),$(BUILD_FLAGS)),,setting-changed)
+	@mkdir -p $(@D) && printf '%s\n' "$$SETTING_VALUE" > $@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+CORE_SOURCES = $(wildcard solvers/core/*.c solvers/core/*.h)
+own_sources = $(if $(filter tests,$1),$(wildcard tests/*.c tests/*.h),solvers/$1.c)
+$(BUILD)/id/%.id: $$(call own_sources,$$*) $(CORE_SOURCES) $(BUILD)/flags.stamp solvers/source-id.sh
+	@sh solvers/source-id.sh $@ '$(BUILD_FLAGS)' $(call own_sources,$*)
 
 $(BUILD)/core/%.o: solvers/core/%.c $(CORE_HEADERS) $(BUILD)/flags.stamp
 	$(call step,CC,$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<)
@@ -95,6 +112,16 @@ $(BUILD)/tests/%: $(BUILD)/tests/%.o $(BUILD)/id/tests.o $(BUILD)/libcore.a $(SU
 $(SUNDIALS_STAMP): solvers/sundials.sh
 	$(call step,BUILD,sh solvers/sundials.sh $(SUNDIALS))
 
+# The report's two kinds of page, which every part of the pipeline writes
+# (report/markdown.sh, report/html-page.sh).
+# $(call markdown,SCRIPT ARGS): the Markdown $@, the output of a report
+# script (through a temporary, so that a failed script leaves no page).
+markdown = $(call step,TEXT,sh report/markdown.sh $@ $1)
+# $(call html_page,TITLE[,CSS]): the HTML page $@ of the Markdown $<, with
+# the style sheet at CSS from the page (report.css beside it by default).
+html_page = $(call step,HTML,sh report/html-page.sh '$1' $< $@ $2)
+HTML_PAGE = report/html-page.sh report/numbers.lua report/report.css
+
 # $(call setting,NAME): the stamp of the Makefile variable NAME, a recipe's
 # own setting (certificate scales, reading spans, spectral windows), named
 # in SETTINGS.  A stamp holds its setting's value and is remade only when
@@ -105,7 +132,6 @@ $(SUNDIALS_STAMP): solvers/sundials.sh
 # listed and under -q it answers 1, as any other target.  The value
 # reaches the shell through the environment, never inside the command.
 setting = build/settings/$1
-same_text = $(and $(findstring x$1,x$2),$(findstring x$2,x$1))
 settings_rules = $(foreach v,$(SETTINGS),$(eval build/settings/$v: \
     $(if $(call same_text,$(file <build/settings/$v),$($v)),,setting-changed)))
 build/settings/%: export SETTING_VALUE = $($*)

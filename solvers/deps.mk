@@ -12,8 +12,9 @@
 DEBIAN_PACKAGES = build-essential cmake dpkg-dev libfftw3-dev libgsl-dev \
                   liblapacke-dev gnuplot-nox fonts-dejavu-core pandoc
 # python3-scipy: tests/test-stft.sh; clang and libclang-rt-14-dev: the
-# fuzzers; valgrind: tests/test-robust.sh; chromium: tests/test-browser.sh.
-TEST_PACKAGES = python3-scipy clang libclang-rt-14-dev valgrind chromium $(DEBIAN_SUNDIALS)
+# fuzzers; valgrind: tests/test-robust.sh; chromium: tests/test-browser.sh;
+# strace: tests/test-cases.sh (the processes make spawns as it parses).
+TEST_PACKAGES = python3-scipy clang libclang-rt-14-dev valgrind chromium strace $(DEBIAN_SUNDIALS)
 # Debian's own CVODE, only to show that ours gives the same rows
 # (tests/test-sundials.sh): the shared libraries, not the -dev package
 # with its MPI, PETSc and Fortran.

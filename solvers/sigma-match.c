@@ -10,7 +10,10 @@
  * on the chosen branch, every crossing is bisected, and the match is the
  * crossing nearest sigma = 0 (the others are listed).  Beyond the paper:
  * the slope d tau_b / d sigma there and the interval of sigma that the
- * spread of the periods implies (linearised: spread / |slope|).
+ * spread of the periods implies (linearised: spread / |slope|); its
+ * condition |tau / (sigma dtau/dsigma)|, and whether it is ill-conditioned
+ * (tau_tolerance x condition > 1%); and whether a separatrix of PM1 (m1 =
+ * 0 in eq. 39, tau_b infinite) lies between sigma = 0 and the match.
  * Certificate (certify = the same case run at a tighter tolerance and with
  * a second integrator): each history's period and sigma, found the same
  * way; tau_change and sigma_change are the largest differences from this
@@ -61,6 +64,9 @@ static double tau_minus(double sigma, void *target)
 }
 
 enum { GRID = 4000, MAX_ROOTS = 64 };
+/* The relative error of sigma past which a match is ill-conditioned: the
+ * paper prints sigma to one or two digits. */
+#define ILL_CONDITIONED 0.01
 
 /* Crossings of tau_b = target on one branch (sign = -1 or +1). */
 static int crossings(double sign, double target, double *roots, int found,
@@ -82,6 +88,55 @@ static int crossings(double sign, double target, double *roots, int found,
         prev_f = f;
     }
     return found;
+}
+
+/* The complementary parameter m1 = (xi2 - xi1) / (xi3 - xi1) of eq. (39),
+ * zero on the separatrix (xi1 = xi2, where tau_b is infinite). */
+static double complement(double sigma)
+{
+    struct pm1 s;
+    if (pm1_solve(&coef, sigma, p10, p20, &s))
+        return NAN;
+    return s.m1;
+}
+
+/* A minimum of m1 is the separatrix itself when refining it takes m1
+ * below this fraction of its value at the grid points either side: m1 is
+ * formed without cancellation (core/perturb.h), so at a true zero the
+ * golden-section search reaches rounding level, many decades down, while
+ * a minimum that is no zero stays near its neighbours.  (m1 itself may be
+ * small all along the branch: about 2e-8 for a start in the mass with
+ * p20 = 5e-6, with no zero.) */
+#define SEPARATRIX_DROP 1e-6
+
+/* The separatrix nearest sigma = 0 between 0 and sigma_m on its branch,
+ * or NAN: each local minimum of m1 on the scan's geometric grid, in
+ * order from zero, refined by golden section. */
+static double separatrix_before(double sigma_m)
+{
+    double sign = sigma_m < 0 ? -1 : 1, top = fabs(sigma_m);
+    if (top <= 1e-7)
+        return NAN;
+#define AT(j) (sign * 1e-7 * pow(top / 1e-7, (double)(j) / GRID))
+    for (int j = 1; j < GRID; j++) {
+        double before = complement(AT(j - 1)), here = complement(AT(j)),
+               after = complement(AT(j + 1));
+        if (!(here <= before && here <= after))
+            continue;
+        double a = AT(j - 1), b = AT(j + 1), g = (sqrt(5) - 1) / 2;
+        for (int k = 0; k < 200 && fabs(b - a) > 1e-15 * fabs(a); k++) {
+            double x1 = b - g * (b - a), x2 = a + g * (b - a);
+            if (complement(x1) < complement(x2))
+                b = x2;
+            else
+                a = x1;
+        }
+        double x = (a + b) / 2;
+        if (complement(x) < SEPARATRIX_DROP * fmax(before, after))
+            return x;
+    }
+#undef AT
+    return NAN;
 }
 
 /* The history's own results that the match passes on (galerkin-integrate's
@@ -184,6 +239,12 @@ int main(int argc, char **argv)
     double h = 1e-6 * fmax(fabs(sigma), 1e-4);
     double slope = (tau_b(sigma + h) - tau_b(sigma - h)) / (2 * h);
     double spread_half = b.spread / fabs(slope);
+    /* Conditioning: the relative change of sigma that a relative change
+     * of the period makes, and the separatrix the match may lie beyond
+     * (the perturbation orbit is then of the other kind than near
+     * sigma = 0). */
+    double condition = fabs(b.mean / (sigma * slope));
+    double separatrix = separatrix_before(sigma);
 
     struct certificate c;
     certify(p, b.mean, sigma, &c);
@@ -213,6 +274,14 @@ int main(int argc, char **argv)
         out_result(o, "sigma_change", c.sigma_change);
         out_result(o, "certified", c.tau_change <= allowed);
     }
+    /* Ill-conditioned: a change of the period within the certificate's
+     * tolerance may move sigma by more than ILL_CONDITIONED of itself. */
+    out_result(o, "condition", condition);
+    out_result(o, "ill_conditioned",
+               condition * par_real(p, "tau_tolerance") > ILL_CONDITIONED);
+    out_result(o, "beyond_separatrix", !isnan(separatrix));
+    if (!isnan(separatrix))
+        out_result(o, "separatrix_sigma", separatrix);
     out_result(o, "sigma_low", sigma - half);
     out_result(o, "sigma_high", sigma + half);
     out_result(o, "omega1_onemode", coef.omega1);

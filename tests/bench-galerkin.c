@@ -12,7 +12,8 @@
  * alone is timed over 10^6 calls, with the mass near the modes' base point
  * and moved beyond it (solvers/core/modes.h).
  *
- * The goal: the Figure 14 case as params/fig14-15.par integrates it
+ * The goal: the Figure 14 case as its parameter file integrates it (the
+ * file of the registry's case that Figure 14 draws, BENCH_CASE, from make)
  * (method, rtol, atol, output step) reaches final s and tip within 1e-9 of
  * the reference, at least 6x faster than the baseline timed in the same
  * process: a plain GSL rk8pd program (gsl_odeiv2_driver, rtol 1e-11) whose
@@ -246,13 +247,17 @@ int main(int argc, char **argv)
     curve(&fig14, quick, out, ref14);
     curve(&fig04, quick, out, ref04);
 
-    /* The goal, at the settings of params/fig14-15.par. */
+    /* The goal, at the settings of the case's file. */
     static const struct par_use use[] = {
         {"rtol", PAR_REQUIRED}, {"atol", PAR_REQUIRED},
         {"method", "rk8pd"},    {"dt_out", PAR_REQUIRED},
         {"modes", PAR_REQUIRED},
     };
-    struct params *p = params_read(use, 5, "params/fig14-15.par", 0, NULL);
+    const char *file = getenv("BENCH_CASE");
+    if (!file || !*file)
+        die_input("BENCH_CASE: the parameter file of the Figure 14 case "
+                  "(make bench-quick sets it)");
+    struct params *p = params_read(use, 5, file, 0, NULL);
     fig14.dt_out = par_real(p, "dt_out");
     fig14.modes = (int)par_int(p, "modes");
     enum integrate_method method = integrate_method_named(par_word(p, "method"));
@@ -272,8 +277,8 @@ int main(int argc, char **argv)
     printf("\nbaseline: plain GSL rk8pd, dense LU RHS, rtol 1e-11: %.2f s "
            "(fastest of 3, alternating with ours), "
            "final error %.2e\n", base.seconds, base.error);
-    printf("params/fig14-15.par (%s, rtol %g, atol %g): %.3f s, final error "
-           "%.2e\n", integrate_method_name[method], rtol, atol, ours.seconds,
+    printf("%s (%s, rtol %g, atol %g): %.3f s, final error "
+           "%.2e\n", file, integrate_method_name[method], rtol, atol, ours.seconds,
            ours.error);
     printf("galerkin bench: %.2f times the baseline at final error %.2e (goal "
            ">= 6 at <= 1e-9): %s\n", speedup, ours.error,

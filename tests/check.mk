@@ -14,17 +14,18 @@ PIPELINE_TESTS = check-published check-certificates test-browser test-sundials
 # `make deps GOAL` installs before any step starts, and the cheap goals
 # the README names build alone (GOALS_CHEAP; make check-goals builds every
 # documented goal so, GOALS_DOCUMENTED).
-TREE_TESTS = test-first-run
+TREE_TESTS = test-first-run test-cases
 # Tests that make check-all adds to the release suite for their time:
-# twenty tries of two makes at once in one tree.
-SLOW_TESTS = test-concurrent
+# twenty tries of two makes at once in one tree, and a case made by make
+# case and inside make figures (which makes the paper's cases too).
+SLOW_TESTS = test-concurrent test-case-identity
 GOALS_CHEAP = fig01 table3 fig06
 GOALS_DOCUMENTED = all fig01 fig06 fig14 table1 table2 table3 table4 histories readings figures report \
-    atlas-quick check-fast bench-quick data/continuum/fig02-03-nm.dat
+    atlas-quick check-fast bench-quick data/continuum/$(firstword $(CASES))-nm.dat
 
 # Every output that tests/published.tsv compares against, and every
 # certified match.
-PUBLISHED_DATA = $(sort $(shell awk -F '\t' 'NR > 1 { print $$8 }' tests/published.tsv))
+PUBLISHED_DATA = $(sort $(patsubst published-file:%,%,$(filter published-file:%,$(CASE_FACTS))))
 CERTIFIED_DATA = $(foreach c,$(CASES),data/$c-match.dat) $(READING_DATA)
 # One build's whole suite: unit, program, bad-input and robustness tests,
 # and in the release build the published values and the certificates of
@@ -92,7 +93,8 @@ endif
 #   bench-pipeline  clones the repository twice and rebuilds the whole
 #                   pipeline in each (serial and -j2), minutes
 BENCH_BIN = $(addprefix $(BUILD)/tests/,bench-perturb bench-galerkin)
-run_benches = status=0; for b in $1; do $$b || status=1; done
+# The galerkin bench's goal is the Figure 14 case, at its file's settings.
+run_benches = status=0; for b in $1; do BENCH_CASE=$(call case_par,$(call case_of_figure,fig14)) $$b || status=1; done
 bench-quick: $(BENCH_BIN)
 	@$(call run_benches,$(BUILD)/tests/bench-perturb "$(BUILD)/tests/bench-galerkin quick"); exit $$status
 bench: $(BENCH_BIN)

@@ -4,7 +4,7 @@
 # program refuses its input.
 : "${BIN:=bin}"
 dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
+trap '[ -n "${KEEP:-}" ] || rm -rf "$dir"' EXIT
 pass() { echo "PASS ${SUITE:+$SUITE: }$*"; }
 fail() { echo "FAIL ${SUITE:+$SUITE: }$*"; }
 # refuses NAME REGEX PROGRAM ARGS...: PROGRAM exits 2 with a message that
@@ -20,6 +20,26 @@ refuses() {
         fail "$name: status $rc, files left: '$left', stderr: $(cat "$dir/stderr")"
     fi
 }
+# a_case KEY=VALUE...: the parameter file of the first case of the
+# registry (params/cases/) whose file gives each KEY that VALUE, for a test
+# that needs a case of a kind (one-mode and beam-started, say), not a name.
+a_case() {
+    for f in params/cases/*.par; do
+        ok=1
+        for kv; do
+            grep -Eq "^${kv%%=*} *= *${kv#*=} *(#.*)?$" "$f" || { ok=; break; }
+        done
+        [ -n "$ok" ] && { echo "$f"; return; }
+    done
+    echo "tests/lib.sh: no case of params/cases/ gives $*" >&2
+    echo "params/cases/no-case-gives-$(echo "$*" | tr ' =' '_-').par"
+}
+# The kinds of case the tests use: one mode (eq. 9) or four (eqs. 3-4),
+# the energy started in the beam or in the mass.
+NM1_BEAM=$(a_case model=nm1 vt0=0.1)
+NM1_MASS=$(a_case model=nm1 vt0=0.00001)
+NM4_BEAM=$(a_case model=nm modes=4 vt0=0.1)
+NM4_MASS=$(a_case model=nm modes=4 vt0=0.00001)
 # clean_tree DEST: a new user's tree in DEST: a clone of the committed
 # HEAD, or with WORKTREE=1 the work tree's files (those git tracks and the
 # untracked ones it does not ignore, as they are now, with their times).

@@ -13,7 +13,7 @@ mkfifo "$dir/fifo"
 ln -s /dev/zero "$dir/zero"
 printf 'm = 1\0\nse = 0.5\n' > "$dir/nul"
 truncate -s 3G "$dir/big"
-# READER: the command line, with X for the input.
+# READER: the command line, with X for the input (BEAMCASE: a case's file).
 readers='fem-frequencies X
 perturb-elliptic X
 galerkin-integrate X
@@ -23,9 +23,9 @@ envelope X
 atlas-plan X
 atlas-point X
 atlas-collect X
-stft params/fig02-03.par in=X column=tip
-sigma-match params/fig02-03.par in=X
-envelope params/fig02-03.par in=X columns=tip
+stft BEAMCASE in=X column=tip
+sigma-match BEAMCASE in=X
+envelope BEAMCASE in=X columns=tip
 datum X #rtol
 datum -t X
 atlas-plan ATLAS'
@@ -36,7 +36,7 @@ printf '%s\n' "$readers" | while read -r reader; do
         # The NUL file is a parameter file or a table: refused for its byte.
         case $kind in nul) why='binary data|NUL' ;; adir) why='a directory' ;; fifo) why='a FIFO' ;;
                       zero) why='a device' ;; big) why='larger than' ;; esac
-        args=$(printf '%s' "$reader" | sed "s|X|$x|g")
+        args=$(printf '%s' "$reader" | sed "s|X|$x|g; s|BEAMCASE|$NM1_BEAM|")
         case $reader in *ATLAS) sed "s|X|$x|" "$dir/atlas.tmpl" > "$dir/atlas-$kind.par"
                                 args="atlas-plan $dir/atlas-$kind.par -o $dir/plan.dat" ;; esac
         set -- $args

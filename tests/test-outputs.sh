@@ -4,7 +4,7 @@
 # a directory, or a row count that overflows or would fill the disk, is
 # refused before any work; a signal leaves no file; paths may hold blanks.
 . tests/lib.sh
-"$BIN/perturb-elliptic" -o "$dir/h.dat" params/fig02-03.par t_end=1000 dt_out=0.05
+"$BIN/perturb-elliptic" -o "$dir/h.dat" "$NM1_BEAM" t_end=1000 dt_out=0.05
 cp "$dir/h.dat" "$dir/h.orig"
 printf 'm = 1\nse = 0.9\ns0 = 0.90001\nvt0 = 0.1\nomega_from = fem\nt_end = 1\n' > "$dir/case.par"
 cp "$dir/case.par" "$dir/case.orig"
@@ -12,7 +12,7 @@ cp "$dir/case.par" "$dir/case.orig"
 
 # An output that is an input, however spelt, is refused before any work.
 refuses "stft -o its input" "h.dat: is the input .*h.dat" stft -o "$dir/h.dat" in="$dir/h.dat"
-refuses "sigma-match -o its input, spelt another way" "is the input" sigma-match -o "$dir/./h.dat" params/fig02-03.par in="$dir/h.dat"
+refuses "sigma-match -o its input, spelt another way" "is the input" sigma-match -o "$dir/./h.dat" "$NM1_BEAM" in="$dir/h.dat"
 ln -s "$dir/h.dat" "$dir/link.dat"
 refuses "stft -o a link to its input" "is the input" stft -o "$dir/link.dat" in="$dir/h.dat"
 refuses "galerkin-integrate -o its parameter file" "case.par: is the input .*case.par" galerkin-integrate -o "$dir/case.par" "$dir/case.par"
@@ -38,7 +38,7 @@ mkdir "$dir/elsewhere"; : > "$dir/elsewhere/target.dat"; ln -s "$dir/elsewhere/t
 refuses "galerkin-integrate dt_out = 1e-19" "key 'dt_out' = '1e-19': t_end / dt_out gives 1e\+19 rows, more than max_rows" \
     galerkin-integrate -o "$dir/o" "$dir/case.par" dt_out=1e-19
 refuses "perturb-elliptic dt_out = 1e-300" "key 'dt_out' = '1e-300': .*more than max_rows" \
-    perturb-elliptic -o "$dir/o" params/fig02-03.par dt_out=1e-300
+    perturb-elliptic -o "$dir/o" "$NM1_BEAM" dt_out=1e-300
 refuses "galerkin-integrate dt_out = 1e-12 (1e12 rows)" "more than max_rows = 10000000" \
     galerkin-integrate -o "$dir/o" "$dir/case.par" dt_out=1e-12
 "$BIN/galerkin-integrate" -q -o "$dir/o" "$dir/case.par" dt_out=0.1 max_rows=11 &&

@@ -169,7 +169,7 @@ printf '\357\273\277m = 1\nse = 0.5\n' > "$dir/bom.par"
 # Ranges are what the programs honour, and the key at fault is named.
 refuses "atol = 1e-300 (CVODE's weights overflow)" "key 'atol' = '1e-300': out of range" galerkin-integrate -o "$dir/o" "$dir/hcase.par" atol=1e-300
 refuses "m = 1e300 in fem-frequencies" "key 'm' = '1e300': out of range" fem-frequencies -o "$dir/o" m=1e300 se=0.5
-refuses "m = 1e300 in perturb-elliptic names m" "key 'm' = '1e300': out of range" perturb-elliptic -o "$dir/o" params/fig02-03.par m=1e300
+refuses "m = 1e300 in perturb-elliptic names m" "key 'm' = '1e300': out of range" perturb-elliptic -o "$dir/o" "$NM1_BEAM" m=1e300
 refuses "elements = 2000" "key 'elements' = '2000': out of range" fem-frequencies -o "$dir/o" m=1 se=0.5 elements=2000
 
 # Another program's key in a shared file is not checked here.
@@ -177,9 +177,9 @@ printf 'm = 1\nse = 0.5\nsegment = 4\n' > "$dir/shared.par"
 "$BIN/fem-frequencies" -q -o "$dir/o" "$dir/shared.par" && pass "an unused key with a value only stft would refuse" || fail "an unused key in a file was checked"
 
 # One number rule: decimal for every key; dt_out > t_end refused by both.
-refuses "a hexadecimal real" "key 'sigma' = '0x1p-10': not a decimal number" perturb-elliptic -o "$dir/o" params/fig02-03.par sigma=0x1p-10
+refuses "a hexadecimal real" "key 'sigma' = '0x1p-10': not a decimal number" perturb-elliptic -o "$dir/o" "$NM1_BEAM" sigma=0x1p-10
 refuses "a hexadecimal integer" "key 'elements' = '0x14': not a decimal number" fem-frequencies -o "$dir/o" m=1 se=0.5 elements=0x14
-refuses "perturb-elliptic: dt_out > t_end" "key 'dt_out' = '20': longer than t_end" perturb-elliptic -o "$dir/o" params/fig02-03.par t_end=10 dt_out=20
+refuses "perturb-elliptic: dt_out > t_end" "key 'dt_out' = '20': longer than t_end" perturb-elliptic -o "$dir/o" "$NM1_BEAM" t_end=10 dt_out=20
 
 # --help lists the word choices of each key and -o -.
 "$BIN/galerkin-integrate" --help > "$dir/help"
@@ -192,18 +192,18 @@ grep -q 'model .*nm1|nm|lagrangian' "$dir/help" && grep -q 'method .*rk8pd|adams
 # program that scales one, and -o on every program.
 G=galerkin-integrate
 expect "rtol x tolerance_scale above rtol's range" "rtol x tolerance_scale = 100: out of range" \
-    $G params/fig02-03.par rtol=0.1 tolerance_scale=1000
+    $G "$NM1_BEAM" rtol=0.1 tolerance_scale=1000
 expect "rtol x tolerance_scale below rtol's range" "rtol x tolerance_scale = 1e-16: out of range" \
-    $G params/fig02-03.par rtol=1e-10 tolerance_scale=1e-6
+    $G "$NM1_BEAM" rtol=1e-10 tolerance_scale=1e-6
 expect "atol x tolerance_scale above atol's range" "atol x tolerance_scale = 1000: out of range" \
-    $G params/fig02-03.par atol=1 tolerance_scale=1000
+    $G "$NM1_BEAM" atol=1 tolerance_scale=1000
 for p in fem-frequencies perturb-elliptic galerkin-integrate stft sigma-match envelope atlas-plan atlas-point atlas-collect; do
-    "$BIN/$p" -o '' params/fig02-03.par > "$dir/stdout" 2> "$dir/stderr"; rc=$?
+    "$BIN/$p" -o '' "$NM1_BEAM" > "$dir/stdout" 2> "$dir/stderr"; rc=$?
     [ $rc -eq 2 ] && grep -q 'option -o needs a file name' "$dir/stderr" && pass "$p -o '': refused before any work" ||
         fail "$p -o '': status $rc: $(cat "$dir/stderr")"
     # atlas-plan makes its output's directory, as it makes its points'.
     [ $p = atlas-plan ] && continue
-    "$BIN/$p" -o "$dir/none/x.dat" params/fig02-03.par > "$dir/stdout" 2> "$dir/stderr"; rc=$?
+    "$BIN/$p" -o "$dir/none/x.dat" "$NM1_BEAM" > "$dir/stdout" 2> "$dir/stderr"; rc=$?
     [ $rc -eq 2 ] && grep -q 'cannot take a file' "$dir/stderr" && pass "$p -o in a missing directory: refused before any work" ||
         fail "$p -o in a missing directory: status $rc: $(cat "$dir/stderr")"
 done

@@ -17,12 +17,12 @@ twice() { # name command... (the command writes to $out)
 }
 twice fem-frequencies '"$BIN/fem-frequencies" -o "$out" params/table3-se0.5.par'
 twice perturb-sweep '"$BIN/perturb-elliptic" -o "$out" params/pm1-sigma-mass.par sweep_points=41'
-twice perturb-history '"$BIN/perturb-elliptic" -o "$out" params/fig04-05.par t_end=500'
-twice galerkin-integrate '"$BIN/galerkin-integrate" -q -o "$out" params/fig14-15.par t_end=50'
+twice perturb-history '"$BIN/perturb-elliptic" -o "$out" "$NM1_MASS" t_end=500'
+twice galerkin-integrate '"$BIN/galerkin-integrate" -q -o "$out" "$NM4_BEAM" t_end=50'
 # The pipeline's histories keep only some columns: the same column line
 # and numbers as the full history's, in the order named.
-"$BIN/galerkin-integrate" -q -o "$dir/all.dat" params/fig14-15.par t_end=50
-"$BIN/galerkin-integrate" -q -o "$dir/some.dat" params/fig14-15.par t_end=50 "columns=tip s"
+"$BIN/galerkin-integrate" -q -o "$dir/all.dat" "$NM4_BEAM" t_end=50
+"$BIN/galerkin-integrate" -q -o "$dir/some.dat" "$NM4_BEAM" t_end=50 "columns=tip s"
 awk '!/^#/ { print $1, $12, $2 }' "$dir/all.dat" > "$dir/picked.rows"
 grep -v '^#' "$dir/some.dat" > "$dir/some.rows"
 if cmp -s "$dir/picked.rows" "$dir/some.rows"; then
@@ -31,16 +31,16 @@ else
     echo "FAIL galerkin-integrate columns='tip s' differs from the full history's columns"
 fi
 # The largest model has 2 x 40 + 5 columns, every one named.
-"$BIN/galerkin-integrate" -q -o "$dir/forty.dat" params/fig14-15.par modes=40 t_end=0.1 dt_out=0.05
+"$BIN/galerkin-integrate" -q -o "$dir/forty.dat" "$NM4_BEAM" modes=40 t_end=0.1 dt_out=0.05
 if [ "$(grep -v '^#' "$dir/forty.dat" | awk 'NR == 1 { print NF, $2, $83, $84, $85 }')" = "85 s alphadot40 tip energy" ]; then
     echo "PASS galerkin-integrate modes=40: all 85 columns named"
 else
     echo "FAIL galerkin-integrate modes=40: $(grep -v '^#' "$dir/forty.dat" | head -1)"
 fi
-"$BIN/perturb-elliptic" -o "$dir/h.dat" params/fig02-03.par
+"$BIN/perturb-elliptic" -o "$dir/h.dat" "$NM1_BEAM"
 twice stft '"$BIN/stft" -o "$out" in="$dir/h.dat" mode=spectrogram'
 twice envelope '"$BIN/envelope" -o "$out" in="$dir/h.dat" columns="s1 tip"'
-twice sigma-match '"$BIN/sigma-match" -o "$out" params/fig02-03.par in="$dir/h.dat"'
+twice sigma-match '"$BIN/sigma-match" -o "$out" "$NM1_BEAM" in="$dir/h.dat"'
 for term in pdf png; do
     twice "figure-1-$term" 'SOURCE_DATE_EPOCH=0 gnuplot -e "terminal='"'$term'"'; output='"'"'$out'"'"'" figures/fig01.gp && { [ '"$term"' = png ] || sh figures/pin-pdf-date.sh "$out"; }'
 done

@@ -5,7 +5,7 @@
 # fills from the data), in links and in names: references (Figure 2,
 # Tables 2 and 4, eq. (9), (3)-(4)), identifiers (s10, NM4, p1max,
 # omega_1, rk8pd), paths and code spans that name files, keys or
-# commands (`params/fig02-03.par`, `nm-4`; not a bare number), the 1:2 of
+# commands (`params/cases/NAME.par`, `nm-4`; not a bare number), the 1:2 of
 # the resonance and a coefficient of a subscripted symbol (2 omega_1).  Any other digit is a number someone
 # typed, and fails here with its file and line.
 . tests/lib.sh
@@ -33,11 +33,11 @@ cat > "$dir/probe" <<'EOT'
 probe: agrees to 2e-12, see Figure 3 and `nm-4`
 probe: the period {{data/x.dat:#tau}} is 12% longer than NM4's
 probe: as in eq. (9), 0.5 of the mass
-probe: [the data](data/fig02-03-match.dat) gives 85.07
+probe: [the data](data/beam-match.dat) gives 85.07
 EOT
 cat > "$dir/clean" <<'EOT'
 clean: Figures 2-5 and Table 3, eq. (9), (3)-(4), the 1:2 resonance at 2 omega_1
-clean: NM4 and s10 in `params/fig02-03.par`, {{data/x.dat:#tau | %.3g}}
+clean: NM4 and s10 in `params/cases/beam.par`, {{data/x.dat:#tau | %.3g}}
 EOT
 found=$(perl tests/typed-numbers.pl "$dir/probe" | wc -l)
 [ "$found" -eq "$(wc -l < "$dir/probe")" ] &&

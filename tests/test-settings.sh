@@ -9,6 +9,9 @@
 # the stamps whose values changed, and holds each value byte for byte.
 SUITE=settings
 . tests/lib.sh
+# The work tree, not HEAD: make check tests the change being made.
+: "${WORKTREE:=1}"
+export WORKTREE
 names=$(user_make -s settings-names) || { fail "make settings-names: $names"; exit 1; }
 [ -n "$names" ] || { fail "make settings-names lists no setting"; exit 1; }
 probe() { printf "x'; touch %s/ran-%s; echo '" "$dir" "$1"; }

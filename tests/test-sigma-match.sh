@@ -35,6 +35,7 @@ fi
 h() { "$BIN/perturb-elliptic" -o "$dir/$1" run=history m=1 se=0.5 s0=0.50001 vt0=0.1 t_end=1500 dt_out=$2 sigma=$3; }
 exact() { "$BIN/perturb-elliptic" -o "$dir/s.dat" run=summary m=1 se=0.5 s0=0.50001 vt0=0.1 sigma=$1 && "$BIN/datum" "$dir/s.dat" '#tau_b'; }
 r() { "$BIN/datum" "$dir/c.dat" "#$1"; }
+r2() { "$BIN/datum" "$1" "#$2"; } # a result of the match FILE
 h a.dat 0.05 -0.0005; h fine.dat 0.025 -0.0005; h other.dat 0.05 -0.0006
 "$BIN/sigma-match" -o "$dir/c.dat" in="$dir/a.dat" certify="$dir/fine.dat" m=1 se=0.5 s0=0.50001 vt0=0.1
 # The same signal sampled twice as finely: the detector's own error, about
@@ -63,9 +64,9 @@ fi
 
 # A deliberately loose integration (rk8pd at rtol 1e-4 with few outputs)
 # certified by the default run and CVODE Adams at a hundredth of it: caught.
-G="$BIN/galerkin-integrate -q params/fig02-03.par t_end=800"
+G="$BIN/galerkin-integrate -q $NM1_BEAM t_end=800"
 $G -o "$dir/loose.dat" rtol=1e-4 atol=1e-6 dt_out=0.2 && $G -o "$dir/tight.dat" && $G -o "$dir/second.dat" method=adams tolerance_scale=0.01 &&
-"$BIN/sigma-match" -o "$dir/c.dat" params/fig02-03.par in="$dir/loose.dat" certify="$dir/tight.dat,$dir/second.dat"
+"$BIN/sigma-match" -o "$dir/c.dat" "$NM1_BEAM" in="$dir/loose.dat" certify="$dir/tight.dat,$dir/second.dat"
 if [ "$(r certified)" = 0 ]; then
     echo "PASS certificate: a loose run is caught (tau_change $(r tau_change) > allowed $(r tau_allowed))"
 else
@@ -84,9 +85,50 @@ for certify in "$dir/a.dat" "$dir/../$(basename "$dir")/a.dat" "$dir/copy.dat" "
 done
 
 # sigma-match writes its periods, none of them zero.
-"$BIN/perturb-elliptic" -o "$dir/h.dat" params/fig02-03.par t_end=1000 dt_out=0.05
-"$BIN/sigma-match" -o "$dir/m.dat" params/fig02-03.par in="$dir/h.dat"
+"$BIN/perturb-elliptic" -o "$dir/h.dat" "$NM1_BEAM" t_end=1000 dt_out=0.05
+"$BIN/sigma-match" -o "$dir/m.dat" "$NM1_BEAM" in="$dir/h.dat"
 zeros=$(awk '/^beat /{ p = 1; for (i = 1; i <= NF; i++) if ($i == "period") c = i; next } p && $c <= 0' "$dir/m.dat" | wc -l)
 rows=$(awk '/^beat /{ p = 1; next } p' "$dir/m.dat" | wc -l)
 [ "$zeros" -eq 0 ] && [ "$rows" -ge 2 ] && echo "PASS sigma-match: $rows periods, none zero" || echo "FAIL sigma-match periods: $zeros of $rows not positive"
 
+
+# Conditioning: the condition |tau / (sigma dtau/dsigma)| from the match's
+# own results, and ill_conditioned exactly where tau_tolerance times it
+# exceeds a hundredth (sigma-match's ILL_CONDITIONED).
+for f in "$dir/m.dat" "$dir/c.dat"; do
+    want=$(awk -v t="$(r2 "$f" tau_measured)" -v s="$(r2 "$f" sigma)" -v d="$(r2 "$f" dtau_dsigma)" \
+        'BEGIN { c = t / (s * d); if (c < 0) c = -c; printf "%.17g", c }')
+    ill=$(awk -v c="$want" -v tol="$(awk '$2 == "tau_tolerance" { print $4 }' "$f")" 'BEGIN { print (c * tol > 0.01) ? 1 : 0 }')
+    awk -v a="$(r2 "$f" condition)" -v b="$want" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 1e-12 * b) }' &&
+        [ "$(r2 "$f" ill_conditioned)" = "$ill" ] &&
+        echo "PASS sigma-match: condition $(r2 "$f" condition) = |tau / (sigma dtau/dsigma)|, ill_conditioned = $ill" ||
+        echo "FAIL sigma-match: condition $(r2 "$f" condition), want $want; ill_conditioned $(r2 "$f" ill_conditioned), want $ill"
+done
+# The separatrix, checked by perturb-elliptic: for the beam-started case
+# (the match at the case's sigma, beyond one) m1 of eq. (39) vanishes at
+# separatrix_sigma (within 1e-9 of it, m1 below 1e-9, where at the match
+# it is above 1e-4) and the separatrix lies between zero and the match;
+# for the mass-started one, no separatrix is reported and on a uniform
+# sweep from the match to zero (another grid than sigma-match's geometric
+# one) m1, small all along (about 2e-8), has no zero: its least value is
+# more than a thousandth of its largest.
+sep=$(r2 "$dir/m.dat" separatrix_sigma)
+m1_at() { "$BIN/perturb-elliptic" -q "$1" run=summary sigma="$2" | awk '$2 == "result" && $3 == "m1" { print $5 }'; }
+near=$(awk -v s="$sep" 'BEGIN { printf "%.17g", s * (1 + 1e-9) }')
+if [ "$(r2 "$dir/m.dat" beyond_separatrix)" = 1 ] &&
+    awk -v a="$(m1_at "$NM1_BEAM" "$near")" -v b="$(m1_at "$NM1_BEAM" "$(r2 "$dir/m.dat" sigma)")" -v s="$sep" -v m="$(r2 "$dir/m.dat" sigma)" \
+        'BEGIN { exit !(a < 1e-9 && b > 1e-4 && s * m > 0 && s * s < m * m) }'; then
+    echo "PASS sigma-match: beam-started, the match lies beyond the separatrix at sigma = $sep (m1 there below 1e-9)"
+else
+    echo "FAIL sigma-match: beam-started: beyond_separatrix $(r2 "$dir/m.dat" beyond_separatrix), separatrix $sep, m1 near it $(m1_at "$NM1_BEAM" "$near")"
+fi
+"$BIN/perturb-elliptic" -q -o "$dir/hm.dat" "$NM1_MASS" t_end=3000 dt_out=0.05 run=history &&
+    "$BIN/sigma-match" -q -o "$dir/mm.dat" "$NM1_MASS" in="$dir/hm.dat"
+least=$("$BIN/perturb-elliptic" -q "$NM1_MASS" run=sweep sweep=sigma m_list="$("$BIN/datum" "$dir/mm.dat" @m)" \
+    sweep_min="$(r2 "$dir/mm.dat" sigma)" sweep_max=-1e-7 sweep_points=2001 |
+    awk '/^#/ || NF == 0 { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+         least == "" || $c["m1"] < least { least = $c["m1"] } $c["m1"] > most { most = $c["m1"] } END { print least, most }')
+[ "$(r2 "$dir/mm.dat" beyond_separatrix)" = 0 ] && ! grep -q separatrix_sigma "$dir/mm.dat" &&
+    echo "$least" | awk '{ exit !($1 > 1e-3 * $2) }' &&
+    echo "PASS sigma-match: mass-started, no separatrix before the match (m1 on the way from $least)" ||
+    echo "FAIL sigma-match: mass-started: beyond_separatrix $(r2 "$dir/mm.dat" beyond_separatrix), m1 least and most $least"

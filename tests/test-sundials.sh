@@ -3,8 +3,8 @@
 # solvers/sundials.sh) against Debian's own libsundials (the same version,
 # built at -O0): galerkin-integrate linked against each, on the
 # certificate's second runs (CERTIFICATE_SECOND, as the pipeline runs
-# them) of every case and of the N = 8 energy-conserving reading of
-# Figures 16-17, must write the same bytes: the optimisation changes the
+# them) of every case and of the N = 8 energy-conserving reading of a
+# mass-started four-mode case (Figures 16-17), must write the same bytes: the optimisation changes the
 # speed, not one digit.  The runs are shortened to t_end = 300 (about 3.5
 # beat periods of Figures 14-15, thousands of CVODE steps) to keep the
 # test in seconds.
@@ -35,7 +35,9 @@ compare() { # name, arguments...
         echo "FAIL $name: the rows differ from Debian's CVODE: $(diff "$T/ours" "$T/debian" | head -n 3)"
     fi
 }
-for c in fig02-03 fig04-05 fig14-15 fig16-17; do
-    compare "$c certificate run" "params/$c.par"
+for c in params/cases/*.par; do
+    compare "$(basename "$c" .par) certificate run" "$c"
 done
-compare "fig16-17 lagrangian N = 8 reading" params/fig16-17.par model=lagrangian modes=8
+# A mass-started four-mode case, the reading that costs CVODE most.
+mass=$(for c in params/cases/*.par; do grep -Eq '^vt0 *= *0\.00001' "$c" && grep -Eq '^modes *= *4' "$c" && echo "$c"; done | head -n 1)
+compare "$(basename "$mass" .par) lagrangian N = 8 reading" "$mass" model=lagrangian modes=8

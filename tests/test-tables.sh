@@ -3,11 +3,11 @@
 # accept: a column named twice and a missing row, each named where it is;
 # a UTF-8 byte-order mark.
 . tests/lib.sh
-"$BIN/perturb-elliptic" -o "$dir/h.dat" params/fig02-03.par t_end=1000 dt_out=0.05
+"$BIN/perturb-elliptic" -o "$dir/h.dat" "$NM1_BEAM" t_end=1000 dt_out=0.05
 # Duplicate column names.
 printf 't tip tip\n0 1 2\n0.1 2 3\n' > "$dir/dup.dat"
 refuses "stft: a column named twice" "dup.dat:1: column 'tip' is named twice" stft -o "$dir/o" in="$dir/dup.dat"
-refuses "sigma-match: a column named twice" "dup.dat:1: column 'tip' is named twice" sigma-match -o "$dir/o" params/fig02-03.par in="$dir/dup.dat"
+refuses "sigma-match: a column named twice" "dup.dat:1: column 'tip' is named twice" sigma-match -o "$dir/o" "$NM1_BEAM" in="$dir/dup.dat"
 
 # A missing row is named where it is missing.
 awk '!/^#/ && ++n == 1001 { next } { print }' "$dir/h.dat" > "$dir/gap.dat"

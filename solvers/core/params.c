@@ -298,6 +298,16 @@ void par_die_missing(const struct params *p, const char *key,
               p->file ? p->file : "command line", key, why);
 }
 
+void par_refuse_unused(const struct params *p, const char *why)
+{
+    for (int i = 0; i < vocabulary_size; i++) {
+        const struct entry *e = &p->e[i];
+        if (e->given && !e->used)
+            die_input("%s:%d: key '%s': %s", p->file, e->line,
+                      vocabulary[i].key, why);
+    }
+}
+
 void par_die(const struct params *p, const char *key, const char *fmt, ...)
 {
     const struct entry *e = entry_of(p, key);

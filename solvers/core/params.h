@@ -47,6 +47,11 @@ void par_set_derived(struct params *p, const char *key, double value,
 noreturn void par_die_missing(const struct params *p, const char *key,
                               const char *why);
 
+/* Refuses, naming file, line and key, a key that the file gives and this
+ * program does not use (a file that must hold nothing else), and exits
+ * with status 2. */
+void par_refuse_unused(const struct params *p, const char *why);
+
 /* Reports a value that is well-formed but wrong in context, naming where it
  * was given, and exits with status 2. */
 noreturn void par_die(const struct params *p, const char *key,

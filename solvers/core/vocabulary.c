@@ -112,6 +112,24 @@ const struct par_def vocabulary[] = {
      "factor on rtol and atol (a certificate's tighter run)"},
     {"rtol", PAR_REAL, 1e-15, 0.1, 0, NULL, "relative tolerance"},
     {"atol", PAR_REAL, 1e-100, 1, 0, NULL, "absolute tolerance"},
+    /* A case's place in the analysis (params/cases/, bin/case-check): read
+     * by make, ignored by the programs. */
+    {"figures", PAR_WORD, 0, 0, 0, NULL,
+     "the paper's figures that draw the case (figures/NAME.gp), "
+     "blank-separated"},
+    {"table", PAR_INT, 1, 99, 0, NULL,
+     "the paper's table that compares the case with the perturbation "
+     "solution"},
+    {"eq41_phases", PAR_WORD, 0, 0, 0, "yes|no",
+     "whether the case's figures draw the phases of eq. (41)"},
+    {"reading_periods", PAR_REAL, 1, 1000, 0, NULL,
+     "span of a candidate reading, in the case's beat periods (default: "
+     "make's READING_PERIODS)"},
+    {"continuum_modes", PAR_LIST, 1, MODES_MAX, 0, NULL,
+     "the continuum study's mode counts (default: make's CONTINUUM_MODES)"},
+    {"continuum_static", PAR_LIST, 1, MODES_MAX, 0, NULL,
+     "the mode counts of the continuum study's runs with the static "
+     "correction (default: none)"},
 };
 const int vocabulary_size = sizeof vocabulary / sizeof vocabulary[0];
 
