@@ -10,6 +10,20 @@ MAKEFLAGS += --no-builtin-rules --no-print-directory
 ifneq ($(V),1)
 MAKEFLAGS += -s
 endif
+# What is given to make is data, never shell or make code: a variable set
+# on the command line, or a goal, holding one of these characters is
+# refused before anything reads it (a setting is then checked against its
+# type: solvers/build.mk).
+define newline
+
+
+endef
+FORBIDDEN_CHARACTERS := ' " ` $$ ; & | < > ( ) { } \ ! * ? [ ] ~ ^ \# $(newline)
+refuse_code = $(foreach c,$(FORBIDDEN_CHARACTERS),$(if $(findstring $c,$2),$(error $1 holds '$c': \
+    what is given to make is data, of letters, digits, blanks and . , _ + - = / : @ %)))
+$(foreach v,$(.VARIABLES),$(if $(filter command line,$(origin $v)),$(call refuse_code,$v,$(value $v))))
+$(foreach g,$(MAKECMDGOALS),$(call refuse_code,the goal '$g',$g))
+
 # Every core, unless the command line says -jN (which wins); sub-makes
 # share the top level's jobs.
 CORES := $(shell nproc 2>/dev/null || echo 1)
@@ -43,6 +57,7 @@ include figures/figures.mk
 include report/report.mk
 include data/atlas.mk
 include tests/check.mk
+$(settings_check)
 $(settings_rules)
 
 .PHONY: all figures histories readings report clean

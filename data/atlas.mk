@@ -68,6 +68,7 @@ atlas_done = $$(find $(ATLAS_DIR)/points -name '*.dat' -newer $(ATLAS_DIR)/start
 # leaves the tables to say so (its file is stale) instead of stopping them.
 ATLAS_COLUMNS = s alpha1 tip
 SETTINGS += ATLAS_COLUMNS
+TYPE.ATLAS_COLUMNS = words
 atlas_run = $(call integrate,$<,columns='$(ATLAS_COLUMNS)' $1)
 ifeq ($(ATLAS_TABLES_ONLY),)
 $(ATLAS_DIR)/runs/%.run.dat: $(ATLAS_DIR)/points/%.par $(BIN)/galerkin-integrate $(call setting,ATLAS_COLUMNS)
@@ -106,6 +107,8 @@ $(ATLAS_FIGURES)/%.pdf: figures/atlas.gp figures/style.gp $(ATLAS_DIR)/%.dat $(A
 ATLAS_CLOSE = 0.01
 ATLAS_FAR = 0.1
 SETTINGS += ATLAS_CLOSE ATLAS_FAR
+TYPE.ATLAS_CLOSE = number
+TYPE.ATLAS_FAR = number
 $(ATLAS_REPORT).md: report/make-atlas-report.sh report/lookup.sh $(BIN)/datum report/text/atlas-method.md \
                     report/atlas-findings.awk data/settings.dat $(ATLAS_DIR)/plan.dat \
                     $(foreach f,$(ATLAS_FAMILY_NAMES),$(ATLAS_DIR)/$f.dat $(ATLAS_FIGURES)/$f.png $(ATLAS_FIGURES)/$f.pdf)

@@ -89,9 +89,12 @@ LAUNCH =
 CERTIFICATE_TIGHT = tolerance_scale=0.01
 CERTIFICATE_SECOND = method=adams tolerance_scale=0.001
 SETTINGS += CERTIFICATE_TIGHT CERTIFICATE_SECOND RUN_COLUMNS HISTORY_COLUMNS PSD_SEGMENT
+TYPE.CERTIFICATE_TIGHT = assignments
+TYPE.CERTIFICATE_SECOND = assignments
 CERTIFICATE = $(call setting,CERTIFICATE_TIGHT) $(call setting,CERTIFICATE_SECOND)
 # The runs keep only the column the beat detector reads.
 RUN_COLUMNS = tip
+TYPE.RUN_COLUMNS = words
 # $(call integrate,PARAMFILE,ARGS): the run $@.
 integrate = $(call step,RUN,$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@ $1 $2)
 # A measurement whose certificate fails is made again from runs at a
@@ -100,6 +103,7 @@ integrate = $(call step,RUN,$(LAUNCH) $(BIN)/galerkin-integrate -q -o $@ $1 $2)
 # are clamped; it records the rtol that certified it (data/certified.sh).
 RTOL_FLOOR = 1e-15
 SETTINGS += RTOL_FLOOR
+TYPE.RTOL_FLOOR = number
 # $(call certified,PROGRAM,OUT,PAR,RUN,TIGHT,SECOND,ARGS): OUT measured by
 # PROGRAM, refined until certified; ARGS make a refined run of PAR.
 # What data/certified.sh runs besides PROGRAM, for the rules that call it.
@@ -112,6 +116,7 @@ match = $(call step,MATCH,$(call certified,sigma-match,$@,$<,$1,$2,$3,$4))
 # A history keeps only the columns its readers use: s and the tip
 # (sigma-match's `column`, the envelopes and the spectra).
 HISTORY_COLUMNS = s tip
+TYPE.HISTORY_COLUMNS = words
 data/%-numerical.dat: $$(call case_par,$$*) $(BIN)/galerkin-integrate $(call setting,HISTORY_COLUMNS) | data/%-case.dat
 	$(call integrate,$<,columns='$(HISTORY_COLUMNS)')
 
@@ -154,6 +159,7 @@ data/%-published-envelope.dat: $$(call case_par,$$*) data/runs/%-published.dat $
 # The power spectra average segments of PSD_SEGMENT points, not the
 # spectrogram's: a resolution of about 0.01 omega_1 resolves the lines.
 PSD_SEGMENT = 8192
+TYPE.PSD_SEGMENT = count
 stft = $(call step,STFT,$(BIN)/stft -q -o $@ $< in=data/$*-numerical.dat $1)
 data/%-spectrogram-mass.dat: $$(call case_par,$$*) data/%-numerical.dat $(BIN)/stft
 	$(call stft,column=s mode=spectrogram detrend=mean)

@@ -16,6 +16,8 @@
 #   ARG: galerkin-integrate's arguments for a refined run beside PAR.
 # Environment: BIN, LAUNCH, CERTIFICATE_TIGHT and CERTIFICATE_SECOND (the
 # certificate's settings, data/cases.mk), FLOOR.
+set -eu
+: "${LAUNCH=}"
 program=$1 out=$2 par=$3 run=$4 tight=$5 second=$6
 shift 6
 # The temporaries' names are fixed, since the refined runs' names are
@@ -25,6 +27,9 @@ shift 6
 lock=build/locks/$(printf '%s' "$out" | tr '/' '_').lock
 mkdir -p build/locks && exec 9> "$lock" && flock 9 || exit 2
 try=$out.try
+# Under the lock, a try or refined run already here is what a killed
+# measurement left (kill -9 runs no trap): never read, removed.
+rm -f "$try" "$out".refined-*
 trap 'rm -f "$try" "$out".refined-*' EXIT
 trap 'exit 1' HUP INT TERM
 rtol=$("$BIN"/datum "$run" '#rtol') || exit 2

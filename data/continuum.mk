@@ -9,9 +9,12 @@
 # whose verdict rests on four modes and whose limits are in range at
 # N = 16, go on to N = 32, the check of the extrapolation from N <= 16.
 CONTINUUM_MODELS = nm lagrangian arclength
+SETTINGS += CONTINUUM_MODELS
+TYPE.CONTINUUM_MODELS = words
 CONTINUUM_MODES = 1 2 4 8 16
 READING_MODES = 1 2 4 8
 SETTINGS += CONTINUUM_MODES
+TYPE.CONTINUUM_MODES = doubling
 continuum_modes = $(or $(call case_fact,$1,continuum_modes),$(CONTINUUM_MODES))
 continuum_extra = $(filter-out $(READING_MODES),$(call continuum_modes,$1))
 # $(call continuum_match,CASE,MODEL,N): the match of that run.
@@ -63,6 +66,8 @@ continuum_stems = $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),$(foreach
 CONTINUUM_PAPER_MODES = 4
 CONTINUUM_NEAR = 0.01
 SETTINGS += CONTINUUM_PAPER_MODES CONTINUUM_NEAR
+TYPE.CONTINUUM_PAPER_MODES = count
+TYPE.CONTINUUM_NEAR = number
 table_static = $(filter static,$(lastword $(call stem_words,$1)))
 table_case = $(subst $(space),-,$(call but_last,$(call unstatic,$(call stem_words,$1))))
 table_model = $(lastword $(call unstatic,$(call stem_words,$1)))
@@ -70,8 +75,12 @@ table_model = $(lastword $(call unstatic,$(call stem_words,$1)))
 table_rows = $(if $(call table_static,$1),$(foreach n,$(call static_modes,$(call table_case,$1)),$n=$(call \
     static_match,$(call table_case,$1),$(call table_model,$1),$n)),$(foreach n,$(call continuum_modes,$(call \
     table_case,$1)),$n=$(call continuum_match,$(call table_case,$1),$(call table_model,$1),$n)))
+# A table depends on the list of its rows: its case's file, or the default.
+table_list = $(if $(call case_fact,$(call table_case,$1),continuum_modes),$(call case_par,$(call table_case,$1)),$(call \
+    setting,CONTINUUM_MODES))
 data/continuum/%.dat: data/continuum.sh $(BIN)/datum $$(foreach r,$$(call table_rows,$$*),$$(lastword $$(subst =, ,$$r))) \
-                      $(call setting,CONTINUUM_PAPER_MODES) $(call setting,CONTINUUM_NEAR)
+                      $$(call table_list,$$*) $(call setting,CONTINUUM_PAPER_MODES) $(call setting,CONTINUUM_NEAR) \
+                      $(call setting,CONTINUUM_MODELS)
 	$(call markdown,data/continuum.sh $(call table_case,$*) $(patsubst $(call table_case,$*)-%,%,$*) \
 	    $(CONTINUUM_PAPER_MODES) $(CONTINUUM_NEAR) $(call table_rows,$*))
 CONTINUUM_DATA = $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),data/continuum/$c-$m.dat)) \

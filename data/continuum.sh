@@ -19,17 +19,37 @@
 # paper_relative is the beat period at PAPER modes (the paper's NM4)
 # relative to the limit, and paper_near whether it is within NEAR of it.
 # Usage: sh data/continuum.sh CASE MODEL PAPER NEAR N=MATCH... > data/continuum/CASE-MODEL.dat
+# Every argument is checked and every value read is checked: a missing
+# match or quantity stops the table (exit 2), never shifts a column.
+set -eu
+die() { echo "data/continuum.sh: $*" >&2; exit 2; }
+[ $# -ge 4 ] || die "usage: sh data/continuum.sh CASE MODEL PAPER NEAR N=MATCH..."
 case=$1 model=$2 paper=$3 near=$4; shift 4
 DATUM=${BIN:-bin}/datum
+case $paper in ''|*[!0-9]*|0*) die "PAPER '$paper': not a whole number above zero";; esac
+awk -v x="$near" 'BEGIN { exit !(x ~ /^[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?$/ && x + 0 > 0) }' ||
+    die "NEAR '$near': not a number above zero"
+[ $# -ge 4 ] || die "$# rows: the extrapolation needs four N at least"
+previous=
+for arg; do
+    n=${arg%%=*}
+    case $n in ''|*[!0-9]*|0*) die "row '$arg': N is not a whole number above zero";; esac
+    [ -z "$previous" ] || [ "$n" -eq $((2 * previous)) ] || die "row '$arg': N = $n after $previous, not twice it"
+    [ -f "${arg#*=}" ] || die "row '$arg': no match ${arg#*=}"
+    previous=$n
+done
+tmp=${TMPDIR:-/tmp}/continuum.$$
+trap 'rm -f "$tmp"' EXIT
+echo "N tau sigma change certified" > "$tmp"
+for arg; do
+    m=${arg#*=}
+    tau=$("$DATUM" "$m" '#tau_measured') && sigma=$("$DATUM" "$m" '#sigma') &&
+        change=$("$DATUM" "$m" '#tau_change') && certified=$("$DATUM" "$m" '#certified') ||
+        die "row '$arg': the match lacks a quantity the table needs"
+    echo "${arg%%=*} $tau $sigma $change $certified" >> "$tmp"
+done
 echo "# continuum (data/continuum.sh): case $case, model $model, the beat period and matched sigma against the modes N"
 for arg; do echo "# N = ${arg%%=*}: ${arg#*=}"; done
-{
-    echo "N tau sigma change certified"
-    for arg; do
-        m=${arg#*=}
-        echo "${arg%%=*} $("$DATUM" "$m" '#tau_measured') $("$DATUM" "$m" '#sigma') $("$DATUM" "$m" '#tau_change') $("$DATUM" "$m" '#certified')"
-    done
-} > "${TMPDIR:-/tmp}/continuum.$$"
 awk -v paper="$paper" -v near="$near" 'NR == 1 { next }
     { n++; N[n] = $1; t[n] = $2; s[n] = $3; c[n] = $4; cert[n] = $5 }
     function abs(x) { return x < 0 ? -x : x }
@@ -69,6 +89,5 @@ awk -v paper="$paper" -v near="$near" 'NR == 1 { next }
         printf "# result near = %.17g\n# result paper_near = %d\n", near, (rel < 0 ? -rel : rel) <= near
         all = 1; for (i = 1; i <= n; i++) all = all && cert[i] == 1
         printf "# result certified = %d\n", all
-    }' "${TMPDIR:-/tmp}/continuum.$$" || { rm -f "${TMPDIR:-/tmp}/continuum.$$"; exit 2; }
-cat "${TMPDIR:-/tmp}/continuum.$$"
-rm -f "${TMPDIR:-/tmp}/continuum.$$"
+    }' "$tmp" || exit 2
+cat "$tmp"

@@ -5,6 +5,8 @@
 # figures use is the reading its parameter file names, and not repeated.
 READINGS = nm1 nm-1 nm-2 nm-4 nm-8 lagrangian-1 lagrangian-2 lagrangian-4 lagrangian-8 \
            arclength-1 arclength-2 arclength-4 arclength-8
+SETTINGS += READINGS
+TYPE.READINGS = readings
 readings_of = $(filter-out $(call native,$1),$(READINGS))
 # READING: MODEL, MODEL-N, or MODEL-N-static (the continuum study's runs
 # with the static correction).
@@ -12,6 +14,7 @@ reading_args = model=$(word 1,$(subst -, ,$1)) $(if $(word 2,$(subst -, ,$1)),mo
     $(if $(word 3,$(subst -, ,$1)),correction=$(word 3,$(subst -, ,$1)))
 READING_PERIODS = 5.5
 SETTINGS += READING_PERIODS
+TYPE.READING_PERIODS = number
 reading_periods = $(or $(call case_fact,$1,reading_periods),$(READING_PERIODS))
 # What a reading's span depends on: the case's match, and the default
 # span where the case's file gives none.

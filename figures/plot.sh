@@ -6,13 +6,11 @@
 # Drawn into a temporary of this process's own and renamed, so that a
 # failed or interrupted plot leaves no figure and two makes at once never
 # write into one file.
+set -eu
 terminal=$1 output=$2 script=$3
 shift 3
-tmp=$output.tmp.$$
-trap 'rm -f "$tmp"' EXIT
-trap 'exit 129' HUP
-trap 'exit 130' INT
-trap 'exit 143' TERM
+. solvers/temporary.sh
+temporary "$output"
 vars="terminal='$terminal'; output='$tmp'"
 for a; do vars="$vars; ${a%%=*}='${a#*=}'"; done
 SOURCE_DATE_EPOCH=0 gnuplot -e "$vars" "$script" || exit 1

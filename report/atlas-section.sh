@@ -3,7 +3,7 @@
 # make atlas has built it, else the quick one, which make report builds),
 # what it shows (the findings its own page generates from its tables),
 # and a link to that page.  Usage: sh report/atlas-section.sh
-set -e
+set -eu
 if [ -f report/atlas.md ]; then page=atlas name=default how="make atlas"
 else page=atlas-quick name=quick how="make report"; fi
 echo "## The numerical atlas"

@@ -6,8 +6,9 @@
 # the paper only where tests/published.tsv has the case's published sigma.
 # Every number is read from the case's data by bin/datum.
 # Usage: CASE_DATA='FILE...' sh report/case-page.sh NAME FIGURE.png...
+# (the figures after the name: "$@" is shared with the amplitude row)
 # (CASE_DATA: the case's data files, as make lists them.)
-set -e
+set -eu
 . report/lookup.sh
 . report/case-rows.sh
 c=$1
@@ -15,13 +16,24 @@ shift
 pub=$(published "data/$c-match.dat" '#sigma')
 [ -n "$pub" ] || PUBLISHED_ROWS=no
 m=data/$c-match.dat
+par=$(value "data/$c-case.dat" '@parameter file')
 echo "# Case $c"
+echo
+echo "A flexible cantilever carrying a mass that slides on a spring at s_e, tuned to the 1:2 internal resonance between the"
+echo "mass and the beam's first mode (Siddiqui, Golnaraghi and Heppler, J. Sound Vib. 2000): its Galerkin model integrated"
+echo "numerically, against the one-mode perturbation solution (PM1, the paper's Algorithm 3.1) at the detuning sigma whose"
+echo "beat period matches the run's (Algorithm 4.1). Notation and methods: the [report](../report.html)."
 echo
 echo "From \`$(value "data/$c-case.dat" '@parameter file')\`, checked by \`case-check\`" \
      "([data/$c-case.dat](../../data/$c-case.dat)); made by \`make case CASE=$(value "data/$c-case.dat" '@parameter file')\`$( [ -n "$pub" ] &&
      echo ", one of the paper's cases (the [report](../report.html) judges it against the paper)")."
 p10=$(value "data/$c-case.dat" '#p10') p20=$(value "data/$c-case.dat" '#p20')
 echo "The start's amplitudes (eq. 19): p10 = s0 - s_e = $(printf '%.6g' "$p10"), p20 = v_t0 / 2 = $(printf '%.6g' "$p20")."
+echo "The case's file:"
+echo
+echo '```'
+cat "$par"
+echo '```'
 echo
 echo "## Natural frequencies"
 echo
@@ -45,10 +57,15 @@ echo
 echo "| | Case $c |"
 echo "|---|---|"
 case_rows "$c"
-printf '| perturbation solution at the matched sigma | tau_b = %.6g; p1 between %.4g and %.4g, p2 between %.4g and %.4g |\n' \
-    "$(value "data/$c-matched-summary.dat" '#tau_b')" "$(value "data/$c-matched-summary.dat" '#p1max')" \
-    "$(value "data/$c-matched-summary.dat" '#p1min')" "$(value "data/$c-matched-summary.dat" '#p2max')" \
-    "$(value "data/$c-matched-summary.dat" '#p2min')"
+pm1_row() { # LABEL SUMMARY
+    printf '| %s | tau_b = %.6g; mass amplitude p1 from %.4g to %.4g, beam amplitude p2 from %.4g to %.4g |\n' "$1" \
+        "$(value "$2" '#tau_b')" "$(value "$2" '#p1min')" "$(value "$2" '#p1max')" "$(value "$2" '#p2min')" "$(value "$2" '#p2max')"
+}
+pm1_row "perturbation solution at the matched sigma" "data/$c-matched-summary.dat"
+[ -z "$pub" ] || pm1_row "perturbation solution at the published sigma" "data/$c-published-summary.dat"
+set -- $(amplitudes "$c") "$@"
+printf '| largest amplitude, numerical and PM1 at the matched sigma | mass %.4g and %.4g, tip %.4g and %.4g |\n' "$1" "$2" "$3" "$4"
+shift 4
 echo
 echo "## Conditioning"
 echo
@@ -57,7 +74,13 @@ printf 'The slope d tau_b / d sigma at the match is %.4g: a change of the beat p
 printf 'moves sigma by %.2g, against |sigma| = %.3g.\n' \
     "$(echo "{{ abs($m:#tau_allowed / $m:#dtau_dsigma) }}" | "$DATUM" -t -)" "$(echo "{{ abs($m:#sigma) }}" | "$DATUM" -t -)"
 echo
-printf 'Its condition, the relative change of sigma a relative change of the period makes, is %.3g.\n' "$(value "$m" '#condition')"
+printf 'The condition of the match, |(tau / sigma) d sigma / d tau|, by which a relative change of the period is multiplied in sigma, is %.3g.\n' "$(value "$m" '#condition')"
+if [ "$(amplitudes_agree "$c")" = no ]; then
+    echo
+    echo "**Warning: the matched perturbation solution does not move the energy as the run does**: its largest mass or tip" \
+         "amplitude differs from the run's by more than half (the row above, and panel (a) of the figures). Only the beat" \
+         "period is matched; this sigma does not describe the motion."
+fi
 if [ "$(value "$m" '#ill_conditioned')" = 1 ]; then
     echo
     echo "**Warning: the match is ill-conditioned** (\`sigma-match\`'s verdict): a change of the period within the" \
@@ -67,8 +90,10 @@ if [ "$(value "$m" '#beyond_separatrix')" = 1 ]; then
     echo
     printf '**Warning: the match lies beyond a separatrix** (`sigma-match`'"'"'s verdict): at sigma = %.6g, between 0 and the matched sigma,\n' \
         "$(value "$m" '#separatrix_sigma')"
-    echo "the perturbation solution's beat period is infinite (m1 = 0 in eq. 39), so the matched orbit is not the one" \
-         "that continues from zero detuning."
+    echo "the perturbation solution's beat period is infinite (m1 = 0 in eq. 39): the matched orbit lies past that orbit," \
+         "on the far side from zero detuning, $(echo "{{ abs($m:#separatrix_sigma / $m:#sigma) * 100 | %.2g }}" | "$DATUM" -t -)% of" \
+         "the way to the match. Its beat period is still the one the run has; what changes past the separatrix is the kind" \
+         "of exchange, which the figures show."
 fi
 echo
 echo "## Figures"

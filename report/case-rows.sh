@@ -11,10 +11,10 @@ case_rows() {
     ROW='printf "%.6f" $(value data/$c-match.dat "#tau_measured"); printf " +- %.2g (%s periods)" $(value data/$c-match.dat "#tau_spread") $(value data/$c-match.dat "#periods")'; row "beat period (numerical)" "$@"
     ROW='printf "%.6g (%s)" $(value data/$c-match.dat "#tau_change") "$(certified data/$c-match.dat)"'; row "certificate: change of the period" "$@"
     ROW='energy data/$c-match.dat'; row "energy" "$@"
-    ROW='printf "%.6f " $(value data/$c-match.dat "#sigma"); echo "{{ interval(data/$c-match.dat:#sigma_low, data/$c-match.dat:#sigma_high) }}" | "$DATUM" -t -'; row "sigma, ours [interval]" "$@"
-    [ "$PUBLISHED_ROWS" = no ] || { ROW='published_or_lost data/$c-match.dat "#sigma"'; row "sigma, published" "$@"; }
+    ROW='printf "%.8g " $(value data/$c-match.dat "#sigma"); echo "{{ interval(data/$c-match.dat:#sigma_low, data/$c-match.dat:#sigma_high) }}" | "$DATUM" -t -'; row "sigma, ours [interval]" "$@"
+    [ "${PUBLISHED_ROWS:-}" = no ] || { ROW='published_or_lost data/$c-match.dat "#sigma"'; row "sigma, published" "$@"; }
     ROW='awk -v w=$(param $c omega) -v w1=$(value data/$c-match.dat "#omega1_onemode") "BEGIN { printf \"%.5f\", w - 2 * w1 }"'; row "natural detuning" "$@"
     ROW='printf "%.5f (rtol %s)" $(value data/$c-numerical.dat "#mean_step") $(param $c rtol)'; row "mean solver step, ours" "$@"
-    [ "$PUBLISHED_ROWS" = no ] || { ROW='published_or_lost data/$c-numerical.dat "#mean_step"'; row "mean solver step, published" "$@"; }
+    [ "${PUBLISHED_ROWS:-}" = no ] || { ROW='published_or_lost data/$c-numerical.dat "#mean_step"'; row "mean solver step, published" "$@"; }
     ROW='echo "$(value data/$c-spectrogram-mass.dat @segments) x $(value data/$c-spectrogram-mass.dat @segment) points"'; row "spectrogram window, ours" "$@"
 }

@@ -3,7 +3,7 @@
 # uncertainty interval, the solver's mean step and the spectrogram
 # settings, beside the published values of tests/published.tsv.
 # Usage: sh report/cases-table.sh N "TITLE" CASE...
-set -e # a template that cannot be filled fails the table
+set -eu # a template that cannot be filled fails the table
 n=$1 title=$2; shift 2
 . report/lookup.sh
 . report/case-rows.sh

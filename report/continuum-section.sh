@@ -3,7 +3,7 @@
 # (data/continuum/CASE-MODEL.dat), the limit of each case and model and
 # whether a published sigma fits it; otherwise a plain statement that it
 # is not built.  Usage: sh report/continuum-section.sh CASE...
-set -e
+set -eu
 . report/lookup.sh
 echo "## The continuum limit"
 echo

@@ -7,7 +7,7 @@
 # verdict rests on the mode counts of its runs; or, for a case of eq. (9),
 # why the limit does not restate it.
 # Usage: sh report/continuum-verdict.sh CASE
-set -e
+set -eu
 . report/lookup.sh
 c=$1
 if ! continuum_built "$c"; then

@@ -1,6 +1,7 @@
 #!/bin/sh
 # The machine and the libraries that built the report's data, as a
 # Markdown table: each version asked of the system (dpkg) or of the tool.
+set -eu
 pkg() { dpkg-query -W -f '${Version}' "$1" 2>/dev/null || echo "not installed"; }
 echo "| component | version |"
 echo "|---|---|"

@@ -4,7 +4,7 @@
 # bin/datum (report/judgements/ reads them).  Each block below is one
 # check of a claim the paper makes for a figure; its comment says what it
 # measures.  Usage: sh report/figure-facts.sh > data/figure-facts.dat
-set -e
+set -eu
 DATUM=${BIN:-bin}/datum
 echo "# figure-facts (report/figure-facts.sh)"
 result() { printf '# result %s = %s\n' "$1" "$2"; }

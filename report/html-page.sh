@@ -7,12 +7,10 @@
 # Usage: sh report/html-page.sh TITLE INPUT OUTPUT [CSS]   (CSS: the style
 # sheet's address from the page, report.css unless given)
 # Through a temporary of this process's own, as report/markdown.sh.
+set -eu
 command -v pandoc >/dev/null || { echo "pandoc not installed: no HTML page $3"; exit 0; }
-tmp=$3.tmp.$$
-trap 'rm -f "$tmp"' EXIT
-trap 'exit 129' HUP
-trap 'exit 130' INT
-trap 'exit 143' TERM
+. solvers/temporary.sh
+temporary "$3"
 pandoc -s -t html --toc --toc-depth=2 --shift-heading-level-by=-1 -f markdown-implicit_figures \
     --lua-filter=report/numbers.lua \
     --metadata pagetitle="$1" --css "${4:-report.css}" -o "$tmp" "$2" && mv "$tmp" "$3"

@@ -3,7 +3,7 @@
 # figures (make atlas): its method (the template report/text/atlas-method.md)
 # and what it shows, generated from its tables (report/atlas-findings.awk).
 #   sh report/make-atlas-report.sh PARAMFILE DATADIR FIGUREDIR > report/atlas.md
-set -e
+set -eu
 . report/lookup.sh
 par=$1 dir=$2 figs=$3
 name=$(basename "$dir")

@@ -6,7 +6,7 @@
 # generated tables and data.  This script adds only structure: headings,
 # lists and the tables it computes.
 # Usage: sh report/make-report.sh > report/report.md
-set -e
+set -eu
 . report/lookup.sh
 fill() { "$DATUM" -t "$1"; }
 # The commit the report was built at, not a prerequisite: a commit that
@@ -164,6 +164,8 @@ for c in $CASES; do
     [ "$native" = nm ] && native="nm-$(value "data/$c-numerical.dat" @modes)"
     fits() { awk -v s="$1" -v p="$pub" -v t="$tol" 'BEGIN { d = s - p; if (d < 0) d = -d; print (d <= t ? "yes" : "") }'; }
     for m in data/$c-match.dat data/$c-reading-*-match.dat; do
+        # the readings make lists (READING_DATA), not older ones left in data/
+        [ "$m" = "data/$c-match.dat" ] || case " $READING_DATA " in *" $m "*) ;; *) continue;; esac
         r=$(echo "$m" | sed "s|data/$c-reading-||; s|-match.dat||")
         [ "$m" = "data/$c-match.dat" ] && r="$native (the figures' run)"
         s=$(value "$m" '#sigma')
@@ -176,7 +178,7 @@ for c in $CASES; do
         interval=$(echo "{{ interval($m:#sigma_low, $m:#sigma_high) }}" | "$DATUM" -t -)
         f=$(fits "$s")
         [ -n "$f" ] && echo "$c $r" >> "$judged/fits"
-        printf '| %s | %s | %s | %.6g +- %.2g | %s | %s | %.6f | %s | %s |\n' "$c" "$pub" "$r" \
+        printf '| %s | %s | %s | %.6g +- %.2g | %s | %s | %.8g | %s | %s |\n' "$c" "$pub" "$r" \
             "$(value "$m" '#tau_measured')" "$(value "$m" '#tau_spread')" "$change" "$(energy "$m")" "$s" "$interval" "$f"
     done
     nat=$(awk -v w="$(value "data/$c-numerical.dat" @omega)" -v w1="$(value "data/$c-match.dat" '#omega1_onemode')" 'BEGIN { printf "%.6f", w - 2 * w1 }')

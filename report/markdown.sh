@@ -4,11 +4,9 @@
 # temporary's name is this process's, so that two makes at once never
 # write or remove each other's.
 # Usage: sh report/markdown.sh OUTPUT SCRIPT [ARG...]
+set -eu
 out=$1
 shift
-tmp=$out.tmp.$$
-trap 'rm -f "$tmp"' EXIT
-trap 'exit 129' HUP
-trap 'exit 130' INT
-trap 'exit 143' TERM
+. solvers/temporary.sh
+temporary "$out"
 sh "$@" > "$tmp" && mv "$tmp" "$out"

@@ -42,6 +42,7 @@ REPORT_CONTINUUM = $(if $(filter $(words $(CONTINUUM_DATA)),$(words $(wildcard $
 REPORT_ATLAS = $(if $(wildcard report/atlas.md),report/atlas,report/atlas-quick)
 # The continuum study's models and corrected cases, for its scripts.
 report/report.md: export CASES := $(CASES)
+report/report.md: export READING_DATA := $(READING_DATA)
 report/report.md: export FIGURE_CASES := $(FIGURE_CASES)
 report/report.md: export CONTINUUM_MODELS := $(CONTINUUM_MODELS)
 report/report.md: export CONTINUUM_STATIC_CASES := $(CONTINUUM_STATIC_CASES)
@@ -52,7 +53,8 @@ report/report.md: report/make-report.sh report/lookup.sh report/figures.tsv repo
                   data/figure-facts.dat \
                   $(foreach f,$(FIGURES),figures/$f.png figures/$f.pdf) $(READING_DATA) \
                   $(foreach c,$(CASES),$(call case_data,$c)) $(REPORT_ATLAS).md $(REPORT_ATLAS).html \
-                  report/continuum-section.sh report/continuum-verdict.sh $(REPORT_CONTINUUM)
+                  report/continuum-section.sh report/continuum-verdict.sh $(REPORT_CONTINUUM) \
+                  $(call setting,READINGS) $(call setting,CONTINUUM_MODELS)
 	$(call markdown,report/make-report.sh)
 report/report.html: report/report.md $(HTML_PAGE)
 	$(call html_page,Reproduction report)

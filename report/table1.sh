@@ -1,6 +1,7 @@
 #!/bin/sh
 # Table 1 as Markdown: the paper's model designations and the program and
 # keys that compute each here.  Usage: sh report/table1.sh > report/table1.md
+set -eu
 echo "# Table 1. Model designations"
 echo
 echo "| Model | Description | Here |"

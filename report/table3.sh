@@ -2,7 +2,7 @@
 # Table 3 as Markdown: our frequencies for each case, beside the published
 # values of tests/published.tsv (the one place they are kept).
 # Usage: sh report/table3.sh data/table3-*.dat > report/table3.md
-set -e # a template that cannot be filled fails the table
+set -eu # a template that cannot be filled fails the table
 . report/lookup.sh
 
 echo "# Table 3. Beam frequencies by finite elements and the one-mode equation"

@@ -4,6 +4,7 @@
 # the step's label.  The times are the machine's of the last build, and
 # change from run to run, so they have their own page.
 # Usage: sh report/timings.sh build/steps.log > report/timings.md
+set -eu
 log=$1
 echo "# Run times of the last build"
 echo

@@ -138,6 +138,18 @@ build/settings/%: export SETTING_VALUE = $($*)
 build/settings/%:
 	@mkdir -p $(@D) && printf '%s\n' "$$SETTING_VALUE" > $@.tmp.$$$$ && mv $@.tmp.$$$$ $@
 .PHONY: setting-changed
+# Each setting's type, TYPE.NAME beside its default: what a value given
+# on the command line must be (solvers/settings.awk, run only when one is
+# given), so that a value is refused, with the setting's name and why,
+# before any recipe or stamp uses it.
+given_settings = $(foreach v,$(SETTINGS),$(if $(filter command line environment override,$(origin $v)),$v))
+settings_check = $(if $(given_settings),$(if $(filter error,$(shell awk -f solvers/settings.awk \
+    $(foreach v,$(given_settings),$(call shell_quote,$v=$(TYPE.$v)=$(value $v))))),$(error \
+    the settings above are refused)))
+# Their names and types, for tests/test-settings.sh.
+settings-types:
+	@echo $(foreach v,$(SETTINGS),$v:$(TYPE.$v))
+.PHONY: settings-types
 # Their names, for tests/test-settings.sh.
 settings-names:
 	@echo $(SETTINGS)

@@ -10,7 +10,7 @@
  * refused (a case file holds nothing else), m > 0 (without the mass there
  * is no internal resonance), 0 < s_e (at the clamp phi1'(0) = 0 and the
  * mass is not coupled, eq. 10), a start with motion (s0 != s_e or vt0 !=
- * 0), and mode-count lists that rise.  Results: the start's amplitudes of
+ * 0), and mode-count lists that double.  Results: the start's amplitudes of
  * eq. (19), p10 = s0 - s_e and p20 = vt0 / 2, and omega_1 of eq. (10).
  */
 #include <stdio.h>
@@ -44,10 +44,12 @@ static const char synopsis[] =
     "Checks one case of the analysis (a parameter file of params/cases/,\n"
     "or a user's for `make case`): every key it gives, that it gives no key\n"
     "which no step of a case reads, m > 0, 0 < s_e, a start with motion and\n"
-    "rising mode-count lists.  Writes the case's parameters and the start's\n"
+    "doubling mode-count lists.  Writes the case's parameters and the start's\n"
     "amplitudes p10, p20 (eq. 19) and omega_1 (eq. 10).";
 
-/* A list of mode counts: whole numbers, each above the one before. */
+/* A list of mode counts: whole numbers, each twice the one before, at
+ * least four (the continuum study extrapolates over the last three and
+ * checks the triple before: data/continuum.sh). */
 static void check_modes(const struct params *p, const char *key)
 {
     if (!par_has(p, key))
@@ -57,10 +59,12 @@ static void check_modes(const struct params *p, const char *key)
     for (int i = 0; i < k; i++) {
         if (n[i] != (double)(long)n[i])
             par_die(p, key, "%g is not a whole number of modes", n[i]);
-        if (i > 0 && n[i] <= n[i - 1])
-            par_die(p, key, "%g after %g: mode counts must rise", n[i],
-                    n[i - 1]);
+        if (i > 0 && n[i] != 2 * n[i - 1])
+            par_die(p, key, "%g after %g: each count must be twice the one "
+                            "before", n[i], n[i - 1]);
     }
+    if (k < 4)
+        par_die(p, key, "fewer than four mode counts");
 }
 
 int main(int argc, char **argv)

@@ -7,8 +7,19 @@
 # "LABEL TARGET SECONDS" to STEP_LOG, build/steps.log unless set (the
 # report's run times, make bench-pipeline's stage split).
 # Usage: sh solvers/step.sh LABEL TARGET COMMAND [ARG...]
+set -eu
 label=$1 target=$2
 shift 2
+# A temporary of TARGET that no process has open and whose writer (the
+# PID of an OUTPUT.tmp.PID) is gone is what a killed step left (kill -9
+# runs no trap): removed, never taken for a result.
+for t in "$target".tmp.*; do
+    [ -e "$t" ] || continue
+    pid=${t##*.}
+    case $pid in *[!0-9]*) ;; *) ! kill -0 "$pid" 2>/dev/null || continue;; esac
+    abs=$(readlink -f "$t")
+    find /proc/[0-9]*/fd -lname "$abs" 2>/dev/null | grep -q . || rm -f "$t"
+done
 start=$(date +%s.%N)
 mkdir -p "$(dirname "$target")" && "$@"
 status=$?
@@ -24,7 +35,7 @@ if [ $status -ne 0 ]; then
     exit $status
 fi
 count=
-if [ -n "$PROGRESS_FILE" ] && [ -n "$PROGRESS_TOTAL" ] && [ "$PROGRESS_TOTAL" -gt 1 ]; then
+if [ -n "${PROGRESS_FILE:-}" ] && [ -n "${PROGRESS_TOTAL:-}" ] && [ "${PROGRESS_TOTAL:-0}" -gt 1 ]; then
     k=$(flock "$PROGRESS_FILE" sh -c 'echo >> "$1" && wc -l < "$1"' sh "$PROGRESS_FILE" 2>/dev/null) &&
         count=$(printf '[%*d/%d] ' ${#PROGRESS_TOTAL} "$k" "$PROGRESS_TOTAL")
 fi

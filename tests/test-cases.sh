@@ -7,8 +7,8 @@
 #  - `make -n figures report` in a new user's tree spawns at most
 #    PARSE_PROCESSES processes (strace), none of them per case or figure;
 #  - each class of bad case (a key unknown, of another program or missing,
-#    m <= 0, s_e or s0 off the beam, a start without motion, a falling mode
-#    list, a name that is no plain word or is a registry case's, a file
+#    m <= 0, s_e or s0 off the beam, a start without motion, a mode list
+#    that does not double or is short, a name that is no plain word or is a registry case's, a file
 #    that is no case's, a key only the registry may give) exits 2 with
 #    the file, line and key where there is one, and writes nothing in
 #    data/, figures/ or report/;
@@ -79,7 +79,10 @@ bad se-off-beam "se-off-beam.par:2: key 'se' = '1.5'" "$(echo "$good" | sed 's/s
 bad s0-off-beam "s0-off-beam.par:3: key 's0' = '1.2'" "$(echo "$good" | sed 's/s0 = 0.50001/s0 = 1.2/')"
 bad s0-below "s0-below.par:3: key 's0' = '-0.1'" "$(echo "$good" | sed 's/s0 = 0.50001/s0 = -0.1/')"
 bad no-motion "no-motion.par:4: key 'vt0' = '0': with s0 = s_e the start has no motion" 'm = 1\nse = 0.5\ns0 = 0.5\nvt0 = 0\nmodel = nm1\nt_end = 100\n'
-bad modes-falling "modes-falling.par:8: key 'continuum_modes' = '4 2': 2 after 4: mode counts must rise" "${good}continuum_modes = 4 2\n"
+bad modes-falling "modes-falling.par:8: key 'continuum_modes' = '8 4 2 1': 4 after 8: each count must be twice" "${good}continuum_modes = 8 4 2 1\n"
+bad modes-repeated "modes-repeated.par:8: key 'continuum_modes' = '1 2 4 4 8': 4 after 4: each count must be twice" "${good}continuum_modes = 1 2 4 4 8\n"
+bad modes-gap "modes-gap.par:8: key 'continuum_modes' = '1 4 8 16': 4 after 1: each count must be twice" "${good}continuum_modes = 1 4 8 16\n"
+bad modes-few "modes-few.par:8: key 'continuum_static' = '4 8': fewer than four" "${good}continuum_static = 4 8\n"
 bad modes-fraction "modes-fraction.par:8: key 'continuum_modes' = '2.5': 2.5 is not a whole number" "${good}continuum_modes = 2.5\n"
 bad key-twice "key-twice.par:8: key 'm': given twice" "${good}m = 2\n"
 bad figures-key "figures-key.par:8: key 'figures': only a case of the registry" "${good}figures = fig14\n"
@@ -91,7 +94,7 @@ bad registry-name "$first.par: named like the case $first of the registry \\(par
 printf "$good" > "$dir/bad/case.txt"
 bad not-par "case.txt: a case's file is NAME.par" -- case CASE="$dir/bad/case.txt"
 bad two-words "CASE 'a b': a case's name or file is one word" -- case "CASE=a b"
-bad quote "CASE 'it's': a case's name or file is one word" -- case "CASE=it's"
+bad quote "CASE holds ''': what is given to make is data" -- case "CASE=it's"
 bad no-such-name "CASE 'nosuch': no case of that name in params/cases/" -- case CASE=nosuch
 bad escapes "CASE '../$first': no such file" -- case CASE="../$first"
 bad directory "a directory, not a case's file" -- case CASE="$dir/bad"
@@ -136,3 +139,18 @@ done
     pass "the case's page, figures and data are written, the page shows its figures" || fail "missing:$missing"
 others=$(cd "$t" && find data figures report -newer "$dir/marker" -type f | grep -v -E '^(data/beam4-[a-z-]+\.dat|figures/cases/beam4-(mass|tip)\.(png|pdf)|report/cases/beam4\.(md|html))$' | head -n 5 | paste -sd ' ')
 [ -z "$others" ] && pass "make case wrote no file but the case's own" || fail "make case wrote others: $others"
+
+# The page's check that the matched perturbation solution moves the energy
+# as the run does (report/lookup.sh amplitudes_agree), on made-up envelopes:
+# within half of each largest amplitude, yes; a mass or a tip amplitude
+# off by more, no.
+mkdir -p "$dir/amp/data"
+printf '# galerkin-integrate sources:0\n# se = 0.5  (made up)\nt s tip\n0 0.5 0\n' > "$dir/amp/data/x-numerical.dat"
+printf '# envelope\nt s_min s_max tip_min tip_max\n1 0.45 0.55 -0.1 0.1\n2 0.49 0.51 -0.01 0.01\n' > "$dir/amp/data/x-numerical-envelope.dat"
+for want in "yes 0.04 0.09" "no 0.02 0.1" "no 0.05 0.0001" "no 0.08 0.1"; do
+    set -- $want
+    printf '# envelope\nt s1_min s1_max tip_min tip_max\n1 -%s %s -%s %s\n' "$2" "$2" "$3" "$3" > "$dir/amp/data/x-perturbation-envelope.dat"
+    got=$(cd "$dir/amp" && BIN=$OLDPWD/$BIN sh -c '. "$0"; amplitudes_agree x' "$OLDPWD/report/lookup.sh")
+    [ "$got" = "$1" ] && pass "amplitudes agree with a mass amplitude $2 and a tip amplitude $3 against 0.05 and 0.1: $got" ||
+        fail "amplitudes_agree with $2, $3 against 0.05, 0.1: $got, want $1"
+done

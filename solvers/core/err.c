@@ -46,6 +46,15 @@ void err_set_program(const char *name)
     signal(SIGHUP, on_signal);
     signal(SIGPIPE, on_signal);
     signal(SIGQUIT, on_signal);
+    /* and every other signal whose default is to end the process, where
+     * nobody else handles it (libFuzzer times its runs with SIGALRM) */
+    static const int ending[] = {SIGALRM, SIGUSR1,   SIGUSR2, SIGXCPU,
+                                 SIGXFSZ, SIGVTALRM, SIGPROF};
+    for (size_t i = 0; i < sizeof ending / sizeof ending[0]; i++) {
+        struct sigaction now;
+        if (sigaction(ending[i], NULL, &now) == 0 && now.sa_handler == SIG_DFL)
+            signal(ending[i], on_signal);
+    }
 }
 
 const char *err_program(void) { return program; }
