@@ -51,7 +51,11 @@ int main(int argc, char **argv)
         if (strlen(name) > NAME_MAX_LEN)
             par_die(p, "columns", "a column name longer than %d characters",
                     NAME_MAX_LEN);
-        col[nc++] = table_column(t, name);
+        int c = table_column(t, name);
+        for (int i = 0; i < nc; i++)
+            if (col[i] == c)
+                par_die(p, "columns", "column '%s' named twice", name);
+        col[nc++] = c;
         size_t used = strlen(header);
         snprintf(header + used, sizeof header - used, " %s_min %s_max", name,
                  name);

@@ -2,7 +2,7 @@
 
 # C unit tests (tests/NAME.c) and shell tests (tests/NAME.sh), in run order.
 C_TESTS = test-modes test-frequencies test-perturb test-galerkin test-spectrum \
-          test-beats test-out
+          test-beats test-out test-lists
 FUZZERS = fuzz-params fuzz-table
 SH_TESTS = test-datum test-report-text test-checks test-params test-tables test-outputs test-stft \
            test-sigma-match test-envelope test-atlas test-continuum test-robust test-repeat test-make test-settings test-inputs test-scripts

@@ -5,7 +5,8 @@
 #  - no case's name is typed outside the registry (make, scripts, figures,
 #    tests, sources): each is read from params/cases/;
 #  - `make -n figures report` in a new user's tree spawns at most
-#    PARSE_PROCESSES processes (strace), none of them per case or figure;
+#    PARSE_PROCESSES processes (strace), none of them per case or figure,
+#    and writes nothing;
 #  - each class of bad case (a key unknown, of another program or missing,
 #    m <= 0, s_e or s0 off the beam, a start without motion, a mode list
 #    that does not double or is short, a name that is no plain word or is a registry case's, a file
@@ -35,8 +36,13 @@ done
 # process but make itself is the parse's.
 clean_tree "$dir/tree" || { fail "could not make a clean tree"; exit 1; }
 if command -v strace >/dev/null; then
+    touch "$dir/trace.start"
+    sleep 0.01
     (cd "$dir/tree" && strace -f -qq -e trace=execve -o "$dir/trace" env -u MAKEFLAGS -u MAKELEVEL make -n figures report) \
         > "$dir/dry" 2>&1
+    written=$(cd "$dir/tree" && find . -newer "$dir/trace.start" -type f ! -path './build/sundials/*' | head -n 3 | paste -sd ' ')
+    [ -z "$written" ] && pass "make -n figures report in a clean tree writes nothing (no source id, stamp or progress file)" ||
+        fail "make -n figures report in a clean tree wrote: $written"
     n=$(grep -c 'execve(' "$dir/trace")
     n=$((n - 2)) # env and make
     [ "$n" -le $PARSE_PROCESSES ] && pass "make -n figures report in a clean tree: $n processes as make parses (at most $PARSE_PROCESSES)" ||
@@ -79,8 +85,8 @@ bad se-off-beam "se-off-beam.par:2: key 'se' = '1.5'" "$(echo "$good" | sed 's/s
 bad s0-off-beam "s0-off-beam.par:3: key 's0' = '1.2'" "$(echo "$good" | sed 's/s0 = 0.50001/s0 = 1.2/')"
 bad s0-below "s0-below.par:3: key 's0' = '-0.1'" "$(echo "$good" | sed 's/s0 = 0.50001/s0 = -0.1/')"
 bad no-motion "no-motion.par:4: key 'vt0' = '0': with s0 = s_e the start has no motion" 'm = 1\nse = 0.5\ns0 = 0.5\nvt0 = 0\nmodel = nm1\nt_end = 100\n'
-bad modes-falling "modes-falling.par:8: key 'continuum_modes' = '8 4 2 1': 4 after 8: each count must be twice" "${good}continuum_modes = 8 4 2 1\n"
-bad modes-repeated "modes-repeated.par:8: key 'continuum_modes' = '1 2 4 4 8': 4 after 4: each count must be twice" "${good}continuum_modes = 1 2 4 4 8\n"
+bad modes-falling "modes-falling.par:8: key 'continuum_modes' = '8 4 2 1': 4 after 8: each item must exceed the one before" "${good}continuum_modes = 8 4 2 1\n"
+bad modes-repeated "modes-repeated.par:8: key 'continuum_modes' = '1 2 4 4 8': 4 given twice" "${good}continuum_modes = 1 2 4 4 8\n"
 bad modes-gap "modes-gap.par:8: key 'continuum_modes' = '1 4 8 16': 4 after 1: each count must be twice" "${good}continuum_modes = 1 4 8 16\n"
 bad modes-few "modes-few.par:8: key 'continuum_static' = '4 8': fewer than four" "${good}continuum_static = 4 8\n"
 bad modes-fraction "modes-fraction.par:8: key 'continuum_modes' = '2.5': 2.5 is not a whole number" "${good}continuum_modes = 2.5\n"

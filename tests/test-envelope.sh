@@ -36,3 +36,6 @@ grep -q "^# of $dir/h.dat" "$dir/e.dat" && echo "PASS envelope: the header names
 "$BIN/envelope" -o "$dir/o" in="$dir/h.dat" columns="x nosuch" 2>"$dir/err"; rc=$?
 [ $rc -eq 2 ] && grep -q "no column 'nosuch'" "$dir/err" && [ ! -e "$dir/o" ] &&
     echo "PASS envelope: an unknown column refused" || echo "FAIL envelope unknown column: $rc $(cat "$dir/err")"
+"$BIN/envelope" -o "$dir/o" in="$dir/h.dat" columns="x x" 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "column 'x' named twice" "$dir/err" && [ ! -e "$dir/o" ] &&
+    echo "PASS envelope: a column named twice refused" || echo "FAIL envelope column twice: $rc $(cat "$dir/err")"

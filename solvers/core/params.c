@@ -32,11 +32,23 @@ static struct entry *entry_of(const struct params *p, const char *key)
     return (struct entry *)&p->e[d - vocabulary];
 }
 
+/* A list: numbers separated by commas or blanks, with no empty item
+ * (",," or a comma at an end). */
 static const char *parse_list(struct entry *e, const char *text)
 {
     e->nlist = 0;
     free(e->list);
     e->list = NULL;
+    for (const char *c = text; *c; c++)
+        if (*c == ',') {
+            const char *b = c, *a = c + 1;
+            while (b > text && isspace((unsigned char)b[-1]))
+                b--;
+            while (isspace((unsigned char)*a))
+                a++;
+            if (b == text || *a == ',' || *a == '\0')
+                return "an empty item in the list";
+        }
     char *copy = xstrdup(text);
     const char *why = NULL;
     for (char *tok = strtok(copy, " \t,"); tok; tok = strtok(NULL, " \t,")) {
@@ -50,6 +62,31 @@ static const char *parse_list(struct entry *e, const char *text)
     if (!why && e->nlist == 0)
         why = "empty list";
     return why;
+}
+
+/* Each item of a list above the one before and apart from it at the
+ * precision the outputs name a value by (%g: an atlas point's or a sweep
+ * block's name), so that no two items alias. */
+static const char *list_order(const struct entry *e, char *buf, size_t n)
+{
+    for (int i = 1; i < e->nlist; i++) {
+        double last = e->list[i - 1], v = e->list[i];
+        char was[32], is[32];
+        snprintf(was, sizeof was, "%g", last);
+        snprintf(is, sizeof is, "%g", v);
+        if (v == last)
+            snprintf(buf, n, "%s given twice", is);
+        else if (!(v > last))
+            snprintf(buf, n, "%.17g after %.17g: each item must exceed the "
+                     "one before", v, last);
+        else if (strcmp(was, is) == 0)
+            snprintf(buf, n, "%.17g after %.17g: the same value at the "
+                     "precision outputs name it (%s)", v, last, is);
+        else
+            continue;
+        return buf;
+    }
+    return NULL;
 }
 
 /* Parses and checks text into e; returns the reason it is bad, or NULL. */
@@ -79,6 +116,8 @@ static const char *set_value(struct entry *e, const char *text, char *buf,
         if (!(why = parse_list(e, text)))
             for (int i = 0; i < e->nlist && !why; i++)
                 why = value_in_range(d, e->list[i], buf, n);
+        if (!why)
+            why = list_order(e, buf, n);
         break;
     }
     if (why)
