@@ -53,6 +53,7 @@ include solvers/deps.mk
 include data/cases.mk
 include data/readings.mk
 include data/continuum.mk
+include data/case.mk
 include figures/figures.mk
 include report/report.mk
 include data/atlas.mk

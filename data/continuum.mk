@@ -86,7 +86,8 @@ data/continuum/%.dat: data/continuum.sh $(BIN)/datum $$(foreach r,$$(call table_
 CONTINUUM_DATA = $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),data/continuum/$c-$m.dat)) \
     $(foreach c,$(CONTINUUM_STATIC_CASES),$(foreach m,$(CONTINUUM_MODELS),data/continuum/$c-$m-static.dat))
 
-continuum_plot = $(call step,PLOT,sh figures/plot.sh $1 $@ figures/continuum.gp case=$*)
+continuum_plot = $(call step,PLOT,sh figures/plot.sh $1 $@ figures/continuum.gp case=$* \
+    has_published=$(if $(call case_fact,$*,published),1,0))
 # A case's figure draws its corrected series where it has one.
 continuum_figure_data = figures/continuum.gp figures/style.gp tests/published.tsv $(BIN)/datum \
     $(foreach m,$(CONTINUUM_MODELS),data/continuum/$1-$m.dat $(if $(call static_modes,$1),data/continuum/$1-$m-static.dat))

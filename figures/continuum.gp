@@ -39,7 +39,10 @@ modes_last = real(system(sprintf("bin/datum '%s' N last", table(1))))
 # The published sigma and its printed tolerance (tests/published.tsv).
 published(column) = real(system(sprintf("bin/datum tests/published.tsv %s 'file=data/%s-match.dat&column=#sigma&row=-'", \
     column, case)))
-P = published("published"); P_tol = published("tolerance")
+# (none for a case that tests/published.tsv does not list: has_published,
+# from make, is 0; its curves are drawn alone)
+has_published = int(has_published)
+P = has_published ? published("published") : NaN; P_tol = has_published ? published("tolerance") : 0
 
 set multiplot layout 3, 1 title "Continuum limit, ".case.": against the number of modes"
 set lmargin 13
@@ -68,7 +71,7 @@ set label 1 "(b)"
 plot for [i = 1:3] table(i) using "N":"sigma" with linespoints lw 1.5 pt point(i) ps size(i) lc rgb ramp(i, 3) \
          title word(models, i), \
      for [i = 1:3] S[i] with lines dt 2 lc rgb ramp(i, 3) title limit_title(i), \
-     P with lines lw 2 lc rgb "#7a7a7a" title (one_mode ? "published (NM1)" : "published"), \
+     P with lines lw 2 lc rgb "#7a7a7a" title (has_published ? (one_mode ? "published (NM1)" : "published") : ""), \
      P - P_tol with lines dt 3 lc rgb "#7a7a7a", P + P_tol with lines dt 3 lc rgb "#7a7a7a", \
      @paper_line NaN notitle
 

@@ -160,3 +160,18 @@ for want in "yes 0.04 0.09" "no 0.02 0.1" "no 0.05 0.0001" "no 0.08 0.1"; do
     [ "$got" = "$1" ] && pass "amplitudes agree with a mass amplitude $2 and a tip amplitude $3 against 0.05 and 0.1: $got" ||
         fail "amplitudes_agree with $2, $3 against 0.05, 0.1: $got, want $1"
 done
+
+# The optional studies of make case are its goals (a list read before the
+# rules that define it would leave them out, or make them intermediate
+# files, removed once made): READINGS=... lists those readings' matches,
+# CONTINUUM=1 the case's continuum tables and figure.
+(cd "$t" && user_make -n case CASE="$dir/beam4.par" READINGS='nm-1 lagrangian-2' CONTINUUM=1) > "$dir/optional" 2>&1
+missing=
+for f in data/beam4-reading-nm-1-match.dat data/beam4-reading-lagrangian-2-match.dat data/continuum/beam4-nm.dat \
+         data/continuum/beam4-arclength.dat figures/continuum/beam4.png; do
+    grep -q " $f " "$dir/optional" || grep -q " $f\$" "$dir/optional" || missing="$missing $f"
+done
+(cd "$t" && user_make -pn case-goals CASE="$dir/beam4.par" CONTINUUM=1 2>/dev/null) |
+    grep -A3 '^data/continuum/beam4-nm.dat:' | grep -q 'intermediate' && missing="$missing (the tables are intermediate)"
+[ -z "$missing" ] && pass "make case READINGS=... CONTINUUM=1 makes those readings and the continuum study, and keeps them" ||
+    fail "make case READINGS=... CONTINUUM=1 leaves out:$missing"
