@@ -56,7 +56,8 @@ report/report.md: report/make-report.sh report/lookup.sh report/figures.tsv repo
                   report/continuum-section.sh report/continuum-verdict.sh $(REPORT_CONTINUUM) \
                   $(call setting,READINGS) $(call setting,CONTINUUM_MODELS)
 	$(call markdown,report/make-report.sh)
-report/report.html: report/report.md $(HTML_PAGE)
+# The page links each case's page, which it therefore needs.
+report/report.html: report/report.md $(HTML_PAGE) $(foreach c,$(CASES),report/cases/$c.html)
 	$(call html_page,Reproduction report)
 # The run times of the steps up to the report: after it, and not an input
 # of it, since they change from run to run.
