@@ -3,6 +3,9 @@
 # READINGS=... (given on the command line) adds those candidate readings,
 # CONTINUUM=1 its continuum study.  Included after the readings and the
 # continuum study, whose lists its goals name as make reads them.
+ifneq ($(filter-out 1,$(CONTINUUM)),)
+$(error CONTINUUM '$(CONTINUUM)': 1 adds the case's continuum study to make case, nothing else does)
+endif
 case_pngs = $(filter %.png,$(call case_figures,$1))
 case_readings = $(if $(filter command line,$(origin READINGS)),$(foreach r,$(call readings_of,$1),data/$1-reading-$r-match.dat))
 case_continuum = $(if $(filter 1,$(CONTINUUM)),$(foreach m,$(CONTINUUM_MODELS),data/continuum/$1-$m.dat \

@@ -146,9 +146,9 @@ data/%-eq41-envelope.dat: $$(call case_par,$$*) data/runs/%-eq41.dat $(BIN)/enve
 # and the closed-form summaries (tau_b, amplitudes) at both.
 published_sigma = $(BIN)/perturb-elliptic -q -o $@ $< $1 \
     sigma=$$($(BIN)/datum tests/published.tsv published 'file=data/$*-match.dat&column=\#sigma')
-data/runs/%-published.dat: $$(call case_par,$$*) tests/published.tsv $(BIN)/perturb-elliptic $(BIN)/datum
+data/runs/%-published.dat: $$(call case_par,$$*) tests/published.tsv $(BIN)/perturb-elliptic $(BIN)/datum | data/%-case.dat
 	$(call step,PM1,$(call published_sigma,run=history))
-data/%-published-summary.dat: $$(call case_par,$$*) tests/published.tsv $(BIN)/perturb-elliptic $(BIN)/datum
+data/%-published-summary.dat: $$(call case_par,$$*) tests/published.tsv $(BIN)/perturb-elliptic $(BIN)/datum | data/%-case.dat
 	$(call step,PM1,$(call published_sigma,run=summary))
 data/%-matched-summary.dat: $$(call case_par,$$*) data/%-match.dat $(BIN)/perturb-elliptic $(BIN)/datum
 	$(call perturbation,run=summary)

@@ -10,7 +10,8 @@
  * refused (a case file holds nothing else), m > 0 (without the mass there
  * is no internal resonance), 0 < s_e (at the clamp phi1'(0) = 0 and the
  * mass is not coupled, eq. 10), a start with motion (s0 != s_e or vt0 !=
- * 0), and mode-count lists that double.  Results: the start's amplitudes of
+ * 0), omega or omega_from (one of the two), and mode-count lists that
+ * double.  Results: the start's amplitudes of
  * eq. (19), p10 = s0 - s_e and p20 = vt0 / 2, and omega_1 of eq. (10).
  */
 #include <stdio.h>
@@ -84,6 +85,12 @@ int main(int argc, char **argv)
         par_die(p, "vt0", "with s0 = s_e the start has no motion");
     if (strcmp(par_word(p, "model"), "nm1") != 0 && !par_has(p, "modes"))
         par_die_missing(p, "modes", "the number of modes of the model");
+    /* galerkin-integrate's rule, checked before any run: the excitation
+     * frequency given, or how to derive it, not both */
+    if (!par_has(p, "omega") && !par_has(p, "omega_from"))
+        par_die_missing(p, "omega", "or omega_from, to derive it");
+    if (par_has(p, "omega") && par_has(p, "omega_from"))
+        par_die(p, "omega", "given with omega_from: give one of the two");
     check_modes(p, "continuum_modes");
     check_modes(p, "continuum_static");
 

@@ -53,7 +53,7 @@ fi
 
 # Bad cases, in this tree (built): each refused, nothing written.
 mkdir -p "$dir/bad"
-good='m = 1.0\nse = 0.5\ns0 = 0.50001\nvt0 = 0.1\nmodel = nm\nmodes = 2\nt_end = 100\n'
+good='m = 1.0\nse = 0.5\ns0 = 0.50001\nvt0 = 0.1\nmodel = nm\nmodes = 2\nt_end = 100\nomega_from = fem\n'
 bad() { # NAME REGEX CASE-FILE-TEXT (printf format), or NAME REGEX -- MAKE ARGS
     name=$1 pattern=$2; shift 2
     touch "$dir/marker"
@@ -74,24 +74,26 @@ bad() { # NAME REGEX CASE-FILE-TEXT (printf format), or NAME REGEX -- MAKE ARGS
         fail "bad case $name: status $rc, written: '$written', output: $(tail -n 3 "$dir/out")"
     fi
 }
-bad unknown-key "unknown-key.par:8: key 'colour': unknown key" "${good}colour = red\n"
-bad other-programs-key "other-programs-key.par:8: key 'in': no step of a case reads it" "${good}in = x.dat\n"
-bad missing-m "missing-m.par: required key 'm' .*is missing" 'se = 0.5\ns0 = 0.50001\nvt0 = 0.1\nmodel = nm1\nt_end = 100\n'
-bad missing-modes "missing-modes.par: required key 'modes' is missing" 'm = 1\nse = 0.5\ns0 = 0.50001\nvt0 = 0.1\nmodel = nm\nt_end = 100\n'
+bad unknown-key "unknown-key.par:9: key 'colour': unknown key" "${good}colour = red\n"
+bad other-programs-key "other-programs-key.par:9: key 'in': no step of a case reads it" "${good}in = x.dat\n"
+bad missing-m "missing-m.par: required key 'm' .*is missing" 'se = 0.5\ns0 = 0.50001\nvt0 = 0.1\nmodel = nm1\nt_end = 100\nomega_from = onemode\n'
+bad missing-modes "missing-modes.par: required key 'modes' is missing" 'm = 1\nse = 0.5\ns0 = 0.50001\nvt0 = 0.1\nmodel = nm\nt_end = 100\nomega_from = fem\n'
+bad missing-omega "missing-omega.par: required key 'omega' is missing \\(or omega_from" 'm = 1\nse = 0.5\ns0 = 0.50001\nvt0 = 0.1\nmodel = nm1\nt_end = 100\n'
+bad two-omegas "two-omegas.par:9: key 'omega' = '5.8': given with omega_from" "${good}omega = 5.8\n"
 bad m-zero "m-zero.par:1: key 'm' = '0': a case needs the mass" "$(echo "$good" | sed 's/m = 1.0/m = 0/')"
 bad m-negative "m-negative.par:1: key 'm' = '-1'" "$(echo "$good" | sed 's/m = 1.0/m = -1/')"
 bad se-at-clamp "se-at-clamp.par:2: key 'se' = '0': .*must be positive" "$(echo "$good" | sed 's/se = 0.5/se = 0/')"
 bad se-off-beam "se-off-beam.par:2: key 'se' = '1.5'" "$(echo "$good" | sed 's/se = 0.5/se = 1.5/')"
 bad s0-off-beam "s0-off-beam.par:3: key 's0' = '1.2'" "$(echo "$good" | sed 's/s0 = 0.50001/s0 = 1.2/')"
 bad s0-below "s0-below.par:3: key 's0' = '-0.1'" "$(echo "$good" | sed 's/s0 = 0.50001/s0 = -0.1/')"
-bad no-motion "no-motion.par:4: key 'vt0' = '0': with s0 = s_e the start has no motion" 'm = 1\nse = 0.5\ns0 = 0.5\nvt0 = 0\nmodel = nm1\nt_end = 100\n'
-bad modes-falling "modes-falling.par:8: key 'continuum_modes' = '8 4 2 1': 4 after 8: each item must exceed the one before" "${good}continuum_modes = 8 4 2 1\n"
-bad modes-repeated "modes-repeated.par:8: key 'continuum_modes' = '1 2 4 4 8': 4 given twice" "${good}continuum_modes = 1 2 4 4 8\n"
-bad modes-gap "modes-gap.par:8: key 'continuum_modes' = '1 4 8 16': 4 after 1: each count must be twice" "${good}continuum_modes = 1 4 8 16\n"
-bad modes-few "modes-few.par:8: key 'continuum_static' = '4 8': fewer than four" "${good}continuum_static = 4 8\n"
-bad modes-fraction "modes-fraction.par:8: key 'continuum_modes' = '2.5': 2.5 is not a whole number" "${good}continuum_modes = 2.5\n"
-bad key-twice "key-twice.par:8: key 'm': given twice" "${good}m = 2\n"
-bad figures-key "figures-key.par:8: key 'figures': only a case of the registry" "${good}figures = fig14\n"
+bad no-motion "no-motion.par:4: key 'vt0' = '0': with s0 = s_e the start has no motion" 'm = 1\nse = 0.5\ns0 = 0.5\nvt0 = 0\nmodel = nm1\nt_end = 100\nomega_from = onemode\n'
+bad modes-falling "modes-falling.par:9: key 'continuum_modes' = '8 4 2 1': 4 after 8: each item must exceed the one before" "${good}continuum_modes = 8 4 2 1\n"
+bad modes-repeated "modes-repeated.par:9: key 'continuum_modes' = '1 2 4 4 8': 4 given twice" "${good}continuum_modes = 1 2 4 4 8\n"
+bad modes-gap "modes-gap.par:9: key 'continuum_modes' = '1 4 8 16': 4 after 1: each count must be twice" "${good}continuum_modes = 1 4 8 16\n"
+bad modes-few "modes-few.par:9: key 'continuum_static' = '4 8': fewer than four" "${good}continuum_static = 4 8\n"
+bad modes-fraction "modes-fraction.par:9: key 'continuum_modes' = '2.5': 2.5 is not a whole number" "${good}continuum_modes = 2.5\n"
+bad key-twice "key-twice.par:9: key 'm': given twice" "${good}m = 2\n"
+bad figures-key "figures-key.par:9: key 'figures': only a case of the registry" "${good}figures = fig14\n"
 printf "$good" > "$dir/bad/has.dot.par"
 bad not-a-word "has.dot.par: a case's file is NAME.par" -- case CASE="$dir/bad/has.dot.par"
 first=$(echo "$cases" | head -n 1)
@@ -105,6 +107,7 @@ bad no-such-name "CASE 'nosuch': no case of that name in params/cases/" -- case 
 bad escapes "CASE '../$first': no such file" -- case CASE="../$first"
 bad directory "a directory, not a case's file" -- case CASE="$dir/bad"
 bad no-case "make case: which case\\?" -- case
+bad continuum-word "CONTINUUM 'yes': 1 adds" -- case CASE="$first" CONTINUUM=yes
 
 # A case of our own, from a clean tree: beam-started, four modes.
 cat > "$dir/beam4.par" <<'EOT'
