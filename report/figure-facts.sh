@@ -5,7 +5,7 @@
 # check of a claim the paper makes for a figure; its comment says what it
 # measures.  Usage: sh report/figure-facts.sh > data/figure-facts.dat
 set -eu
-DATUM=${BIN:-bin}/datum
+. report/lookup.sh
 echo "# figure-facts (report/figure-facts.sh)"
 result() { printf '# result %s = %s\n' "$1" "$2"; }
 
@@ -137,8 +137,7 @@ tail -n +2 report/figures.tsv | while IFS='	' read -r fig inputs caption; do
         *-psd-tip.dat) part=tip parity=1;;
         *) continue;;
         esac
-        c=
-        for fc in $FIGURE_CASES; do [ "${fc%%=*}" != "$fig" ] || c=${fc#*=}; done
+        c=$(case_of_figure "$fig")
         [ -n "$c" ] || { echo "report/figure-facts.sh: $fig: no case draws it (FIGURE_CASES)" >&2; exit 1; }
         lines "data/$c-psd-$part.dat" "$c" "$parity" "$fig"
     done

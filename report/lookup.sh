@@ -14,6 +14,9 @@ figure_numbers() {
     value "data/$1-case.dat" @figures |
         awk -v sep="$2" '{ for (i = 1; i <= NF; i++) { n = $i; sub(/^fig0*/, "", n); printf "%s%s", (i > 1 ? sep : ""), n } }'
 }
+# case_of_figure FIGURE: the case a figure of the paper draws, from make's
+# FIGURE_CASES (FIGURE=CASE ...); nothing for a figure of no case.
+case_of_figure() { for fc in $FIGURE_CASES; do [ "${fc%%=*}" != "$1" ] || echo "${fc#*=}"; done; }
 # amplitudes CASE: the largest amplitudes of the mass (s - s_e) and of the
 # tip over the run, in the numerical history and in the perturbation
 # solution at the matched sigma, from the envelopes that panel (a) of the

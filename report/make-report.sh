@@ -39,8 +39,7 @@ echo
 judged=$(mktemp -d)
 trap 'rm -rf "$judged"' EXIT
 # The cases (CASES, the registry's) and the one each figure draws
-# (FIGURE_CASES, FIGURE=CASE ...), from make.
-case_of_figure() { for fc in $FIGURE_CASES; do [ "${fc%%=*}" != "$1" ] || echo "${fc#*=}"; done; }
+# (FIGURE_CASES, FIGURE=CASE ..., lookup.sh's case_of_figure), from make.
 # A figure of a case (each is in the continuum study) also has its verdict
 # restated against the limit.
 rows report/figures.tsv | while IFS=$us read -r fig inputs caption; do

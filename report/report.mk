@@ -29,7 +29,7 @@ SPECTRUM_FIGURES = $(foreach f,$(FIGURES),$(if $(filter %-psd-mass.dat %-psd-tip
 FIGURE_FACTS_DATA = $(foreach f,sigma-beam sigma-mass se-beam se-mass,data/pm1-$f.dat) \
     $(foreach f,$(SPECTRUM_FIGURES),$(filter %-psd-mass.dat %-psd-tip.dat %-numerical.dat,$(call figure_inputs,$f)))
 data/figure-facts.dat: export FIGURE_CASES := $(FIGURE_CASES)
-data/figure-facts.dat: report/figure-facts.sh report/figures.tsv $(BIN)/datum $(FIGURE_FACTS_DATA)
+data/figure-facts.dat: report/figure-facts.sh report/lookup.sh report/figures.tsv $(BIN)/datum $(FIGURE_FACTS_DATA)
 	$(call markdown,report/figure-facts.sh)
 
 # The continuum study where make continuum has built it (all of its

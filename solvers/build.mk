@@ -74,12 +74,17 @@ endif
 # reaches; nothing is written as the Makefile is read.  The flags' stamp
 # is out of date when its text differs from the flags (read without a
 # process); an id, when a source it hashes is newer.
-# $(call same_text,A,B): whether A and B are the same text.
+# A value's stamp: $(call stamp_stale,STAMP,VALUE) is a prerequisite that
+# makes STAMP out of date where it does not hold VALUE (read without a
+# process), and write_stamp its recipe, the value in SETTING_VALUE.
 same_text = $(and $(findstring x$1,x$2),$(findstring x$2,x$1))
+stamp_stale = $(if $(call same_text,$(file <$1),$2),,setting-changed)
+write_stamp = @mkdir -p $(@D) && printf '%s\n' "$$SETTING_VALUE" > $@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+.PHONY: setting-changed
 BUILD_FLAGS = $(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) $(LDLIBS_CORE)
 $(BUILD)/flags.stamp: export SETTING_VALUE = $(BUILD_FLAGS)
-$(BUILD)/flags.stamp: $(if $(call same_text,$(file <$(BUILD)/flags.stamp),$(BUILD_FLAGS)),,setting-changed)
-	@mkdir -p $(@D) && printf '%s\n' "$$SETTING_VALUE" > $@.tmp.$$$$ && mv $@.tmp.$$$$ $@
+$(BUILD)/flags.stamp: $(call stamp_stale,$(BUILD)/flags.stamp,$(BUILD_FLAGS))
+	$(write_stamp)
 CORE_SOURCES = $(wildcard solvers/core/*.c solvers/core/*.h)
 own_sources = $(if $(filter tests,$1),$(wildcard tests/*.c tests/*.h),solvers/$1.c)
 $(BUILD)/id/%.id: $$(call own_sources,$$*) $(CORE_SOURCES) $(BUILD)/flags.stamp solvers/source-id.sh
@@ -132,12 +137,10 @@ HTML_PAGE = report/html-page.sh report/numbers.lua report/report.css
 # listed and under -q it answers 1, as any other target.  The value
 # reaches the shell through the environment, never inside the command.
 setting = build/settings/$1
-settings_rules = $(foreach v,$(SETTINGS),$(eval build/settings/$v: \
-    $(if $(call same_text,$(file <build/settings/$v),$($v)),,setting-changed)))
+settings_rules = $(foreach v,$(SETTINGS),$(eval build/settings/$v: $(call stamp_stale,build/settings/$v,$($v))))
 build/settings/%: export SETTING_VALUE = $($*)
 build/settings/%:
-	@mkdir -p $(@D) && printf '%s\n' "$$SETTING_VALUE" > $@.tmp.$$$$ && mv $@.tmp.$$$$ $@
-.PHONY: setting-changed
+	$(write_stamp)
 # Each setting's type, TYPE.NAME beside its default: what a value given
 # on the command line must be (solvers/settings.awk, run only when one is
 # given), so that a value is refused, with the setting's name and why,
@@ -150,7 +153,3 @@ settings_check = $(if $(given_settings),$(if $(filter error,$(shell awk -f solve
 settings-types:
 	@echo $(foreach v,$(SETTINGS),$v:$(TYPE.$v))
 .PHONY: settings-types
-# Their names, for tests/test-settings.sh.
-settings-names:
-	@echo $(SETTINGS)
-.PHONY: settings-names
