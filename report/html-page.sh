@@ -3,7 +3,9 @@
 # installed (make deps installs it): one title (the Markdown's own; TITLE
 # only names the page, and it comes first, before the contents), a contents list, images without pandoc's repeated
 # "Figure N" captions, numbers in tables kept whole (report/numbers.lua),
-# and report/report.css.
+# maths as MathML (no script), the abstract first and the contents folded
+# (report/page.html: pandoc's own template, with the contents in a
+# <details>), and report/report.css.
 # Usage: sh report/html-page.sh TITLE INPUT OUTPUT [CSS]   (CSS: the style
 # sheet's address from the page, report.css unless given)
 # Through a temporary of this process's own, as report/markdown.sh.
@@ -11,6 +13,6 @@ set -eu
 command -v pandoc >/dev/null || { echo "pandoc not installed: no HTML page $3"; exit 0; }
 . solvers/temporary.sh
 temporary "$3"
-pandoc -s -t html --toc --toc-depth=2 --shift-heading-level-by=-1 -f markdown-implicit_figures \
+pandoc -s -t html --template=report/page.html --mathml --toc --toc-depth=2 --shift-heading-level-by=-1 -f markdown-implicit_figures \
     --lua-filter=report/numbers.lua \
     --metadata pagetitle="$1" --css "${4:-report.css}" -o "$tmp" "$2" && mv "$tmp" "$3"

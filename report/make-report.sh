@@ -20,6 +20,10 @@ programs=$(for f in data/*.dat; do head -n 1 "$f"; done | sed -n 's/^# \([^ ]*\)
 body() { tail -n +2 "$1" | sed 's/^## /### /'; }  # a table file without its title
 us=$(printf '\037') # a field separator that, unlike a tab, keeps empty fields
 rows() { tail -n +2 "$1" | tr '\t' "$us"; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+# first_figure_of CASE: the first figure that draws it.
+first_figure_of() { for fc in $FIGURE_CASES; do [ "${fc#*=}" != "$1" ] || echo "${fc%%=*}"; done | head -n 1; }
 figure_number() { echo "$1" | sed 's/fig0*//'; }
 kind_words() {
     case $1 in
@@ -28,55 +32,37 @@ kind_words() {
     esac
 }
 
-fill report/text/title.md
+# The abstract first: pandoc sets it under the title, before the contents.
+echo "---"
+echo "abstract: |"
+fill report/text/abstract.md | sed 's/^/  /'
+echo "---"
 echo
-echo "Built by \`make report\` at commit \`$commit\`, from data made by $programs (each data file's first line names its program and source id)."
+fill report/text/title.md
 echo
 fill report/text/intro.md
 echo
+# Every outcome and headline is bin/report-facts' (report/claims.tsv).
+F=data/report-facts.dat
+outcome() { value "$F" "@$1_outcome"; }
+headline() { value "$F" "@$1_headline"; }
+status() { echo "<span class=\"status-$(outcome "$1" | tr ' ' -)\">$(outcome "$1")</span>"; }
 
-# Each figure's judgement, filled once: the summary counts its verdicts.
-judged=$(mktemp -d)
-trap 'rm -rf "$judged"' EXIT
-# The cases (CASES, the registry's) and the one each figure draws
-# (FIGURE_CASES, FIGURE=CASE ..., lookup.sh's case_of_figure), from make.
-# A figure of a case (each is in the continuum study) also has its verdict
-# restated against the limit.
-rows report/figures.tsv | while IFS=$us read -r fig inputs caption; do
-    fill "report/judgements/$fig.md" > "$judged/$fig.md"
-    case=$(case_of_figure "$fig")
-    [ -z "$case" ] || [ -z "$(published "data/$case-match.dat" '#sigma')" ] || { echo; sh report/continuum-verdict.sh "$case"; } >> "$judged/$fig.md"
-done
-verdict_of() { sed -n 's/^\*\*Verdict: \([a-z ]*\)\*\*.*/\1/p' "$judged/$1.md"; }
-
-echo "## Summary"
+echo "## Figures at a glance"
 echo
-total=$(tail -n +2 tests/published.tsv | wc -l)
-same=$(awk -F '\t' 'NR > 1 && $7 == "reproduced"' tests/published.tsv | wc -l)
-printf 'Of the %s published numbers we check, ' "$total"
-for k in reproduced slip solver model; do
-    n=$(awk -F '\t' -v k="$k" 'NR > 1 && $12 == k' tests/published.tsv | wc -l)
-    case $k in reproduced) printf '%s are reproduced at their printed precision; ' "$n";;
-    *) printf '%s differ as %s%s' "$n" "$(kind_words $k)" "$( [ $k = model ] && echo . || echo ', ')";; esac
-done
-sigmas=$(awk -F '\t' 'NR > 1 && $9 == "#sigma"' tests/published.tsv | wc -l)
-sigmas_same=$(awk -F '\t' 'NR > 1 && $9 == "#sigma" && $7 == "reproduced"' tests/published.tsv | wc -l)
-echo " Each difference is explained, with its evidence, under *Discrepancies*."
-echo "The dynamic results are the $sigmas matched sigma, of which $sigmas_same is reproduced;"
-echo "the other $((same - sigmas_same)) reproduced numbers are roots and frequencies of the linear beam."
+fill report/text/glance.md
 echo
-printf 'Of the %s figures, judged against what the paper claims for them:' "$(tail -n +2 report/figures.tsv | wc -l)"
-for v in reproduced partly differs "not checkable"; do
-    n=$(for f in $(cut -f1 report/figures.tsv | tail -n +2); do verdict_of "$f"; done | grep -cx "$v" || :)
-    printf ' %s %s%s' "$n" "$v" "$( [ "$v" = "not checkable" ] && echo . || echo ,)"
-done
-echo
-echo
-printf 'Figures: '
+echo "::: gallery"
 rows report/figures.tsv | while IFS=$us read -r fig inputs caption; do
     n=$(figure_number "$fig")
-    echo "[$n](#figure-$n) ($(verdict_of "$fig"))"
-done | paste -sd ',' | sed 's/,/, /g'
+    echo "::: card"
+    echo "[![Figure $n](../figures/$fig.png)](#figure-$n)"
+    echo
+    echo "[Figure $n](#figure-$n): $(status "$fig"). $(headline "$fig")."
+    echo ":::"
+    echo
+done
+echo ":::"
 echo
 echo "## Glossary"
 echo
@@ -87,8 +73,8 @@ echo
 echo "Each published number, ours, the difference, the tolerance (half a unit"
 echo "of the last printed digit) and the status, as \`make check\` checks them."
 echo
-sh tests/check-published.sh -t > "$judged/verdicts.md"
-fill "$judged/verdicts.md"
+sh tests/check-published.sh -t > "$work/verdicts.md"
+fill "$work/verdicts.md"
 echo
 for n in 1 2 3 4; do
     echo "## $(head -n 1 report/table$n.md | sed 's/^# //')"
@@ -102,10 +88,17 @@ fill report/text/figures.md
 echo
 printf 'Each case of the registry (`params/cases/`) also has its whole analysis on a page of its own (`make case CASE=NAME`): '
 for c in $CASES; do echo "[$c](cases/$c.html)"; done | paste -sd ',' | sed 's/,/, /g; s/$/./'
+# The two figures of a case share its claims (report/judgements/
+# case-claims.md), listed under the first where its template's marker
+# asks for them, and pointed to from the second's.
+previous_case=
 rows report/figures.tsv | while IFS=$us read -r fig inputs caption; do
     n=$(figure_number "$fig")
+    case=$(case_of_figure "$fig")
     echo
-    echo "### Figure $n {#figure-$n}"
+    echo "### Figure $n: $(outcome "$fig") {#figure-$n}"
+    echo
+    echo "**$(headline "$fig").**"
     echo
     echo "[![Figure $n](../figures/$fig.png)](../figures/$fig.png)"
     echo
@@ -113,7 +106,22 @@ rows report/figures.tsv | while IFS=$us read -r fig inputs caption; do
     echo
     echo "**The paper's caption:** *$caption*"
     echo
-    cat "$judged/$fig.md"
+    fill "report/judgements/$fig.md" > "$work/figure.md"
+    while IFS= read -r line; do
+        case $line in
+        "<!-- the case's claims -->") "$DATUM" -t report/judgements/case-claims.md block="$fig";;
+        "<!-- the case's claims, under the first figure -->")
+            first=$(first_figure_of "$case")
+            echo "- **The claims of its case** are listed under [Figure $(figure_number "$first")](#figure-$(figure_number "$first"))."
+            ;;
+        *) printf '%s\n' "$line";;
+        esac
+    done < "$work/figure.md"
+    if [ -n "$case" ] && [ "$case" != "$previous_case" ] && [ -n "$(published "data/$case-match.dat" '#sigma')" ]; then
+        echo
+        sh report/continuum-verdict.sh "$case"
+    fi
+    previous_case=$case
     echo
     echo "<details><summary>How it is drawn</summary>"
     echo
@@ -138,10 +146,10 @@ for k in slip solver model; do
     echo "### Differences that are $(kind_words $k)"
     rows tests/published.tsv | while IFS=$us read -r id source quantity published digits tol status file column row reason kind printed documented; do
         [ "$kind" = "$k" ] || continue
-        printf '%s\n' "$reason" > "$judged/reason.md"
-        printf '%s\n' "$quantity" > "$judged/quantity.md"
-        quantity=$(fill "$judged/quantity.md")
-        reason=$(fill "$judged/reason.md")
+        printf '%s\n' "$reason" > "$work/reason.md"
+        printf '%s\n' "$quantity" > "$work/quantity.md"
+        quantity=$(fill "$work/quantity.md")
+        reason=$(fill "$work/reason.md")
         echo
         echo "**$id** ($source, $quantity): $reason"
     done
@@ -154,7 +162,7 @@ fill report/text/readings.md
 echo
 echo "| case | published | reading | beat period | change | energy | sigma | interval | fits |"
 echo "|---|---|---|---|---|---|---|---|---|"
-: > "$judged/fits"
+: > "$work/fits"
 for c in $CASES; do
     pub=$(published "data/$c-match.dat" '#sigma')
     [ -n "$pub" ] || continue # a case of the registry that the paper has not
@@ -176,13 +184,13 @@ for c in $CASES; do
             change="$change, at rtol $(printf '%.0e' "$rt")"
         interval=$(echo "{{ interval($m:#sigma_low, $m:#sigma_high) }}" | "$DATUM" -t -)
         f=$(fits "$s")
-        [ -n "$f" ] && echo "$c $r" >> "$judged/fits"
+        [ -n "$f" ] && echo "$c $r" >> "$work/fits"
         printf '| %s | %s | %s | %.6g +- %.2g | %s | %s | %.8g | %s | %s |\n' "$c" "$pub" "$r" \
             "$(value "$m" '#tau_measured')" "$(value "$m" '#tau_spread')" "$change" "$(energy "$m")" "$s" "$interval" "$f"
     done
     nat=$(awk -v w="$(value "data/$c-numerical.dat" @omega)" -v w1="$(value "data/$c-match.dat" '#omega1_onemode')" 'BEGIN { printf "%.6f", w - 2 * w1 }')
     f=$(fits "$nat")
-    [ -n "$f" ] && echo "$c natural detuning" >> "$judged/fits"
+    [ -n "$f" ] && echo "$c natural detuning" >> "$work/fits"
     echo "| $c | $pub | natural detuning | | | | $nat | | $f |"
 done
 echo
@@ -190,7 +198,7 @@ echo "Which readings each published sigma fits, from the table above:"
 echo
 for c in $CASES; do
     [ -n "$(published "data/$c-match.dat" '#sigma')" ] || continue
-    list=$(sed -n "s/^$c //p" "$judged/fits" | paste -sd ',' | sed 's/,/, /g')
+    list=$(sed -n "s/^$c //p" "$work/fits" | paste -sd ',' | sed 's/,/, /g')
     echo "- Figures $(figure_numbers "$c" -): ${list:-none of them}."
 done
 echo
@@ -206,6 +214,8 @@ echo
 sh report/continuum-section.sh $CASES
 echo
 echo "## Environment"
+echo
+echo "Built by \`make report\` at commit \`$commit\`, from data made by $programs (each data file's first line names its program and source id)."
 echo
 sh report/environment.sh
 echo

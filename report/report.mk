@@ -22,15 +22,17 @@ table2: report/table2.md
 table3: report/table3.md
 table4: report/table4.md
 
-# The numbers that decide the figures' verdicts (report/judgements/).
-# The figures' cases, FIGURE=CASE, for the report's scripts.
+# Every decision the report states (solvers/report-facts.c): the
+# figures' claims of report/claims.tsv, each figure's outcome, the
+# summary's counts.  The figures' cases, FIGURE=CASE, from the registry.
 FIGURE_CASES = $(patsubst figure:%,%,$(filter figure:%,$(CASE_FACTS)))
-SPECTRUM_FIGURES = $(foreach f,$(FIGURES),$(if $(filter %-psd-mass.dat %-psd-tip.dat,$(call figure_inputs,$f)),$f))
-FIGURE_FACTS_DATA = $(foreach f,sigma-beam sigma-mass se-beam se-mass,data/pm1-$f.dat) \
-    $(foreach f,$(SPECTRUM_FIGURES),$(filter %-psd-mass.dat %-psd-tip.dat %-numerical.dat,$(call figure_inputs,$f)))
-data/figure-facts.dat: export FIGURE_CASES := $(FIGURE_CASES)
-data/figure-facts.dat: report/figure-facts.sh report/lookup.sh report/figures.tsv $(BIN)/datum $(FIGURE_FACTS_DATA)
-	$(call markdown,report/figure-facts.sh)
+# Every output that tests/published.tsv compares against.
+PUBLISHED_DATA = $(sort $(patsubst published-file:%,%,$(filter published-file:%,$(CASE_FACTS))))
+FACTS_DATA = $(foreach f,sigma-beam sigma-mass se-beam se-mass,data/pm1-$f.dat) \
+    $(foreach c,$(CASES),$(call case_data,$c)) $(PUBLISHED_DATA)
+data/report-facts.dat: report/claims.tsv tests/published.tsv $(BIN)/report-facts $(FACTS_DATA)
+	$(call step,FACTS,$(BIN)/report-facts -q -o $@ claims=report/claims.tsv published=tests/published.tsv \
+	    cases='$(FIGURE_CASES)')
 
 # The continuum study where make continuum has built it (all of its
 # tables and figures), else none: the report then says it is not built.
@@ -46,11 +48,11 @@ report/report.md: export READING_DATA := $(READING_DATA)
 report/report.md: export FIGURE_CASES := $(FIGURE_CASES)
 report/report.md: export CONTINUUM_MODELS := $(CONTINUUM_MODELS)
 report/report.md: export CONTINUUM_STATIC_CASES := $(CONTINUUM_STATIC_CASES)
-report/report.md: report/make-report.sh report/lookup.sh report/figures.tsv report/paper.tsv tests/published.tsv \
+report/report.md: report/make-report.sh report/lookup.sh report/figures.tsv report/claims.tsv report/paper.tsv tests/published.tsv \
                   tests/check-published.sh $(BIN)/datum report/atlas-section.sh report/environment.sh \
                   $(wildcard report/text/*.md) $(foreach f,$(FIGURES),report/judgements/$f.md) \
                   report/table1.md report/table2.md report/table3.md report/table4.md data/settings.dat \
-                  data/figure-facts.dat \
+                  data/report-facts.dat \
                   $(foreach f,$(FIGURES),figures/$f.png figures/$f.pdf) $(READING_DATA) \
                   $(foreach c,$(CASES),$(call case_data,$c)) $(REPORT_ATLAS).md $(REPORT_ATLAS).html \
                   report/continuum-section.sh report/continuum-verdict.sh $(REPORT_CONTINUUM) \

@@ -28,7 +28,7 @@ BIN = bin
 endif
 
 PROGRAMS = fem-frequencies perturb-elliptic galerkin-integrate stft sigma-match \
-           envelope atlas-plan atlas-point atlas-collect datum case-check
+           envelope atlas-plan atlas-point atlas-collect datum case-check report-facts
 CORE_OBJ = $(patsubst solvers/core/%.c,$(BUILD)/core/%.o,\
              $(filter-out solvers/core/version.c,$(wildcard solvers/core/*.c)))
 CORE_HEADERS = $(wildcard solvers/core/*.h)
@@ -125,7 +125,7 @@ markdown = $(call step,TEXT,sh report/markdown.sh $@ $1)
 # $(call html_page,TITLE[,CSS]): the HTML page $@ of the Markdown $<, with
 # the style sheet at CSS from the page (report.css beside it by default).
 html_page = $(call step,HTML,sh report/html-page.sh '$1' $< $@ $2)
-HTML_PAGE = report/html-page.sh report/numbers.lua report/report.css
+HTML_PAGE = report/html-page.sh report/page.html report/numbers.lua report/report.css
 
 # $(call setting,NAME): the stamp of the Makefile variable NAME, a recipe's
 # own setting (certificate scales, reading spans, spectral windows), named

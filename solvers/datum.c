@@ -4,7 +4,9 @@
  * by hand.
  *
  *   datum FILE KEY [ROW]     prints one value, exactly as the file has it
- *   datum -t TEMPLATE        prints TEMPLATE with each {{ ... }} filled
+ *   datum -t TEMPLATE [NAME=VALUE...]
+ *                            prints TEMPLATE with each {{ ... }} filled,
+ *                            {NAME} in a placeholder standing for VALUE
  *
  * FILE is a data file (out.h's: `#` lines, a line of column names, rows)
  * or a tab-separated table (*.tsv: a line of column names, rows).  KEY is
@@ -35,220 +37,21 @@
 
 #include "core/alloc.h"
 #include "core/err.h"
+#include "core/lookup.h"
 #include "core/textin.h"
 #include "core/version.h"
 
+#define where lookup_where
+#define TEXT_MAX LOOKUP_TEXT_MAX
+
 static const char usage[] =
     "usage: datum FILE KEY [ROW]\n"
-    "       datum -t TEMPLATE\n"
+    "       datum -t TEMPLATE [NAME=VALUE...]\n"
     "Prints one value of a data file or a *.tsv table (KEY: #NAME for a\n"
     "result line, @NAME for a parameter line, or a column with ROW: a number\n"
     "from 1, `last`, or NAME=VALUE[&NAME=VALUE...]; ROW - is no row), or fills the {{ ... }} placeholders of\n"
-    "TEMPLATE with such values (solvers/datum.c says how).\n";
-
-/* One file, read whole: its `#` lines and its cells, as text. */
-struct file {
-    char *path;
-    int nheader, ncol;
-    char **header, **names;
-    long nrow;
-    char ***rows;
-};
-
-enum { FILES_MAX = 512, TEXT_MAX = 256 };
-static struct file *files[FILES_MAX];
-static int nfiles;
-/* Where a lookup was asked for, for its error message. */
-static char where[TEXT_MAX + 32];
-
-static char **split(char *line, int tabs, int *n)
-{
-    char **cell = NULL;
-    *n = 0;
-    if (tabs) {
-        for (char *c = line;; c++) {
-            char *end = strchr(c, '\t');
-            cell = xrealloc(cell, (*n + 1) * sizeof *cell);
-            cell[(*n)++] = c;
-            if (!end)
-                break;
-            *end = '\0';
-            c = end;
-        }
-    } else {
-        for (char *c = strtok(line, " \t"); c; c = strtok(NULL, " \t")) {
-            cell = xrealloc(cell, (*n + 1) * sizeof *cell);
-            cell[(*n)++] = c;
-        }
-    }
-    return cell;
-}
-
-static struct file *file_read(const char *path)
-{
-    for (int i = 0; i < nfiles; i++)
-        if (strcmp(files[i]->path, path) == 0)
-            return files[i];
-    if (nfiles == FILES_MAX)
-        die_input("%smore than %d files", where, FILES_MAX);
-    const char *why = input_refusal(path);
-    if (why)
-        die_input("%s%s: %s", where, path, why);
-    FILE *in = fopen(path, "r");
-    if (!in)
-        die_input("%scannot open %s", where, path);
-    /* Registered at once, and each row kept before it is checked, so that
-     * an error part way (die_input exits) leaves nothing unreachable for
-     * the sanitizers' leak check to report. */
-    struct file *f = files[nfiles++] = xrealloc(NULL, sizeof *f);
-    *f = (struct file){.path = xstrdup(path)};
-    size_t len = strlen(path);
-    int tabs = len > 4 && strcmp(path + len - 4, ".tsv") == 0;
-    static char *line;
-    static size_t cap;
-    ssize_t got;
-    long lineno = 0;
-    while ((got = getline(&line, &cap, in)) > 0) {
-        lineno++;
-        if (memchr(line, '\0', (size_t)got))
-            die_input("%s%s:%ld: binary data (a NUL byte)", where, path, lineno);
-        while (got > 0 && (line[got - 1] == '\n' || line[got - 1] == '\r'))
-            line[--got] = '\0';
-        if (got == 0 && f->names)
-            continue; /* a blank line between blocks (a sweep's) is no row */
-        char *copy = xstrdup(lineno == 1 ? skip_bom(line) : line);
-        if (copy[0] == '#') { /* results may follow the rows */
-            f->header = xrealloc(f->header, (f->nheader + 1) * sizeof *f->header);
-            f->header[f->nheader++] = copy;
-        } else if (!f->names) {
-            f->names = split(copy, tabs, &f->ncol);
-        } else {
-            int n;
-            char **cell = split(copy, tabs, &n);
-            int given = n;
-            cell = xrealloc(cell, (f->ncol > n ? f->ncol : n) * sizeof *cell);
-            while (n < f->ncol)
-                cell[n++] = "";
-            f->rows = xrealloc(f->rows, (f->nrow + 1) * sizeof *f->rows);
-            f->rows[f->nrow++] = cell;
-            /* A table's empty last fields are empty cells; a data file's
-             * row is whole or it is not a row. */
-            if (given != f->ncol && !(tabs && given < f->ncol))
-                die_input("%s%s:%ld: %d cells where the columns are %d", where, path,
-                          lineno, given, f->ncol);
-        }
-    }
-    fclose(in);
-    return f;
-}
-
-static int column_of(const struct file *f, const char *name)
-{
-    for (int c = 0; c < f->ncol; c++)
-        if (strcmp(f->names[c], name) == 0)
-            return c;
-    die_input("%s%s has no column '%s'", where, f->path, name);
-}
-
-/* The text after "PREFIX NAME = " (or "NAME: ") in a `#` line, up to the
- * parenthesis that says where a parameter was set or, for a result, a
- * blank. */
-static const char *header_value(const struct file *f, const char *prefix,
-                                const char *name)
-{
-    static char value[TEXT_MAX];
-    int found = 0;
-    for (int i = 0; i < f->nheader; i++) {
-        const char *h = f->header[i] + 1, *v;
-        h += strspn(h, " ");
-        if (*prefix) {
-            if (strncmp(h, prefix, strlen(prefix)) != 0)
-                continue;
-            h += strlen(prefix);
-        }
-        size_t n = strlen(name);
-        int colon = !*prefix && strncmp(h + n, ": ", 2) == 0;
-        if (strncmp(h, name, n) != 0 || (strncmp(h + n, " = ", 3) != 0 && !colon))
-            continue;
-        v = h + n + (colon ? 2 : 3);
-        const char *end = strstr(v, *prefix ? " " : colon ? " (" : "  (");
-        n = end ? (size_t)(end - v) : strlen(v);
-        if (n >= sizeof value)
-            die_input("%s%s: the value of '%s' is too long", where, f->path, name);
-        if (found++)
-            die_input("%s%s: %s '%s' is given twice", where, f->path,
-                      *prefix ? "result" : "parameter line", name);
-        memcpy(value, v, n);
-        value[n] = '\0';
-    }
-    if (!found)
-        die_input("%s%s has no %s '%s'", where, f->path,
-                  *prefix ? "result" : "parameter line", name);
-    return value;
-}
-
-static long row_of(const struct file *f, const char *row)
-{
-    if (!row)
-        die_input("%sa column of %s needs a row", where, f->path);
-    if (f->nrow == 0)
-        die_input("%s%s has no rows", where, f->path);
-    if (strcmp(row, "last") == 0)
-        return f->nrow - 1;
-    if (strchr(row, '=')) {
-        char sel[TEXT_MAX];
-        if (strlen(row) >= sizeof sel)
-            die_input("%sa row selector longer than %d characters", where, TEXT_MAX - 1);
-        int col[16], n = 0;
-        const char *want[16];
-        strcpy(sel, row);
-        for (char *s = strtok(sel, "&"); s; s = strtok(NULL, "&")) {
-            char *eq = strchr(s, '=');
-            if (!eq || n == 16)
-                die_input("%s%s: '%s' is not NAME=VALUE[&NAME=VALUE...]", where, f->path, row);
-            *eq = '\0';
-            col[n] = column_of(f, s);
-            want[n++] = eq + 1;
-        }
-        for (long r = 0; r < f->nrow; r++) {
-            int i = 0;
-            while (i < n && strcmp(f->rows[r][col[i]], want[i]) == 0)
-                i++;
-            if (i == n)
-                return r;
-        }
-        die_input("%s%s has no row with %s", where, f->path, row);
-    }
-    char *end;
-    long r = strtol(row, &end, 10);
-    if (*end || end == row || r < 1 || r > f->nrow)
-        die_input("%s%s: row '%s' is not a number from 1 to %ld or `last`",
-                  where, f->path, row, f->nrow);
-    return r - 1;
-}
-
-/* A value is printed exactly as the file has it; one that reads as a
- * number but is not finite (inf, nan) is refused, never printed. */
-static const char *finite_or_text(const char *path, const char *key, const char *v)
-{
-    char *end;
-    double x = strtod(v, &end);
-    if (*v && !*end && !isfinite(x))
-        die_input("%s%s: %s is '%s', not a finite number", where, path, key, v);
-    return v;
-}
-
-static const char *lookup(const char *path, const char *key, const char *row)
-{
-    const struct file *f = file_read(path);
-    if ((key[0] == '#' || key[0] == '@') && row)
-        die_input("%s%s: '%s' is a header line, and takes no row", where, path, key);
-    if (key[0] == '#')
-        return finite_or_text(path, key, header_value(f, "result ", key + 1));
-    if (key[0] == '@')
-        return finite_or_text(path, key, header_value(f, "", key + 1));
-    return finite_or_text(path, key, f->rows[row_of(f, row)][column_of(f, key)]);
-}
+    "TEMPLATE with such values, {NAME} in a placeholder standing for VALUE\n"
+    "(solvers/datum.c says how).\n";
 
 /* ---- templates ---- */
 
@@ -351,14 +154,14 @@ static const char *reference(char *ref, const char **key, const char **row)
 }
 
 /* A whole column of FILE:COL, as numbers. */
-static double *column(const char *ref, long *n, const struct file **of)
+static double *column(const char *ref, long *n, const struct lookup_file **of)
 {
     char copy[TEXT_MAX];
     snprintf(copy, sizeof copy, "%s", ref);
     const char *key, *row;
     const char *path = reference(copy, &key, &row);
-    const struct file *f = file_read(path);
-    int c = column_of(f, key);
+    const struct lookup_file *f = lookup_file(path);
+    int c = lookup_column(f, key);
     double *x = xrealloc(NULL, f->nrow * sizeof *x);
     for (long r = 0; r < f->nrow; r++)
         x[r] = numeric(text(f->rows[r][c]));
@@ -594,6 +397,43 @@ static void fill(const char *body, FILE *out)
     fputs(v.text, out);
 }
 
+/* The template's parameters, NAME=VALUE: {NAME} in a placeholder is VALUE
+ * (a template shared by the figures of several cases names its block so). */
+static char **param;
+static int nparam;
+
+/* body with each {NAME} replaced, in a buffer of its own (free it). */
+static char *expand(const char *body)
+{
+    size_t cap = strlen(body) + 1;
+    for (int i = 0; i < nparam; i++)
+        cap += strlen(body) / 2 * strlen(param[i]); /* at most one {X} in two characters */
+    char *out = xmalloc(cap);
+    size_t n = 0;
+    for (const char *c = body; *c;) {
+        const char *text = c;
+        size_t len = 1;
+        if (*c == '{') {
+            const char *end = strchr(c, '}');
+            if (!end)
+                die_input("%sa '{' without its '}'", where);
+            int i = 0;
+            while (i < nparam && !(strncmp(param[i], c + 1, end - c - 1) == 0 &&
+                                   param[i][end - c - 1] == '='))
+                i++;
+            if (i == nparam)
+                die_input("%s'%.*s' is not a parameter of the template", where, (int)(end - c + 1), c);
+            text = param[i] + (end - c), len = strlen(text);
+            c = end + 1;
+        } else
+            c++;
+        memcpy(out + n, text, len);
+        n += len;
+    }
+    out[n] = '\0';
+    return out;
+}
+
 static void fill_template(const char *path)
 {
     const char *why = strcmp(path, "-") == 0 ? NULL : input_refusal(path);
@@ -622,7 +462,9 @@ static void fill_template(const char *path)
                 die_input("%sa '{{' without its '}}'", where);
             fwrite(c, 1, open - c, stdout);
             *close = '\0';
-            fill(open + 2, stdout);
+            char *body = expand(open + 2);
+            fill(body, stdout);
+            free(body);
             *close = '}';
         }
     }
@@ -642,8 +484,13 @@ int main(int argc, char **argv)
         printf("datum %s\n", project_version());
         return 0;
     }
-    if (argc == 3 && strcmp(argv[1], "-t") == 0)
+    if (argc >= 3 && strcmp(argv[1], "-t") == 0) {
+        param = argv + 3, nparam = argc - 3;
+        for (int i = 0; i < nparam; i++)
+            if (!strchr(param[i], '=') || param[i][0] == '=' || strcspn(param[i], "{}") < strlen(param[i]))
+                die_input("datum: '%s' is not NAME=VALUE", param[i]);
         fill_template(argv[2]);
+    }
     else if (argc == 3 || argc == 4)
         puts(lookup(argv[1], argv[2],
                     argc == 4 && strcmp(argv[3], "-") != 0 ? argv[3] : NULL));

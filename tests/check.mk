@@ -5,7 +5,7 @@ C_TESTS = test-modes test-frequencies test-perturb test-galerkin test-spectrum \
           test-beats test-out test-lists
 FUZZERS = fuzz-params fuzz-table
 SH_TESTS = test-datum test-report-text test-checks test-params test-tables test-outputs test-stft \
-           test-sigma-match test-envelope test-atlas test-continuum test-robust test-repeat test-make test-settings test-inputs test-scripts
+           test-sigma-match test-report-facts test-envelope test-atlas test-continuum test-robust test-repeat test-make test-settings test-inputs test-scripts
 # Tests of the pipeline's outputs in data/ and report/ (release build only;
 # test-browser loads the report in headless Chromium), and of the CVODE
 # build against Debian's library.
@@ -23,9 +23,7 @@ GOALS_CHEAP = fig01 table3 fig06
 GOALS_DOCUMENTED = all fig01 fig06 fig14 table1 table2 table3 table4 histories readings figures report \
     atlas-quick check-fast bench-quick data/continuum/$(firstword $(CASES))-nm.dat
 
-# Every output that tests/published.tsv compares against, and every
-# certified match.
-PUBLISHED_DATA = $(sort $(patsubst published-file:%,%,$(filter published-file:%,$(CASE_FACTS))))
+# Every certified match (PUBLISHED_DATA: report/report.mk).
 CERTIFIED_DATA = $(foreach c,$(CASES),data/$c-match.dat) $(READING_DATA)
 # One build's whole suite: unit, program, bad-input and robustness tests,
 # and in the release build the published values and the certificates of

@@ -99,6 +99,9 @@ const struct par_def vocabulary[] = {
     {"edge", PAR_REAL, 0, 0.4, 0, NULL,
      "fraction of the record left out at each end (Hilbert transform "
      "edge effects)"},
+    {"claims", PAR_WORD, 0, 0, 0, NULL, "the table of the figures' claims (report/claims.tsv)"},
+    {"published", PAR_WORD, 0, 0, 0, NULL, "the table of published values (tests/published.tsv)"},
+    {"cases", PAR_WORD, 0, 0, 0, NULL, "the case each figure draws: FIGURE=CASE, blank-separated"},
     {"columns", PAR_WORD, 0, 0, 0, NULL, "names of columns, blank-separated"},
     {"bins", PAR_INT, 1, 1e8, 0, NULL, "number of equal time bins"},
     {"max_rows", PAR_INT, 1, 1e12, 0, NULL,

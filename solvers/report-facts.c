@@ -1,0 +1,710 @@
+/* report-facts: every decision the report states, computed from the data.
+ *
+ * The report's templates only look values up and format them (bin/datum);
+ * what they say is reproduced or differs, and every number that backs it,
+ * is decided here, by rules that the tests feed with made-up data.
+ *
+ * `claims` (report/claims.tsv) lists the paper's claims for its figures,
+ * one a row: the figures it is made for (a block: two figures that draw
+ * one case share it), a name, the subject as the headline writes it, the
+ * rule that checks it and the rule's input (a data file, or CASE: the
+ * files of the case that the block's first figure draws, from `cases`,
+ * FIGURE=CASE ...).  Each rule measures one deciding number and compares
+ * it with a threshold; its outcome is "reproduced" or "differs" (or "not
+ * checked" for a claim no number here decides):
+ *
+ *   sigma             |ours - published| <= the printed tolerance, the
+ *                     matched sigma of Algorithm 4.1 (eqs. 39-40) against
+ *                     tests/published.tsv (not checked where none is);
+ *                     also the run's natural detuning omega - 2 omega_1
+ *                     and, where it is not near zero, ours' distance
+ *                     from it in percent.
+ *   published_period  PM1's tau_b at the published sigma against the
+ *                     measured beat period, in percent, at most the change
+ *                     that the printed precision of sigma allows
+ *                     (|dtau/dsigma| x tolerance) plus the certificate's.
+ *   exchange          PM1 at the matched sigma reaches the run's largest
+ *                     mass and tip amplitudes within half of each: the
+ *                     largest |PM1 / run - 1| at most 0.5.
+ *   tip_grows         the tip's largest deflection over its start, at
+ *                     least 100: a beam started almost at rest grows.
+ *   even_lines, odd_lines  the weakest ratio by which the power at the
+ *                     even (mass) or odd (tip) multiples k omega_1, k <=
+ *                     13, stands above its neighbours' (the largest value
+ *                     within 0.3 omega_1 of each multiple), above 1.
+ *   coupling_widens   the sigma range where xi3 - xi2 > 1/2 (eq. 33's
+ *                     roots: strong coupling) widens at every step of m.
+ *   roots_meet        xi3 - xi2 at the sweep's ends, at most 0.01 (one
+ *                     hundredth of the roots' range): they come together.
+ *   p2min_falls       p2min's least value over p20, at most 0.1.
+ *   p1max_falls_with_mass  the (s_e, next heavier m) pairs where p1max
+ *                     does not fall: none.
+ *   p1min_drops       the masses whose p1min never falls below p10 / 2.
+ *   single_peak       the steps of tau_b (eq. 40) that rise away from its
+ *                     greatest value: none.
+ *   peaks_separate    the steps of m at which tau_b's two peaks (its
+ *                     largest for sigma < 0 and for sigma > 0) do not move
+ *                     apart: none.
+ *   falls_outwards    the masses whose tau_b, after its greatest value,
+ *                     has a least value before the sweep's end: none.
+ *   peak_moves        |s_e of tau_b's peak, heaviest - lightest| above 0.
+ *
+ * A figure's outcome is "differs" if one of its claims differs, else
+ * "reproduced" if one was checked, else "not checked"; its headline names
+ * each claim's outcome.  The published values: how many rows of
+ * `published` agree within their tolerance, and how many differ, by the
+ * kind their row gives.  Output: "# result NAME = NUMBER" and "# NAME:
+ * TEXT" lines, for bin/datum (#NAME and @NAME).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/alloc.h"
+#include "core/cli.h"
+#include "core/err.h"
+#include "core/lookup.h"
+#include "core/out.h"
+
+static const struct par_use use[] = {
+    {"claims", "report/claims.tsv"},
+    {"published", "tests/published.tsv"},
+    {"cases", PAR_REQUIRED},
+};
+
+static const char synopsis[] =
+    "Decides each claim of report/claims.tsv from the data (reproduced,\n"
+    "differs or not checked, with its deciding number and threshold), each\n"
+    "figure's outcome and headline, and the summary's counts, as result\n"
+    "lines for bin/datum.";
+
+enum { NAME_LEN = 64, TEXT_LEN = 1024 };
+static struct out *o;
+static const char *published_table;
+
+/* A fact's name, PREFIX_NAME, or an input error where it would be cut. */
+static const char *fact_name(const char *prefix, const char *name)
+{
+    static char key[3 * NAME_LEN];
+    if (snprintf(key, sizeof key, "%s_%s", prefix, name) >= (int)sizeof key)
+        die_input("%sa fact name longer than %d characters", lookup_where, (int)sizeof key - 1);
+    return key;
+}
+
+static void number(const char *prefix, const char *name, double x)
+{
+    out_result(o, fact_name(prefix, name), x);
+}
+
+/* A text fact, "# NAME: TEXT", which datum reads up to a " (" (where a
+ * note would begin): a text holding one is refused, not cut. */
+static void words(const char *prefix, const char *name, const char *text)
+{
+    if (strstr(text, " ("))
+        die_runtime("fact %s would be cut at its ' (': %s", fact_name(prefix, name), text);
+    out_comment(o, "%s: %s", fact_name(prefix, name), text);
+}
+
+/* ---- the measures ---- */
+
+static double greatest(const double *x, long n)
+{
+    double m = -INFINITY;
+    for (long i = 0; i < n; i++)
+        m = fmax(m, x[i]);
+    return m;
+}
+
+static double greatest_size(const double *lo, const double *hi, long n, double centre)
+{
+    double m = 0;
+    for (long i = 0; i < n; i++)
+        m = fmax(m, fmax(fabs(lo[i] - centre), fabs(hi[i] - centre)));
+    return m;
+}
+
+/* A sweep: its rows in blocks of one mass each, in increasing m. */
+struct sweep {
+    long n, nblock;
+    long *start; /* block b is rows start[b] .. start[b + 1] - 1 */
+};
+
+static struct sweep sweep_blocks(const char *path)
+{
+    long n;
+    double *m = lookup_numbers(path, "m", &n);
+    struct sweep s = {.n = n, .start = xmalloc((n + 1) * sizeof(long))};
+    for (long i = 0; i < n; i++)
+        if (i == 0 || m[i] != m[i - 1]) {
+            if (i > 0 && m[i] < m[i - 1])
+                die_input("%s: the masses are not increasing at row %ld", path, i + 1);
+            s.start[s.nblock++] = i;
+        }
+    s.start[s.nblock] = n;
+    free(m);
+    return s;
+}
+
+struct outcome {
+    double value, threshold;
+    int above;   /* reproduced when value > threshold, else when <= */
+    int checked; /* 0: not checked */
+};
+
+static const char *outcome_word(struct outcome r)
+{
+    if (!r.checked)
+        return "not checked";
+    return (r.above ? r.value > r.threshold : r.value <= r.threshold) ? "reproduced" : "differs";
+}
+
+/* ---- the rules: each writes its facts under prefix and returns its outcome ---- */
+
+static char path_buf[4][TEXT_LEN];
+static const char *case_file(const char *c, const char *kind)
+{
+    static int k;
+    k = (k + 1) % 4;
+    snprintf(path_buf[k], TEXT_LEN, "data/%s-%s.dat", c, kind);
+    return path_buf[k];
+}
+
+/* The published row of a case's matched sigma: 1 with its value and
+ * tolerance, or 0 where the paper has none. */
+static int published_sigma(const char *c, double *value, double *tol)
+{
+    const struct lookup_file *f = lookup_file(published_table);
+    int fc = lookup_column(f, "file"), cc = lookup_column(f, "column");
+    const char *match = case_file(c, "match");
+    for (long r = 0; r < f->nrow; r++)
+        if (strcmp(f->rows[r][fc], match) == 0 && strcmp(f->rows[r][cc], "#sigma") == 0) {
+            char row[TEXT_LEN];
+            snprintf(row, sizeof row, "%ld", r + 1);
+            *value = lookup_number(published_table, "published", row);
+            *tol = lookup_number(published_table, "tolerance", row);
+            return 1;
+        }
+    return 0;
+}
+
+static struct outcome rule_sigma(const char *p, const char *c, int unused)
+{
+    (void)unused; /* the table of rules gives every rule an argument */
+    double ours = lookup_number(case_file(c, "match"), "#sigma", NULL), pub, tol;
+    number(p, "ours", ours);
+    /* The run's own detuning, omega - 2 omega_1 with the one-mode omega_1
+     * of eq. (10): where the one-mode model's error is its frequency, the
+     * matched sigma lies near it. */
+    double natural = lookup_number(case_file(c, "numerical"), "@omega", NULL) -
+                     2 * lookup_number(case_file(c, "match"), "#omega1_onemode", NULL);
+    number(p, "natural", natural);
+    if (fabs(natural) > 1e-3 * fabs(ours))
+        number(p, "natural_percent", 100 * fabs(ours / natural - 1));
+    if (!published_sigma(c, &pub, &tol))
+        return (struct outcome){0};
+    number(p, "published", pub);
+    number(p, "ratio", ours / pub);
+    words(p, "published_vs_natural", fabs(pub - natural) <= tol ? "equals" : "differs from");
+    return (struct outcome){fabs(ours - pub), tol, 0, 1};
+}
+
+static struct outcome rule_published_period(const char *p, const char *c, int unused)
+{
+    (void)unused; /* the table of rules gives every rule an argument */
+    double pub, tol;
+    if (!published_sigma(c, &pub, &tol))
+        return (struct outcome){0};
+    const char *m = case_file(c, "match");
+    double tau = lookup_number(m, "#tau_measured", NULL);
+    double tau_pub = lookup_number(case_file(c, "published-summary"), "#tau_b", NULL);
+    double allowed = fabs(lookup_number(m, "#dtau_dsigma", NULL)) * tol +
+                     lookup_number(m, "#tau_allowed", NULL);
+    number(p, "tau_published", tau_pub);
+    number(p, "tau_measured", tau);
+    number(p, "signed", 100 * (tau_pub / tau - 1));
+    return (struct outcome){100 * fabs(tau_pub / tau - 1), 100 * allowed / tau, 0, 1};
+}
+
+static struct outcome rule_exchange(const char *p, const char *c, int unused)
+{
+    (void)unused; /* the table of rules gives every rule an argument */
+    const char *run = case_file(c, "numerical-envelope"), *pm1 = case_file(c, "perturbation-envelope");
+    double se = lookup_number(case_file(c, "numerical"), "@se", NULL);
+    long n, k;
+    double *lo = lookup_numbers(run, "s_min", &n), *hi = lookup_numbers(run, "s_max", &k);
+    double mass_run = greatest_size(lo, hi, n, se);
+    free(lo), free(hi);
+    lo = lookup_numbers(run, "tip_min", &n), hi = lookup_numbers(run, "tip_max", &k);
+    double tip_run = greatest_size(lo, hi, n, 0);
+    free(lo), free(hi);
+    lo = lookup_numbers(pm1, "s1_min", &n), hi = lookup_numbers(pm1, "s1_max", &k);
+    double mass_pm1 = greatest_size(lo, hi, n, 0);
+    free(lo), free(hi);
+    lo = lookup_numbers(pm1, "tip_min", &n), hi = lookup_numbers(pm1, "tip_max", &k);
+    double tip_pm1 = greatest_size(lo, hi, n, 0);
+    free(lo), free(hi);
+    number(p, "mass_run", mass_run);
+    number(p, "mass_pm1", mass_pm1);
+    number(p, "tip_run", tip_run);
+    number(p, "tip_pm1", tip_pm1);
+    double worst = fmax(fabs(mass_pm1 / mass_run - 1), fabs(tip_pm1 / tip_run - 1));
+    return (struct outcome){worst, 0.5, 0, 1};
+}
+
+static struct outcome rule_tip_grows(const char *p, const char *c, int unused)
+{
+    (void)unused; /* the table of rules gives every rule an argument */
+    long n;
+    double *hi = lookup_numbers(case_file(c, "numerical-envelope"), "tip_max", &n);
+    double top = greatest(hi, n), start = fabs(lookup_number(case_file(c, "numerical"), "@vt0", NULL));
+    free(hi);
+    number(p, "tip_max", top);
+    number(p, "tip_start", start);
+    return (struct outcome){top / start, 100, 1, 1};
+}
+
+static struct outcome rule_lines(const char *p, const char *c, int parity)
+{
+    enum { K = 13 };
+    const char *psd = case_file(c, parity ? "psd-tip" : "psd-mass");
+    double w1 = lookup_number(case_file(c, "numerical"), "@omega", NULL) / 2;
+    long n, k;
+    double *w = lookup_numbers(psd, "omega", &n), *s = lookup_numbers(psd, "psd", &k);
+    double line[K + 2] = {0};
+    for (long i = 0; i < n; i++) {
+        double r = w[i] / w1;
+        long j = lround(r);
+        if (j >= 1 && j <= K + 1 && fabs(r - j) < 0.3)
+            line[j] = fmax(line[j], s[i]);
+    }
+    free(w), free(s);
+    double margin = INFINITY;
+    for (int j = 1; j <= K; j++)
+        if (j % 2 == parity) {
+            double next = j > 1 ? fmax(line[j - 1], line[j + 1]) : line[j + 1];
+            margin = fmin(margin, line[j] / next);
+        }
+    number(p, "multiples", K);
+    number(p, "line11", line[11] / line[1]);
+    return (struct outcome){margin, 1, 1, 1};
+}
+
+/* The width of the sigma range where xi3 - xi2 > 1/2, per mass; the gaps at
+ * the sweep's two ends over all masses. */
+static struct outcome rule_coupling(const char *p, const char *path, int widens)
+{
+    struct sweep s = sweep_blocks(path);
+    long n;
+    double *x = lookup_numbers(path, "sigma", &n), *x2 = lookup_numbers(path, "xi2", &n),
+           *x3 = lookup_numbers(path, "xi3", &n);
+    double xmin = INFINITY, xmax = -INFINITY;
+    for (long i = 0; i < n; i++)
+        xmin = fmin(xmin, x[i]), xmax = fmax(xmax, x[i]);
+    double gap_lo = INFINITY, gap_hi = 0, first = 0, last = 0;
+    long narrowing = 0;
+    for (long b = 0; b < s.nblock; b++) {
+        double lo = NAN, hi = NAN;
+        for (long i = s.start[b]; i < s.start[b + 1]; i++) {
+            double g = x3[i] - x2[i];
+            if (g > 0.5) {
+                if (isnan(lo))
+                    lo = x[i];
+                hi = x[i];
+            }
+            if (x[i] == xmin || x[i] == xmax)
+                gap_lo = fmin(gap_lo, g), gap_hi = fmax(gap_hi, g);
+        }
+        double width = isnan(lo) ? 0 : hi - lo;
+        if (b == 0)
+            first = width;
+        else if (width <= last)
+            narrowing++;
+        last = width;
+    }
+    free(x), free(x2), free(x3), free(s.start);
+    if (widens) {
+        number(p, "width_first", first);
+        number(p, "width_last", last);
+        number(p, "steps", s.nblock - 1);
+        return (struct outcome){narrowing, 0, 0, 1};
+    }
+    number(p, "gap_least", gap_lo);
+    number(p, "sweep_end", xmax);
+    return (struct outcome){gap_hi, 0.01, 0, 1};
+}
+
+static struct outcome rule_p2min_falls(const char *p, const char *path, int unused)
+{
+    (void)unused; /* the table of rules gives every rule an argument */
+    long n;
+    double *se = lookup_numbers(path, "se", &n), *v = lookup_numbers(path, "p2min", &n);
+    double p20 = lookup_number(path, "@p20", NULL), floor = INFINITY, semin = INFINITY, clamp = INFINITY;
+    for (long i = 0; i < n; i++)
+        floor = fmin(floor, v[i]), semin = fmin(semin, se[i]);
+    for (long i = 0; i < n; i++)
+        if (se[i] == semin)
+            clamp = fmin(clamp, v[i]);
+    free(se), free(v);
+    number(p, "clamp", clamp / p20);
+    return (struct outcome){floor / p20, 0.1, 0, 1};
+}
+
+static struct outcome rule_p1max_falls_with_mass(const char *p, const char *path, int unused)
+{
+    (void)unused; /* the table of rules gives every rule an argument */
+    struct sweep s = sweep_blocks(path);
+    long n, pairs = 0, rising = 0;
+    double *se = lookup_numbers(path, "se", &n), *a = lookup_numbers(path, "p1max", &n);
+    for (long b = 1; b < s.nblock; b++)
+        for (long i = s.start[b]; i < s.start[b + 1]; i++)
+            for (long j = s.start[b - 1]; j < s.start[b]; j++)
+                if (se[j] == se[i]) { /* the same s_e at the next lighter mass */
+                    pairs++;
+                    rising += a[i] >= a[j];
+                    break;
+                }
+    free(se), free(a), free(s.start);
+    number(p, "pairs", pairs);
+    number(p, "falling", pairs - rising);
+    return (struct outcome){rising, 0, 0, 1};
+}
+
+static struct outcome rule_p1min_drops(const char *p, const char *path, int unused)
+{
+    (void)unused; /* the table of rules gives every rule an argument */
+    struct sweep s = sweep_blocks(path);
+    long n, missing = 0;
+    double *se = lookup_numbers(path, "se", &n), *v = lookup_numbers(path, "p1min", &n);
+    double p10 = lookup_number(path, "@p10", NULL);
+    for (long b = 0; b < s.nblock; b++) {
+        double at = NAN;
+        for (long i = s.start[b]; i < s.start[b + 1] && isnan(at); i++)
+            if (v[i] < p10 / 2)
+                at = se[i];
+        if (isnan(at))
+            missing++;
+        else if (b == 0 || b == s.nblock - 1)
+            number(p, b == 0 ? "first" : "last", at);
+    }
+    number(p, "masses", s.nblock);
+    free(se), free(v), free(s.start);
+    return (struct outcome){missing, 0, 0, 1};
+}
+
+static struct outcome rule_single_peak(const char *p, const char *path, int unused)
+{
+    (void)unused; /* the table of rules gives every rule an argument */
+    struct sweep s = sweep_blocks(path);
+    long n, away = 0, steps = 0;
+    double *x = lookup_numbers(path, "sigma", &n), *t = lookup_numbers(path, "tau_b", &n), far = 0;
+    for (long b = 0; b < s.nblock; b++) {
+        long top = s.start[b];
+        for (long i = s.start[b]; i < s.start[b + 1]; i++)
+            if (t[i] > t[top])
+                top = i;
+        far = fmax(far, fabs(x[top]));
+        for (long i = s.start[b] + 1; i < s.start[b + 1]; i++, steps++)
+            away += i <= top ? t[i] < t[i - 1] : t[i] > t[i - 1];
+    }
+    free(x), free(t), free(s.start);
+    number(p, "peak_sigma", far);
+    number(p, "steps", steps);
+    return (struct outcome){away, 0, 0, 1};
+}
+
+static struct outcome rule_peaks_separate(const char *p, const char *path, int unused)
+{
+    (void)unused; /* the table of rules gives every rule an argument */
+    struct sweep s = sweep_blocks(path);
+    long n, closing = 0;
+    double *x = lookup_numbers(path, "sigma", &n), *t = lookup_numbers(path, "tau_b", &n);
+    double first = 0, last = 0;
+    for (long b = 0; b < s.nblock; b++) {
+        long l = -1, r = -1;
+        for (long i = s.start[b]; i < s.start[b + 1]; i++) {
+            if (x[i] < 0 && (l < 0 || t[i] > t[l]))
+                l = i;
+            if (x[i] > 0 && (r < 0 || t[i] > t[r]))
+                r = i;
+        }
+        if (l < 0 || r < 0)
+            die_input("%s: the sweep of a mass does not cross sigma = 0", path);
+        double sep = x[r] - x[l];
+        if (b == 0)
+            first = sep;
+        else if (sep <= last)
+            closing++;
+        last = sep;
+    }
+    free(x), free(t), free(s.start);
+    number(p, "first", first);
+    number(p, "last", last);
+    return (struct outcome){closing, 0, 0, 1};
+}
+
+/* Per mass: tau_b's greatest value, and after it its least; a least value
+ * before the end is a rise. */
+static struct outcome rule_falls_outwards(const char *p, const char *path, int moves)
+{
+    struct sweep s = sweep_blocks(path);
+    long n, rising = 0;
+    double *se = lookup_numbers(path, "se", &n), *t = lookup_numbers(path, "tau_b", &n);
+    double rise = 0, from = INFINITY, to = -INFINITY, peak_first = 0, peak_last = 0;
+    for (long b = 0; b < s.nblock; b++) {
+        long top = s.start[b], end = s.start[b + 1] - 1;
+        for (long i = s.start[b]; i <= end; i++)
+            if (t[i] > t[top])
+                top = i;
+        long lo = top;
+        for (long i = top; i <= end; i++)
+            if (t[i] < t[lo])
+                lo = i;
+        if (lo < end) {
+            rising++;
+            rise = fmax(rise, t[end] / t[lo] - 1);
+            from = fmin(from, se[lo]), to = fmax(to, se[lo]);
+        }
+        if (b == 0)
+            peak_first = se[top];
+        peak_last = se[top];
+    }
+    double end = se[n - 1];
+    free(se), free(t), free(s.start);
+    if (moves) {
+        number(p, "first", peak_first);
+        number(p, "last", peak_last);
+        return (struct outcome){fabs(peak_last - peak_first), 0, 1, 1};
+    }
+    number(p, "masses", s.nblock);
+    number(p, "rise_percent", 100 * rise);
+    number(p, "end", end);
+    if (rising) {
+        number(p, "least_from", from);
+        number(p, "least_to", to);
+    }
+    return (struct outcome){rising, 0, 0, 1};
+}
+
+/* The rules by name: each takes a case (CASE) or a data file, and one
+ * argument of its own. */
+static const struct rule {
+    const char *name;
+    struct outcome (*decide)(const char *prefix, const char *input, int arg);
+    int arg, of_case;
+} rules[] = {
+    {"sigma", rule_sigma, 0, 1},
+    {"published_period", rule_published_period, 0, 1},
+    {"exchange", rule_exchange, 0, 1},
+    {"tip_grows", rule_tip_grows, 0, 1},
+    {"even_lines", rule_lines, 0, 1},
+    {"odd_lines", rule_lines, 1, 1},
+    {"coupling_widens", rule_coupling, 1, 0},
+    {"roots_meet", rule_coupling, 0, 0},
+    {"p2min_falls", rule_p2min_falls, 0, 0},
+    {"p1max_falls_with_mass", rule_p1max_falls_with_mass, 0, 0},
+    {"p1min_drops", rule_p1min_drops, 0, 0},
+    {"single_peak", rule_single_peak, 0, 0},
+    {"peaks_separate", rule_peaks_separate, 0, 0},
+    {"falls_outwards", rule_falls_outwards, 0, 0},
+    {"peak_moves", rule_falls_outwards, 1, 0},
+};
+
+static struct outcome decide(const char *p, const char *rule, const char *in, const char *c)
+{
+    if (strcmp(rule, "unchecked") == 0)
+        return (struct outcome){0};
+    for (size_t i = 0; i < sizeof rules / sizeof *rules; i++) {
+        const struct rule *r = &rules[i];
+        if (strcmp(rule, r->name) != 0)
+            continue;
+        if (r->of_case != (strcmp(in, "CASE") == 0))
+            die_input("%srule %s takes %s, not '%s'", lookup_where, rule,
+                      r->of_case ? "CASE" : "a data file", in);
+        if (r->of_case && !c)
+            die_input("%sno case draws this block's first figure (cases=)", lookup_where);
+        return r->decide(p, r->of_case ? c : in, r->arg);
+    }
+    die_input("%sno rule '%s'", lookup_where, rule);
+}
+
+/* ---- figures, blocks and the summary ---- */
+
+enum { FIGURES_MAX = 64, CLAIMS_MAX = 256 };
+struct figure {
+    char name[NAME_LEN];
+    char headline[TEXT_LEN];
+    int reproduced, differs, unchecked;
+};
+static struct figure figs[FIGURES_MAX];
+static int nfigs;
+
+static struct figure *figure_named(const char *name)
+{
+    for (int i = 0; i < nfigs; i++)
+        if (strcmp(figs[i].name, name) == 0)
+            return &figs[i];
+    if (nfigs == FIGURES_MAX || strlen(name) >= NAME_LEN)
+        die_input("%smore than %d figures, or a name too long", lookup_where, FIGURES_MAX);
+    snprintf(figs[nfigs].name, NAME_LEN, "%s", name);
+    return &figs[nfigs++];
+}
+
+static void append(char *to, const char *sep, const char *text)
+{
+    size_t n = strlen(to);
+    if (snprintf(to + n, TEXT_LEN - n, "%s%s", n ? sep : "", text) >= (int)(TEXT_LEN - n))
+        die_input("%sa headline or list longer than %d characters", lookup_where, TEXT_LEN - 1);
+}
+
+/* "Figure 6" or "Figures 2-3" (a block's first and last). */
+static void figure_numbers(const char *block, char *out, size_t n)
+{
+    char copy[TEXT_LEN];
+    snprintf(copy, sizeof copy, "%s", block);
+    int first = -1, last = -1, count = 0;
+    for (char *w = strtok(copy, " "); w; w = strtok(NULL, " "), count++) {
+        last = atoi(w + strcspn(w, "0123456789"));
+        if (first < 0)
+            first = last;
+    }
+    if (count == 1)
+        snprintf(out, n, "Figure %d", first);
+    else
+        snprintf(out, n, "Figures %d-%d", first, last);
+}
+
+static const char *case_of(const char *cases, const char *figure)
+{
+    static char found[NAME_LEN];
+    size_t n = strlen(figure);
+    for (const char *w = cases; *w; w += strspn(w, " ")) {
+        size_t len = strcspn(w, " ");
+        if (len > n + 1 && strncmp(w, figure, n) == 0 && w[n] == '=') {
+            snprintf(found, sizeof found, "%.*s", (int)(len - n - 1), w + n + 1);
+            return found;
+        }
+        w += len;
+    }
+    return NULL;
+}
+
+static void published_counts(void)
+{
+    const struct lookup_file *f = lookup_file(published_table);
+    int fc = lookup_column(f, "file"), cc = lookup_column(f, "column"), rc = lookup_column(f, "row"),
+        kc = lookup_column(f, "kind");
+    static const char *const kinds[] = {"slip", "solver", "model"};
+    long agree = 0, sigmas = 0, sigmas_agree = 0, by_kind[3] = {0};
+    for (long r = 0; r < f->nrow; r++) {
+        char row[32];
+        snprintf(row, sizeof row, "%ld", r + 1);
+        const char *at = strcmp(f->rows[r][rc], "-") == 0 ? NULL : f->rows[r][rc];
+        double ours = lookup_number(f->rows[r][fc], f->rows[r][cc], at);
+        double pub = lookup_number(published_table, "published", row);
+        double tol = lookup_number(published_table, "tolerance", row);
+        int same = fabs(ours - pub) <= tol, sigma = strcmp(f->rows[r][cc], "#sigma") == 0;
+        agree += same;
+        sigmas += sigma;
+        sigmas_agree += sigma && same;
+        for (int k = 0; k < 3; k++)
+            by_kind[k] += !same && strcmp(f->rows[r][kc], kinds[k]) == 0;
+    }
+    out_result(o, "published_rows", f->nrow);
+    out_result(o, "published_agree", agree);
+    out_result(o, "published_differ", f->nrow - agree);
+    for (int k = 0; k < 3; k++)
+        number("published_differ", kinds[k], by_kind[k]);
+    out_result(o, "sigmas", sigmas);
+    out_result(o, "sigmas_agree", sigmas_agree);
+    out_result(o, "sigmas_differ", sigmas - sigmas_agree);
+}
+
+int main(int argc, char **argv)
+{
+    struct cli cli = {0};
+    cli_parse(argc, argv, synopsis, use, sizeof use / sizeof use[0], &cli);
+    struct params *p = cli.par;
+    const char *claims = par_word(p, "claims"), *cases = par_word(p, "cases");
+    published_table = par_word(p, "published");
+    const struct lookup_file *t = lookup_file(claims);
+    int figures_col = lookup_column(t, "figures"), claim_col = lookup_column(t, "claim"),
+        subject_col = lookup_column(t, "subject"), rule_col = lookup_column(t, "rule"),
+        input_col = lookup_column(t, "input");
+    if (t->nrow > CLAIMS_MAX)
+        die_input("%s: more than %d claims", claims, CLAIMS_MAX);
+
+    o = out_open(cli.output);
+    out_begin(o, "report-facts", p);
+    long counts[3] = {0}; /* reproduced, differs, not checked */
+    char differing[TEXT_LEN] = "", last_differing[NAME_LEN] = "";
+    for (long r = 0; r < t->nrow; r++) {
+        char **row = t->rows[r], block[NAME_LEN], prefix[2 * NAME_LEN];
+        snprintf(lookup_where, sizeof lookup_where, "%s:%ld: ", claims, r + 2);
+        snprintf(block, sizeof block, "%.*s", (int)strcspn(row[figures_col], " "), row[figures_col]);
+        snprintf(prefix, sizeof prefix, "%s_%s", block, row[claim_col]);
+        for (long q = 0; q < r; q++)
+            if (strncmp(t->rows[q][figures_col], block, strlen(block)) == 0 &&
+                strchr(" ", t->rows[q][figures_col][strlen(block)]) &&
+                strcmp(t->rows[q][claim_col], row[claim_col]) == 0)
+                die_input("%sclaim %s of %s is listed twice", lookup_where, row[claim_col], block);
+        struct outcome res = decide(prefix, row[rule_col], row[input_col], case_of(cases, block));
+        const char *word = outcome_word(res);
+        words(prefix, "outcome", word);
+        if (res.checked) {
+            number(prefix, "value", res.value);
+            number(prefix, "threshold", res.threshold);
+            words(prefix, "test", res.above ? "above" : "at most");
+        }
+        int k = !res.checked ? 2 : word[0] == 'd';
+        counts[k]++;
+        char text[TEXT_LEN], numbers[NAME_LEN * 2];
+        snprintf(text, sizeof text, "%s %s", row[subject_col], word);
+        if (k == 1) { /* "Figures 4-5: sigma, the beat period ...; Figure 6: ..." */
+            figure_numbers(row[figures_col], numbers, sizeof numbers);
+            char item[TEXT_LEN];
+            int same_block = strcmp(last_differing, row[figures_col]) == 0;
+            snprintf(item, sizeof item, "%s%s%s", same_block ? "" : numbers, same_block ? "" : ": ",
+                     row[subject_col]);
+            append(differing, same_block ? ", " : "; ", item);
+            snprintf(last_differing, sizeof last_differing, "%s", row[figures_col]);
+        }
+        char copy[TEXT_LEN];
+        snprintf(copy, sizeof copy, "%s", row[figures_col]);
+        for (char *f = strtok(copy, " "); f; f = strtok(NULL, " ")) {
+            struct figure *fig = figure_named(f);
+            if (k == 2)
+                fig->unchecked++;
+            else {
+                append(fig->headline, "; ", text);
+                *(k ? &fig->differs : &fig->reproduced) += 1;
+            }
+        }
+    }
+    snprintf(lookup_where, sizeof lookup_where, "%s", "");
+    long figures[3] = {0};
+    for (int i = 0; i < nfigs; i++) {
+        struct figure *f = &figs[i];
+        const char *word = f->differs ? "differs" : f->reproduced ? "reproduced" : "not checked";
+        figures[f->differs ? 1 : f->reproduced ? 0 : 2]++;
+        if (f->unchecked) {
+            char more[NAME_LEN];
+            snprintf(more, sizeof more, "%d not checked", f->unchecked);
+            append(f->headline, "; ", more);
+        }
+        words(f->name, "outcome", word);
+        words(f->name, "headline", f->headline);
+    }
+    static const char *const names[] = {"reproduced", "differ", "unchecked"};
+    out_result(o, "claims", t->nrow);
+    out_result(o, "figures", nfigs);
+    for (int k = 0; k < 3; k++) {
+        number("claims", names[k], counts[k]);
+        number("figures", names[k], figures[k]);
+    }
+    out_comment(o, "differing: %s", *differing ? differing : "none");
+    published_counts();
+    out_close(o);
+    params_free(p);
+    return 0;
+}

@@ -1,0 +1,169 @@
+#!/bin/sh
+# report-facts decides every outcome the report states; here it decides
+# them on made-up data.  Two made-up worlds hold the files the real claims
+# (report/claims.tsv) read, under the same names: in the good one every
+# claim the paper makes holds, in the bad one every claim fails by a
+# margin the rule's own comment names.  Every figure of the real claims
+# with a checked claim must then come out "reproduced" in the good world
+# and "differs" in the bad one, each checked claim likewise, and the
+# counts must add up.  The published values' counts are checked on a
+# made-up table, and bad claim tables are refused (exit 2, no file).
+. tests/lib.sh
+claims=$PWD/report/claims.tsv
+# cases FIGURES...: FIGURE=CASE for the case figures of the real claims,
+# the case named after the block's first figure.
+cases=$(awk -F '\t' 'NR > 1 && $5 == "CASE" { n = split($1, f, " ")
+    for (i = 1; i <= n; i++) if (!(f[i] in seen)) { seen[f[i]] = 1; printf "%s%s=case-%s", sep, f[i], f[1]; sep = " " } }' "$claims")
+
+# sweep FILE KIND GOOD: a PM1 sweep of two masses.
+#  sigma-beam, sigma-mass: xi3 - xi2 above a half over a range that
+#         widens with m (good) or narrows (bad); at the sweep's ends the
+#         roots meet (good) or stay 0.9 apart (bad); tau_b with one peak
+#         at 0 (beam, good), two moving apart as m grows (mass, good) or
+#         two moving together (bad).
+#  se:    p2min falls to 0.01 p20 (good) or to 0.5 p20 (bad); p1max falls
+#         with m (good) or rises; p1min drops below p10 / 2 (good) or never;
+#         tau_b peaks at a position that moves with m and falls to the end
+#         (good), or peaks at one position and rises before the end (bad).
+sweep() {
+    awk -v kind="$2" -v good="$3" 'BEGIN {
+        print "# perturb-elliptic (made up)"
+        print "# p10 = 0.03  (made up)"
+        print "# p20 = 0.05  (made up)"
+        if (kind ~ /^sigma/) {
+            print "m sigma xi2 xi3 tau_b"
+            for (b = 1; b <= 2; b++) for (i = -4; i <= 4; i++) {
+                x = i / 40; half = good ? b : 3 - b
+                gap = (i >= -half && i <= half) ? 0.9 : (i == -4 || i == 4 ? (good ? 0 : 0.9) : 0.2)
+                # one peak (beam, good), two moving apart (mass, good) or
+                # together (bad)
+                peak = good ? 1 + b : 5 - b
+                tau = (kind == "sigma-beam" && good) ? 100 - i * i : 100 - (i * i - peak * peak) ^ 2
+                printf "%g %.17g %g %.17g %.17g\n", b / 10, x, 0.05, 0.05 + gap, tau
+            }
+        } else {
+            print "m se p1max p1min p2min tau_b"
+            for (b = 1; b <= 2; b++) for (i = 1; i <= 9; i++) {
+                se = i / 10
+                p2 = 0.05 * (good ? 1 - 0.99 * (i - 1) / 8 : 1 - 0.5 * (i - 1) / 8)
+                p1max = (good ? 0.1 / b : 0.1 * b) * i
+                p1min = 0.03 * (good ? 1 - (i - 1) / 8 : 1)
+                top = good ? b : 2
+                # up to the peak, then down; the bad one up again from s_e = 0.8
+                if (i <= top) tau = 100 + i
+                else if (good || i < 8) tau = 100 + top - (i - top)
+                else tau = 100 + top - (7 - top) + (i - 7)
+                printf "%g %g %.17g %.17g %.17g %.17g\n", b / 10, se, p1max, p1min, p2, tau
+            }
+        }
+    }' > "$1"
+}
+
+# case_files DIR CASE GOOD: the files of a case.  Good: our sigma equals the
+# published, the published sigma's tau_b is the run's, PM1 reaches the
+# run's amplitudes, the tip grows a thousandfold, the mass's power is at
+# the even multiples of omega_1 and the tip's at the odd.  Bad: each of
+# them fails (sigma ten times the published, tau_b 50% off, PM1's tip a
+# thousandth of the run's, the tip grows tenfold, the lines swapped).
+case_files() {
+    d=$1 c=$2 good=$3
+    sigma=$( [ "$good" = 1 ] && echo -0.0008 || echo -0.008)
+    cat > "$d/$c-match.dat" <<EOT
+# sigma-match (made up)
+# result sigma = $sigma
+# result tau_measured = 100
+# result dtau_dsigma = 1000
+# result tau_allowed = 0.01
+# result omega1_onemode = 1
+EOT
+    printf '# perturb-elliptic (made up)\n# result tau_b = %s\n' "$( [ "$good" = 1 ] && echo 100.01 || echo 150)" > "$d/$c-published-summary.dat"
+    printf '# galerkin-integrate (made up)\n# omega = 2.0008  (made up)\n# se = 0.5  (made up)\n# vt0 = 0.00001  (made up)\nt s tip\n0 0.5 0.00001\n' > "$d/$c-numerical.dat"
+    tip=$( [ "$good" = 1 ] && echo 0.01 || echo 0.0001)
+    printf '# envelope (made up)\nt s_min s_max tip_min tip_max\n0 0.47 0.53 -%s %s\n1 0.48 0.52 -0.00001 0.00001\n' "$tip" "$tip" > "$d/$c-numerical-envelope.dat"
+    pm1=$( [ "$good" = 1 ] && echo "$tip" || echo 0.0000001)
+    printf '# envelope (made up)\nt s1_min s1_max tip_min tip_max\n0 -0.03 0.03 -%s %s\n' "$pm1" "$pm1" > "$d/$c-perturbation-envelope.dat"
+    for part in mass tip; do
+        awk -v part="$part" -v good="$good" 'BEGIN { print "# stft (made up)"; print "omega psd"
+            for (i = 1; i <= 300; i++) { w = i / 20; k = int(w / 1.0004 + 0.5); near = ((w / 1.0004 - k) ^ 2 < 0.0004)
+                strong = (((k % 2) == (part == "tip")) == (good == 1))
+                printf "%.17g %.17g\n", w, ((near && k >= 1) ? (strong ? 1 : 0.001) : 0.000001) } }' > "$d/$c-psd-$part.dat"
+    done
+}
+
+world() { # DIR GOOD
+    mkdir -p "$1/data" "$1/tests"
+    sweep "$1/data/pm1-sigma-beam.dat" sigma-beam "$2"
+    sweep "$1/data/pm1-sigma-mass.dat" sigma-mass "$2"
+    sweep "$1/data/pm1-se-beam.dat" se "$2"
+    sweep "$1/data/pm1-se-mass.dat" se "$2"
+    for c in $(echo "$cases" | tr ' ' '\n' | sed 's/.*=//' | sort -u); do case_files "$1/data" "$c" "$2"; done
+    { printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\n'
+      for c in $(echo "$cases" | tr ' ' '\n' | sed 's/.*=//' | sort -u); do
+          printf '%s\t-0.0008\t0.00005\tdata/%s-match.dat\t#sigma\t-\tmodel\n' "$c" "$c"; done
+    } > "$1/tests/published.tsv"
+}
+BIN=$(cd "$BIN" && pwd)
+for w in good bad; do
+    world "$dir/$w" "$( [ $w = good ] && echo 1 || echo 0)"
+    (cd "$dir/$w" && "$BIN/report-facts" -q -o facts.dat claims="$claims" cases="$cases") 2> "$dir/$w.err" ||
+        fail "report-facts in the $w world: $(cat "$dir/$w.err")"
+done
+# Each checked claim, and each figure with one, in each world.
+expect() { [ "$1" = good ] && echo reproduced || echo differs; }
+awk -F '\t' 'NR > 1 && $4 != "unchecked" { split($1, f, " "); print f[1] "_" $2 }' "$claims" > "$dir/checked"
+awk -F '\t' 'NR > 1 && $4 != "unchecked" { n = split($1, f, " "); for (i = 1; i <= n; i++) print f[i] }' "$claims" | sort -u > "$dir/figures"
+for w in good bad; do
+    [ -f "$dir/$w/facts.dat" ] || continue
+    want=$(expect $w)
+    # each NAME of a list whose outcome is not the one expected
+    for list in checked figures; do
+        wrong=$(while read -r c; do
+            got=$("$BIN/datum" "$dir/$w/facts.dat" "@${c}_outcome" 2>&1)
+            [ "$got" = "$want" ] || echo "$c=$got"
+        done < "$dir/$list" | paste -sd ' ')
+        [ -z "$wrong" ] && pass "report-facts, $w world: all $(wc -l < "$dir/$list") $list (claims; figures with a checked claim) are $want" ||
+            fail "report-facts, $w world: $list not $want: $wrong"
+    done
+    n=$(wc -l < "$dir/checked") f=$(wc -l < "$dir/figures")
+    k=$( [ $w = good ] && echo reproduced || echo differ)
+    [ "$("$BIN/datum" "$dir/$w/facts.dat" "#claims_$k")" = "$n" ] && [ "$("$BIN/datum" "$dir/$w/facts.dat" "#figures_$k")" = "$f" ] &&
+        pass "report-facts, $w world: the summary counts $n claims and $f figures as $k" ||
+        fail "report-facts, $w world: the summary counts $("$BIN/datum" "$dir/$w/facts.dat" "#claims_$k") claims and $("$BIN/datum" "$dir/$w/facts.dat" "#figures_$k") figures as $k, not $n and $f"
+done
+# The headline names each claim's outcome, and a difference by its word.
+[ -f "$dir/bad/facts.dat" ] && first=$(sed -n 1p "$dir/figures") &&
+    "$BIN/datum" "$dir/bad/facts.dat" "@${first}_headline" | grep -q 'differs' &&
+    ! "$BIN/datum" "$dir/bad/facts.dat" "@${first}_headline" | grep -q 'reproduced' &&
+    pass "report-facts: a failing figure's headline says differs, never reproduced" ||
+    fail "report-facts: the bad world's headline of $first: $("$BIN/datum" "$dir/bad/facts.dat" "@${first}_headline" 2>&1)"
+[ -f "$dir/good/facts.dat" ] && [ "$("$BIN/datum" "$dir/good/facts.dat" '#published_agree')" = "$("$BIN/datum" "$dir/good/facts.dat" '#published_rows')" ] &&
+    [ "$("$BIN/datum" "$dir/bad/facts.dat" '#published_differ_model')" = "$("$BIN/datum" "$dir/bad/facts.dat" '#published_rows')" ] &&
+    pass "report-facts: published values counted as agreeing in the good world and as differing, by kind, in the bad" ||
+    fail "report-facts: the published counts are wrong"
+
+# Either side of a threshold: sigma 0.8 of the tolerance from the
+# published agrees, 1.2 of it differs.
+mkdir -p "$dir/edge/data" "$dir/edge/tests"
+case_files "$dir/edge/data" edge 1
+printf 'figures\tclaim\tsubject\trule\tinput\nfig90\tsigma\tsigma\tsigma\tCASE\n' > "$dir/edge/claims.tsv"
+printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\nx\t-0.0008\t0.00005\tdata/edge-match.dat\t#sigma\t-\tmodel\n' > "$dir/edge/tests/published.tsv"
+for s in -0.00084 -0.00086; do
+    sed -i "s/^# result sigma = .*/# result sigma = $s/" "$dir/edge/data/edge-match.dat"
+    (cd "$dir/edge" && "$BIN/report-facts" -q -o facts.dat claims=claims.tsv cases=fig90=edge) &&
+        echo "$s $("$BIN/datum" "$dir/edge/facts.dat" @fig90_sigma_outcome)"
+done > "$dir/edge.out"
+[ "$(paste -sd ' ' "$dir/edge.out")" = "-0.00084 reproduced -0.00086 differs" ] &&
+    pass "report-facts: sigma within its tolerance agrees, beyond it differs" ||
+    fail "report-facts: either side of the tolerance: $(paste -sd ' ' "$dir/edge.out")"
+
+# Bad claim tables: each refused with its file and line, no output left.
+cd "$dir/good"
+bad() { printf 'figures\tclaim\tsubject\trule\tinput\n%s\n' "$2" > bad.tsv; refuses "report-facts refuses $1" "$3" report-facts -q -o "$dir/out" claims=bad.tsv cases="$cases"; }
+bad "an unknown rule" "$(printf 'fig06\tx\tx\tmagic\tdata/pm1-sigma-beam.dat')" "bad.tsv:2: no rule 'magic'"
+bad "a case rule given a file" "$(printf 'fig02\tx\tx\tsigma\tdata/pm1-sigma-beam.dat')" "bad.tsv:2: rule sigma takes CASE"
+bad "a file rule given CASE" "$(printf 'fig06\tx\tx\troots_meet\tCASE')" "bad.tsv:2: rule roots_meet takes a data file"
+bad "a case rule of a figure no case draws" "$(printf 'fig06\tx\tx\tsigma\tCASE')" "bad.tsv:2: no case draws"
+bad "a missing input" "$(printf 'fig06\tx\tx\troots_meet\tdata/none.dat')" "bad.tsv:2: data/none.dat: cannot open"
+bad "a claim listed twice" "$(printf 'fig06\tx\tx\tunchecked\t-\nfig06\tx\tx\tunchecked\t-')" "claim x of fig06 is listed twice"
+printf 'figures\tclaim\tsubject\trule\n' > bad.tsv
+refuses "report-facts refuses a claims table without its input column" "has no column 'input'" report-facts -q -o "$dir/out" claims=bad.tsv cases="$cases"
