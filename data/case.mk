@@ -10,9 +10,14 @@ case_pngs = $(filter %.png,$(call case_figures,$1))
 case_readings = $(if $(filter command line,$(origin READINGS)),$(foreach r,$(call readings_of,$1),data/$1-reading-$r-match.dat))
 case_continuum = $(if $(filter 1,$(CONTINUUM)),$(foreach m,$(CONTINUUM_MODELS),data/continuum/$1-$m.dat \
     $(if $(call static_modes,$1),data/continuum/$1-$m-static.dat)) figures/continuum/$1.png figures/continuum/$1.pdf)
+# The page's decisions (solvers/report-facts.c), on the claims that any
+# case's analysis makes (report/case-claims.tsv).
+data/%-facts.dat: report/case-claims.tsv tests/published.tsv $(BIN)/report-facts $$(call case_data,$$*)
+	$(call step,FACTS,$(BIN)/report-facts -q -o $@ claims=report/case-claims.tsv published=tests/published.tsv \
+	    cases=case=$* count_published=no)
 report/cases/%.md: export CASE_DATA = $(call case_data,$*)
 report/cases/%.md: report/case-page.sh report/case-rows.sh report/lookup.sh $(BIN)/datum tests/published.tsv \
-                   $$(call case_data,$$*) $$(call case_figures,$$*)
+                   $$(call case_data,$$*) data/%-facts.dat $$(call case_figures,$$*)
 	$(call markdown,report/case-page.sh $* $(call case_pngs,$*))
 # The Markdown is kept beside its page, as the report's is.
 .PRECIOUS: report/cases/%.md

@@ -10,7 +10,7 @@ figure_inputs = $(subst CASE,$(call case_of_figure,$1),$(subst $(comma), ,$(pats
     inputs:$1=%,$(CASE_FACTS)))))
 # What a response figure (figures/response.gp) of a case reads besides its
 # data, and the variables make gives it.
-RESPONSE_INPUTS = figures/response.gp figures/envelope.awk tests/published.tsv
+RESPONSE_INPUTS = figures/response.gp figures/envelope.awk tests/published.tsv bin/datum
 response_vars = case=$1 parfile=$(call case_par,$1) paper=$(if $(call case_fact,$1,published),1,0)
 figure_vars = $(if $(call case_of_figure,$1),$(call response_vars,$(call case_of_figure,$1)))
 figure_prerequisites = figures/$1.gp figures/style.gp report/figures.tsv $(call figure_inputs,$1) \

@@ -24,15 +24,16 @@ spec = "data/".case."-spectrogram-".part.".dat"
 psd = "data/".case."-psd-".part.".dat"
 match = "data/".case."-match.dat"
 se = real(param(parfile, "se"))
-header(file, key) = real(system(sprintf("awk '$1 == \"#\" && $2 == \"%s\" && $3 == \"=\" {print $4; exit}' %s", key, file)))
-result(file, key) = real(system(sprintf("awk '$2 == \"result\" && $3 == \"%s\" {print $5; exit}' %s", key, file)))
+# a file's values by name, through the project's one reader
+header(file, key) = real(system(sprintf("bin/datum '%s' '@%s'", file, key)))
+result(file, key) = real(system(sprintf("bin/datum '%s' '#%s'", file, key)))
 w1 = header(run, "omega") / 2
 # our sigma, matched to the numerical beat period, and the paper's, as
 # tests/published.tsv lists it against the match file
-sigma = result(match, "sigma")
-published = system(sprintf("awk -F '\t' '$8 == \"%s\" && $9 == \"#sigma\" {print $4; exit}' tests/published.tsv", match))
-nb = words(bands)
 paper = int(paper)
+sigma = result(match, "sigma")
+published = paper ? system(sprintf("bin/datum tests/published.tsv published 'file=%s&column=#sigma&row=-'", match)) : ""
+nb = words(bands)
 
 # The band of a history over one carrier period (figures/envelope.awk): the
 # time bins are shorter than the carrier period in some cases, and a band
@@ -57,17 +58,26 @@ set lmargin at screen 2.3 / width; set rmargin at screen 1 - 2.9 / width
 cursor = top
 # "eval place(h)": the next panel, h cm tall; then "cursor = cursor + h + gap"
 place(h) = sprintf("set tmargin at screen %.5f; set bmargin at screen %.5f", 1 - cursor / height, 1 - (cursor + h) / height)
-# the key of a panel in the gap above its frame, out to the figure's right
-# edge (over the colour bars' margin, which is empty there)
-above = "set key at screen 1 - 0.2 / width, screen 1 - (cursor - 0.08) / height right bottom vertical maxrows 1 samplen 2 width -1"
-set multiplot title heading."\n{/*0.85 (a) perturbation solution at ".(paper ? "two {/Symbol s}" : "the matched {/Symbol s}")." (lines) over the numerical band; ".(phases ? "(b) its phases at the matched {/Symbol s}; " : "")."{/Symbol w}_1 = ".sprintf("%.6f", w1)."}"
-label = 0
+# the key of a panel in the gap above its frame, its right end at the
+# frame's
+above = "set key at graph 1, screen 1 - (cursor - 0.08) / height right bottom vertical maxrows 1 samplen 2 width -1"
+# the time axis's name, right of its last tick label, where no panel has
+# anything (the colour bars stand above the axis)
+time_label = "set label 3 \"t\" at graph 1, graph 0 offset 3, -1 left front"
 # stats keeps only the points inside the current ranges: it runs with
 # both autoscaled, before each panel sets its own.
 # All time panels span the time bins of the numerical run.
 stats num using "t" name "T" nooutput
 dt = (T_max - T_min) / (T_records - 1)
 time_range = sprintf("set xrange [%.17g : %.17g]", T_min - dt / 2, T_max + dt / 2)
+# (a) compares beat periods: where the run holds many beats it shows only
+# the first few, so that the beats stay apart (a plotting choice)
+shown = 6
+tau = result(match, "tau_measured")
+zoom = (T_max - T_min) > 2 * shown * tau
+a_range = zoom ? sprintf("set xrange [%.17g : %.17g]", T_min - dt / 2, T_min + shown * tau) : time_range
+set multiplot title heading."\n{/*0.85 (a) perturbation solution at ".(paper ? "two {/Symbol s}" : "the matched {/Symbol s}")." (lines) over the numerical band".(zoom ? sprintf(", its first %d beats", shown) : "")."; ".(phases ? "(b) its phases at the matched {/Symbol s}; " : "")."{/Symbol w}_1 = ".sprintf("%.6f", w1)."}"
+label = 0
 
 # (a) The perturbation solution at our matched sigma and at the published
 # one, as the outlines of their bands, over the numerical band (grey): the
@@ -83,8 +93,8 @@ if (phases) {
     stats pert using "phi1_min" name "P1" nooutput
     stats pert using "phi2_min" name "P2" nooutput
 }
-eval time_range; set yrange [-amp : amp]
-eval place(unit); eval letter(label = label + 1); eval above
+eval a_range; set yrange [-amp : amp]
+eval place(unit); eval letter(label = label + 1); eval above; eval time_label
 set ylabel (part eq "mass" ? "s_1, s - s_e" : "v(1,t)")
 if (paper) {
 plot band(num, nband, offset) using 1:2:3 with filledcurves fc rgb "#c4c4c4" fs solid noborder title "numerical", \
@@ -101,6 +111,7 @@ unset key
 cursor = cursor + unit + gap
 
 if (phases) {
+    eval time_range
     eval place(unit); eval letter(label = label + 1)
     # scaled to the exact phases; eq. (41) is singular where xi = 2/3
     # and its spikes are clipped
@@ -122,8 +133,8 @@ if (phases) {
     cursor = cursor + unit + gap
 }
 
-# the numerical response, on the range of (a)
-set yrange [-amp : amp]
+# the numerical response, on the amplitude range of (a), over the whole run
+eval time_range; set yrange [-amp : amp]
 eval place(unit); eval letter(label = label + 1)
 set ylabel (part eq "mass" ? "s - s_e" : "v(1,t)")
 plot band(num, nband, offset) using 1:2:3 with filledcurves ls 1 fs solid 0.7 noborder
@@ -152,12 +163,12 @@ do for [b = 1 : (nb > 0 ? nb : 1)] {
     eval time_range
     set yrange [big(0, BIN_min - half_bin) : BIN_max + half_bin]
     eval place(unit); eval letter(label = label + 1)
-    if (b == (nb > 0 ? nb : 1) && !spectrum) { set xlabel "t" }
     plot spec using "t":(column("omega") / w1):"psd" with image
     cursor = cursor + unit + gap
 }
 set autoscale y; set ytics autofreq
 unset logscale cb; unset colorbox
+unset label 3
 if (spectrum) {
     eval place(1.4 * unit); eval letter(label = label + 1)
     set label 2 sprintf("Welch, %d-point segments", header(psd, "segment")) at graph 0.98, 0.9 right front

@@ -63,19 +63,19 @@ pm1_row() { # LABEL SUMMARY
 }
 pm1_row "perturbation solution at the matched sigma" "data/$c-matched-summary.dat"
 [ -z "$pub" ] || pm1_row "perturbation solution at the published sigma" "data/$c-published-summary.dat"
-set -- $(amplitudes "$c") "$@"
-printf '| largest amplitude, numerical and PM1 at the matched sigma | mass %.4g and %.4g, tip %.4g and %.4g |\n' "$1" "$2" "$3" "$4"
-shift 4
+F=data/$c-facts.dat
+printf '| largest amplitude, numerical and PM1 at the matched sigma | mass %.4g and %.4g, tip %.4g and %.4g |\n' \
+    "$(value "$F" '#case_exchange_mass_run')" "$(value "$F" '#case_exchange_mass_pm1')" \
+    "$(value "$F" '#case_exchange_tip_run')" "$(value "$F" '#case_exchange_tip_pm1')"
 echo
 echo "## Conditioning"
 echo
 printf 'The slope d tau_b / d sigma at the match is %.4g: a change of the beat period by its certificate'"'"'s tolerance, %.2g,\n' \
     "$(value "$m" '#dtau_dsigma')" "$(value "$m" '#tau_allowed')"
-printf 'moves sigma by %.2g, against |sigma| = %.3g.\n' \
-    "$(echo "{{ abs($m:#tau_allowed / $m:#dtau_dsigma) }}" | "$DATUM" -t -)" "$(echo "{{ abs($m:#sigma) }}" | "$DATUM" -t -)"
+printf 'moves sigma by %.2g, against sigma = %.3g.\n' "$(value "$m" '#sigma_allowed')" "$(value "$m" '#sigma')"
 echo
 printf 'The condition of the match, |(tau / sigma) d sigma / d tau|, by which a relative change of the period is multiplied in sigma, is %.3g.\n' "$(value "$m" '#condition')"
-if [ "$(amplitudes_agree "$c")" = no ]; then
+if [ "$(value "$F" '@case_exchange_outcome')" = differs ]; then
     echo
     echo "**Warning: the matched perturbation solution does not move the energy as the run does**: its largest mass or tip" \
          "amplitude differs from the run's by more than half (the row above, and panel (a) of the figures). Only the beat" \
@@ -91,7 +91,7 @@ if [ "$(value "$m" '#beyond_separatrix')" = 1 ]; then
     printf '**Warning: the match lies beyond a separatrix** (`sigma-match`'"'"'s verdict): at sigma = %.6g, between 0 and the matched sigma,\n' \
         "$(value "$m" '#separatrix_sigma')"
     echo "the perturbation solution's beat period is infinite (m1 = 0 in eq. 39): the matched orbit lies past that orbit," \
-         "on the far side from zero detuning, $(echo "{{ abs($m:#separatrix_sigma / $m:#sigma) * 100 | %.2g }}" | "$DATUM" -t -)% of" \
+         "on the far side from zero detuning, $(printf '%.2g' "$(value "$m" '#separatrix_percent')")% of" \
          "the way to the match. Its beat period is still the one the run has; what changes past the separatrix is the kind" \
          "of exchange, which the figures show."
 fi

@@ -17,27 +17,6 @@ figure_numbers() {
 # case_of_figure FIGURE: the case a figure of the paper draws, from make's
 # FIGURE_CASES (FIGURE=CASE ...); nothing for a figure of no case.
 case_of_figure() { for fc in $FIGURE_CASES; do [ "${fc%%=*}" != "$1" ] || echo "${fc#*=}"; done; }
-# amplitudes CASE: the largest amplitudes of the mass (s - s_e) and of the
-# tip over the run, in the numerical history and in the perturbation
-# solution at the matched sigma, from the envelopes that panel (a) of the
-# case's figures draws: "MASS_NUM MASS_PM1 TIP_NUM TIP_PM1".
-amplitudes() {
-    se=$(value "data/$1-numerical.dat" @se)
-    awk -v se="$se" 'function big(x) { x = x < 0 ? -x : x; return x } FNR == 1 { file++; h = 0 } /^#/ || NF == 0 { next }
-        !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
-        file == 1 { a = big($c["s_min"] - se); b = big($c["s_max"] - se); if (a > m1) m1 = a; if (b > m1) m1 = b
-                    a = big($c["tip_min"]); b = big($c["tip_max"]); if (a > t1) t1 = a; if (b > t1) t1 = b }
-        file == 2 { a = big($c["s1_min"]); b = big($c["s1_max"]); if (a > m2) m2 = a; if (b > m2) m2 = b
-                    a = big($c["tip_min"]); b = big($c["tip_max"]); if (a > t2) t2 = a; if (b > t2) t2 = b }
-        END { printf "%.6g %.6g %.6g %.6g\n", m1, m2, t1, t2 }' "data/$1-numerical-envelope.dat" "data/$1-perturbation-envelope.dat"
-}
-# amplitudes_agree CASE: "yes" when the perturbation solution at the
-# matched sigma reaches each largest amplitude of the numerical run
-# within half of it (it exchanges the energy as the run does), else "no":
-# the match then fits the beat period alone.
-amplitudes_agree() {
-    amplitudes "$1" | awk '{ ok = ($2 >= 0.5 * $1 && $2 <= 1.5 * $1 && $4 >= 0.5 * $3 && $4 <= 1.5 * $3); print ok ? "yes" : "no" }'
-}
 # certified MATCH: the certificate's verdict in words.
 certified() {
     case "$(value "$1" '#certified' 2>/dev/null)" in

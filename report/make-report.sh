@@ -74,7 +74,9 @@ echo "Each published number, ours, the difference, the tolerance (half a unit"
 echo "of the last printed digit) and the status, as \`make check\` checks them."
 echo
 sh tests/check-published.sh -t > "$work/verdicts.md"
+echo "::: {#verdict-table}"
 fill "$work/verdicts.md"
+echo ":::"
 echo
 for n in 1 2 3 4; do
     echo "## $(head -n 1 report/table$n.md | sed 's/^# //')"
@@ -100,7 +102,10 @@ rows report/figures.tsv | while IFS=$us read -r fig inputs caption; do
     echo
     echo "**$(headline "$fig").**"
     echo
+    # on a phone the figure keeps a readable size and scrolls sideways
+    echo "::: figure-scroll"
     echo "[![Figure $n](../figures/$fig.png)](../figures/$fig.png)"
+    echo ":::"
     echo
     echo "Larger: [PNG](../figures/$fig.png), [PDF](../figures/$fig.pdf)."
     echo
@@ -117,7 +122,10 @@ rows report/figures.tsv | while IFS=$us read -r fig inputs caption; do
         *) printf '%s\n' "$line";;
         esac
     done < "$work/figure.md"
-    if [ -n "$case" ] && [ "$case" != "$previous_case" ] && [ -n "$(published "data/$case-match.dat" '#sigma')" ]; then
+    # restated against the continuum limit once the study is built (the
+    # section on it says so where it is not)
+    if [ -n "$case" ] && [ "$case" != "$previous_case" ] && [ -n "$(published "data/$case-match.dat" '#sigma')" ] &&
+       continuum_built "$case"; then
         echo
         sh report/continuum-verdict.sh "$case"
     fi
@@ -160,46 +168,41 @@ echo "### Candidate readings of the matched sigma"
 echo
 fill report/text/readings.md
 echo
-echo "| case | published | reading | beat period | change | energy | sigma | interval | fits |"
+# The decisive columns first, so that a narrow screen shows them; whether
+# each fits is bin/report-facts' (data/report-facts.dat).
+echo "::: {#readings-table}"
+echo "| case | reading | sigma | fits | published | interval | beat period | change | energy |"
 echo "|---|---|---|---|---|---|---|---|---|"
-: > "$work/fits"
 for c in $CASES; do
     pub=$(published "data/$c-match.dat" '#sigma')
     [ -n "$pub" ] || continue # a case of the registry that the paper has not
-    tol=$(value tests/published.tsv tolerance "file=data/$c-match.dat&column=#sigma")
     native=$(value "data/$c-numerical.dat" @model)
     [ "$native" = nm ] && native="nm-$(value "data/$c-numerical.dat" @modes)"
-    fits() { awk -v s="$1" -v p="$pub" -v t="$tol" 'BEGIN { d = s - p; if (d < 0) d = -d; print (d <= t ? "yes" : "") }'; }
     for m in data/$c-match.dat data/$c-reading-*-match.dat; do
         # the readings make lists (READING_DATA), not older ones left in data/
         [ "$m" = "data/$c-match.dat" ] || case " $READING_DATA " in *" $m "*) ;; *) continue;; esac
-        r=$(echo "$m" | sed "s|data/$c-reading-||; s|-match.dat||")
+        stem=${m#data/}; stem=${stem%-match.dat}
+        r=${stem#"$c-reading-"}
         [ "$m" = "data/$c-match.dat" ] && r="$native (the figures' run)"
-        s=$(value "$m" '#sigma')
         cert=$(value "$m" '#certified')
         change=$(printf '%.2g' "$(value "$m" '#tau_change')"); [ "$cert" = 1 ] || change="**$change: not certified**"
         # refined (data/certified.sh): the rtol of the runs that were kept
         rt=$(value "$m" '#rtol')
-        awk -v a="$rt" -v b="$(value "data/$c-numerical.dat" @rtol)" 'BEGIN { exit !(a < 0.999 * b) }' &&
-            change="$change, at rtol $(printf '%.0e' "$rt")"
+        [ "$rt" = "$(value "data/$c-numerical.dat" '#rtol')" ] || change="$change, at rtol $(printf '%.0e' "$rt")"
         interval=$(echo "{{ interval($m:#sigma_low, $m:#sigma_high) }}" | "$DATUM" -t -)
-        f=$(fits "$s")
-        [ -n "$f" ] && echo "$c $r" >> "$work/fits"
-        printf '| %s | %s | %s | %.6g +- %.2g | %s | %s | %.8g | %s | %s |\n' "$c" "$pub" "$r" \
-            "$(value "$m" '#tau_measured')" "$(value "$m" '#tau_spread')" "$change" "$(energy "$m")" "$s" "$interval" "$f"
+        printf '| %s | %s | %.8g | %s | %s | %s | %.6g +- %.2g | %s | %s |\n' "$c" "$r" "$(value "$m" '#sigma')" \
+            "$(value "$F" "@${stem}_fits")" "$pub" "$interval" \
+            "$(value "$m" '#tau_measured')" "$(value "$m" '#tau_spread')" "$change" "$(energy "$m")"
     done
-    nat=$(awk -v w="$(value "data/$c-numerical.dat" @omega)" -v w1="$(value "data/$c-match.dat" '#omega1_onemode')" 'BEGIN { printf "%.6f", w - 2 * w1 }')
-    f=$(fits "$nat")
-    [ -n "$f" ] && echo "$c natural detuning" >> "$work/fits"
-    echo "| $c | $pub | natural detuning | | | | $nat | | $f |"
+    printf '| %s | natural detuning | %.6f | %s | %s | | | | |\n' "$c" "$(value "$F" "#${c}_natural")" "$(value "$F" "@${c}_natural_fits")" "$pub"
 done
+echo ":::"
 echo
 echo "Which readings each published sigma fits, from the table above:"
 echo
 for c in $CASES; do
     [ -n "$(published "data/$c-match.dat" '#sigma')" ] || continue
-    list=$(sed -n "s/^$c //p" "$work/fits" | paste -sd ',' | sed 's/,/, /g')
-    echo "- Figures $(figure_numbers "$c" -): ${list:-none of them}."
+    echo "- Figures $(figure_numbers "$c" -): $(value "$F" "@${c}_fitting")."
 done
 echo
 fill report/text/readings-after.md
@@ -212,6 +215,26 @@ echo
 sh report/atlas-section.sh
 echo
 sh report/continuum-section.sh $CASES
+echo
+echo "## How to cite"
+echo
+echo "The paper, and this reproduction at the commit it was built from (the commit's date; the repository has no licence file yet, so ask its maintainers before reusing its code):"
+echo
+paper() { value report/paper.tsv "$1" 1; }
+date=$(git log -1 --format=%cs 2>/dev/null || echo unknown)
+echo '```bibtex'
+echo "@article{siddiqui2000,"
+echo "  author  = {$(paper authors | sed 's/, / and /g; s/ and and / and /')},"
+echo "  title   = {$(paper title)},"
+echo "  journal = {$(paper journal)}, volume = {$(paper volume)}, number = {$(paper issue)},"
+echo "  pages   = {$(paper pages | sed 's/-/--/')}, year = {$(paper year)}, doi = {$(paper doi)}"
+echo "}"
+echo "@misc{reproduction,"
+echo "  title   = {A reproduction of: $(paper title)},"
+echo "  note    = {commit $commit},"
+echo "  year    = {${date%%-*}}, date = {$date}"
+echo "}"
+echo '```'
 echo
 echo "## Environment"
 echo

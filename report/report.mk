@@ -30,9 +30,11 @@ FIGURE_CASES = $(patsubst figure:%,%,$(filter figure:%,$(CASE_FACTS)))
 PUBLISHED_DATA = $(sort $(patsubst published-file:%,%,$(filter published-file:%,$(CASE_FACTS))))
 FACTS_DATA = $(foreach f,sigma-beam sigma-mass se-beam se-mass,data/pm1-$f.dat) \
     $(foreach c,$(CASES),$(call case_data,$c)) $(PUBLISHED_DATA)
-data/report-facts.dat: report/claims.tsv tests/published.tsv $(BIN)/report-facts $(FACTS_DATA)
+data/report-facts.dat: report/claims.tsv tests/published.tsv $(BIN)/report-facts $(FACTS_DATA) \
+                      $(READING_DATA) $(TABLE3_DATA) data/settings.dat
 	$(call step,FACTS,$(BIN)/report-facts -q -o $@ claims=report/claims.tsv published=tests/published.tsv \
-	    cases='$(FIGURE_CASES)')
+	    cases='$(FIGURE_CASES)' reading_matches='$(READING_DATA)' table3_files='$(TABLE3_DATA)' \
+	    settings_file=data/settings.dat)
 
 # The continuum study where make continuum has built it (all of its
 # tables and figures), else none: the report then says it is not built.

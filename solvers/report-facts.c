@@ -51,9 +51,15 @@
  *
  * A figure's outcome is "differs" if one of its claims differs, else
  * "reproduced" if one was checked, else "not checked"; its headline names
- * each claim's outcome.  The published values: how many rows of
- * `published` agree within their tolerance, and how many differ, by the
- * kind their row gives.  Output: "# result NAME = NUMBER" and "# NAME:
+ * each claim's outcome.  The published values (count_published=yes): how
+ * many rows of `published` agree within their tolerance, how many differ,
+ * by the kind their row gives, and each row's ours and difference (ours
+ * minus published).  Besides the claims, the numbers the report's text
+ * states: for each case, whether each of its readings (reading_matches)
+ * and its natural detuning fit the published sigma, the spread of its
+ * beat periods and how far PM1's mass amplitude falls; for Table 3
+ * (table3_files), the largest |FEM - exact|; the settings' fractions in
+ * percent (settings_file).  Output: "# result NAME = NUMBER" and "# NAME:
  * TEXT" lines, for bin/datum (#NAME and @NAME).
  */
 #include <math.h>
@@ -71,6 +77,10 @@ static const struct par_use use[] = {
     {"claims", "report/claims.tsv"},
     {"published", "tests/published.tsv"},
     {"cases", PAR_REQUIRED},
+    {"count_published", "yes"},
+    {"reading_matches", PAR_OPTIONAL},
+    {"table3_files", PAR_OPTIONAL},
+    {"settings_file", PAR_OPTIONAL},
 };
 
 static const char synopsis[] =
@@ -199,6 +209,12 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
     double natural = lookup_number(case_file(c, "numerical"), "@omega", NULL) -
                      2 * lookup_number(case_file(c, "match"), "#omega1_onemode", NULL);
     number(p, "natural", natural);
+    long n;
+    double *period = lookup_numbers(case_file(c, "match"), "period", &n), lo = INFINITY, hi = -INFINITY;
+    for (long i = 0; i < n; i++)
+        lo = fmin(lo, period[i]), hi = fmax(hi, period[i]);
+    free(period);
+    number(p, "beats_spread", hi - lo);
     if (fabs(natural) > 1e-3 * fabs(ours))
         number(p, "natural_percent", 100 * fabs(ours / natural - 1));
     if (!published_sigma(c, &pub, &tol))
@@ -244,6 +260,17 @@ static struct outcome rule_exchange(const char *p, const char *c, int unused)
     lo = lookup_numbers(pm1, "tip_min", &n), hi = lookup_numbers(pm1, "tip_max", &k);
     double tip_pm1 = greatest_size(lo, hi, n, 0);
     free(lo), free(hi);
+    /* How far the mass's amplitude falls over a beat: 100 (1 - p1min /
+     * p1max) of eq. (19)'s summary, at our sigma and at the published. */
+    const char *summary = case_file(c, "matched-summary");
+    number(p, "matched_fall_percent",
+           100 * (1 - lookup_number(summary, "#p1min", NULL) / lookup_number(summary, "#p1max", NULL)));
+    double pub, tol;
+    if (published_sigma(c, &pub, &tol)) {
+        summary = case_file(c, "published-summary");
+        number(p, "published_fall_percent",
+               100 * (1 - lookup_number(summary, "#p1min", NULL) / lookup_number(summary, "#p1max", NULL)));
+    }
     number(p, "mass_run", mass_run);
     number(p, "mass_pm1", mass_pm1);
     number(p, "tip_run", tip_run);
@@ -593,7 +620,7 @@ static void published_counts(void)
 {
     const struct lookup_file *f = lookup_file(published_table);
     int fc = lookup_column(f, "file"), cc = lookup_column(f, "column"), rc = lookup_column(f, "row"),
-        kc = lookup_column(f, "kind");
+        kc = lookup_column(f, "kind"), ic = lookup_column(f, "id");
     static const char *const kinds[] = {"slip", "solver", "model"};
     long agree = 0, sigmas = 0, sigmas_agree = 0, by_kind[3] = {0};
     for (long r = 0; r < f->nrow; r++) {
@@ -604,6 +631,8 @@ static void published_counts(void)
         double pub = lookup_number(published_table, "published", row);
         double tol = lookup_number(published_table, "tolerance", row);
         int same = fabs(ours - pub) <= tol, sigma = strcmp(f->rows[r][cc], "#sigma") == 0;
+        number(f->rows[r][ic], "ours", ours);
+        number(f->rows[r][ic], "difference", ours - pub);
         agree += same;
         sigmas += sigma;
         sigmas_agree += sigma && same;
@@ -618,6 +647,98 @@ static void published_counts(void)
     out_result(o, "sigmas", sigmas);
     out_result(o, "sigmas_agree", sigmas_agree);
     out_result(o, "sigmas_differ", sigmas - sigmas_agree);
+}
+
+/* The readings of each case with a published sigma: READING_fits, yes or
+ * no, for the case's run (CASE_fits), each reading (data/CASE-reading-R-
+ * match.dat: CASE-reading-R_fits) and the natural detuning
+ * (CASE_natural_fits), and CASE_fitting, the list of those that fit. */
+static void readings(const char *cases, const char *matches)
+{
+    char seen[TEXT_LEN] = "";
+    for (const char *w = cases; *w; w += strspn(w, " ")) {
+        size_t len = strcspn(w, " ");
+        const char *eq = memchr(w, '=', len);
+        char c[NAME_LEN];
+        snprintf(c, sizeof c, "%.*s", (int)(len - (eq - w) - 1), eq + 1);
+        w += len;
+        char key[NAME_LEN + 2];
+        snprintf(key, sizeof key, " %s ", c);
+        double pub, tol;
+        if (strstr(seen, key) || !published_sigma(c, &pub, &tol))
+            continue;
+        append(seen, "", key);
+        char fitting[TEXT_LEN] = "", prefix[TEXT_LEN], name[TEXT_LEN];
+        const char *run = case_file(c, "numerical");
+        const char *model = lookup(run, "@model", NULL);
+        if (strcmp(model, "nm") == 0)
+            snprintf(name, sizeof name, "nm-%s, the figures' run", lookup(run, "@modes", NULL));
+        else
+            snprintf(name, sizeof name, "%s, the figures' run", model);
+        if (fabs(lookup_number(case_file(c, "match"), "#sigma", NULL) - pub) <= tol)
+            append(fitting, "; ", name);
+        words(c, "fits", fabs(lookup_number(case_file(c, "match"), "#sigma", NULL) - pub) <= tol ? "yes" : "no");
+        snprintf(prefix, sizeof prefix, "data/%s-reading-", c);
+        char *list = xstrdup(matches ? matches : ""), *save;
+        for (char *m = strtok_r(list, " ", &save); m; m = strtok_r(NULL, " ", &save)) {
+            size_t np = strlen(prefix), nm = strlen(m), ns = strlen("-match.dat");
+            if (strncmp(m, prefix, np) != 0 || nm <= np + ns || strcmp(m + nm - ns, "-match.dat") != 0)
+                continue;
+            int fits = fabs(lookup_number(m, "#sigma", NULL) - pub) <= tol;
+            snprintf(name, sizeof name, "%.*s", (int)(nm - ns - strlen("data/")), m + strlen("data/"));
+            words(name, "fits", fits ? "yes" : "no");
+            if (fits) {
+                snprintf(name, sizeof name, "%.*s", (int)(nm - ns - np), m + np);
+                append(fitting, "; ", name);
+            }
+        }
+        free(list);
+        double natural = lookup_number(run, "@omega", NULL) -
+                         2 * lookup_number(case_file(c, "match"), "#omega1_onemode", NULL);
+        number(c, "natural", natural);
+        words(c, "natural_fits", fabs(natural - pub) <= tol ? "yes" : "no");
+        if (fabs(natural - pub) <= tol)
+            append(fitting, "; ", "the natural detuning");
+        words(c, "fitting", *fitting ? fitting : "none of them");
+    }
+}
+
+/* Table 3: |FEM - exact| of each frequency of each file (STEM_gap_N, the
+ * file's name without its directory and .dat), the largest over all of
+ * them, and over the fundamentals alone. */
+static void table3(const char *files)
+{
+    char *list = xstrdup(files), *save;
+    double all = 0, first = 0;
+    for (char *f = strtok_r(list, " ", &save); f; f = strtok_r(NULL, " ", &save)) {
+        long n, k;
+        double *fem = lookup_numbers(f, "fem", &n), *exact = lookup_numbers(f, "exact", &k);
+        const char *base = strrchr(f, '/') ? strrchr(f, '/') + 1 : f;
+        size_t len = strlen(base) > 4 && strcmp(base + strlen(base) - 4, ".dat") == 0 ? strlen(base) - 4 : strlen(base);
+        for (long i = 0; i < n; i++) {
+            char name[NAME_LEN], prefix[NAME_LEN];
+            snprintf(prefix, sizeof prefix, "%.*s", (int)len, base);
+            snprintf(name, sizeof name, "gap_%ld", i + 1);
+            number(prefix, name, fabs(fem[i] - exact[i]));
+            all = fmax(all, fabs(fem[i] - exact[i]));
+        }
+        first = fmax(first, fabs(fem[0] - exact[0]));
+        free(fem), free(exact);
+    }
+    free(list);
+    out_result(o, "table3_fem_exact_max", all);
+    out_result(o, "table3_fem_exact_fundamental", first);
+}
+
+/* The settings' fractions as the text states them, in percent. */
+static void settings(const char *file)
+{
+    static const char *const fractions[] = {"atlas_close", "atlas_far"};
+    for (size_t i = 0; i < sizeof fractions / sizeof *fractions; i++) {
+        char key[NAME_LEN];
+        snprintf(key, sizeof key, "#%s", fractions[i]);
+        number(fractions[i], "percent", 100 * lookup_number(file, key, NULL));
+    }
 }
 
 int main(int argc, char **argv)
@@ -703,7 +824,13 @@ int main(int argc, char **argv)
         number("figures", names[k], figures[k]);
     }
     out_comment(o, "differing: %s", *differing ? differing : "none");
-    published_counts();
+    if (strcmp(par_word(p, "count_published"), "yes") == 0)
+        published_counts();
+    readings(cases, par_has(p, "reading_matches") ? par_word(p, "reading_matches") : NULL);
+    if (par_has(p, "table3_files"))
+        table3(par_word(p, "table3_files"));
+    if (par_has(p, "settings_file"))
+        settings(par_word(p, "settings_file"));
     out_close(o);
     params_free(p);
     return 0;

@@ -273,6 +273,8 @@ int main(int argc, char **argv)
         out_result(o, "tau_allowed", allowed);
         out_result(o, "sigma_change", c.sigma_change);
         out_result(o, "certified", c.tau_change <= allowed);
+        /* what the certificate's tolerance on the period allows sigma */
+        out_result(o, "sigma_allowed", fabs(allowed / slope));
     }
     /* Ill-conditioned: a change of the period within the certificate's
      * tolerance may move sigma by more than ILL_CONDITIONED of itself. */
@@ -280,8 +282,11 @@ int main(int argc, char **argv)
     out_result(o, "ill_conditioned",
                condition * par_real(p, "tau_tolerance") > ILL_CONDITIONED);
     out_result(o, "beyond_separatrix", !isnan(separatrix));
-    if (!isnan(separatrix))
+    if (!isnan(separatrix)) {
         out_result(o, "separatrix_sigma", separatrix);
+        /* how far along from zero detuning to the match it lies */
+        out_result(o, "separatrix_percent", 100 * fabs(separatrix / sigma));
+    }
     out_result(o, "sigma_low", sigma - half);
     out_result(o, "sigma_high", sigma + half);
     out_result(o, "omega1_onemode", coef.omega1);

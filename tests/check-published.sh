@@ -14,7 +14,8 @@ table=${PUBLISHED:-tests/published.tsv}
 mode=check
 [ "$1" = "-t" ] && mode=table
 if [ $mode = table ]; then
-    echo "| id | source | quantity | published | ours | difference | tolerance | status |"
+    # the status beside the id, so that a narrow screen shows both
+    echo "| id | status | published | ours | difference | tolerance | source | quantity |"
     echo "|---|---|---|---|---|---|---|---|"
     words() { case $1 in slip) echo "differs: a slip of the paper";; solver) echo "differs: a property of the solver";;
               model) echo "differs: a disagreement of the model";; *) echo "$1";; esac; }
@@ -39,7 +40,7 @@ tail -n +2 "$table" | tr '\t' "$us" | while IFS=$us read -r id source quantity p
     set -- $verdict
     if [ $mode = table ]; then
         mark=$( [ "$status" = reproduced ] && echo '&#10004;' || echo '&#10008;')
-        echo "| $id | $source | $quantity | $published${printed:+ (printed $printed)} | $2 | $3 | $tol | <span class=\"status-$status\">$mark $(words "$kind")</span> |"
+        echo "| $id | <span class=\"status-$status\">$mark $(words "$kind")</span> | $published${printed:+ (printed $printed)} | $2 | $3 | $tol | $source | $quantity |"
         continue
     fi
     case "$status:$kind" in

@@ -12,11 +12,14 @@ out=build/browser
 [ -f "$page" ] || { echo "FAIL report/report.html is missing (make report)"; exit 0; }
 command -v chromium >/dev/null || { echo "FAIL chromium is not installed (make deps)"; exit 0; }
 mkdir -p "$out"
+# The text height of the figures' PNGs, in pixels (figures/style.gp).
+text_px=$(sed -n 's/.*pngcairo.*font "DejaVu Sans,\([0-9.]*\)".*/\1/p' figures/style.gp)
 frame() { # width height: a probe page framing the report
     cat <<EOT
 <!DOCTYPE html><html><body style="margin:0">
 <iframe id="page" src="file://$page" style="width:$1px;height:$2px;border:0"></iframe>
-<script>document.getElementById("page").addEventListener("load", function () {
+<script>var TEXT_PX = $text_px;
+document.getElementById("page").addEventListener("load", function () {
   var d = this.contentDocument, p = document.createElement("pre");
   if (!d) { p.textContent = "probe: no access to the page"; } else {
     var im = d.images, broken = 0;
@@ -38,7 +41,33 @@ frame() { # width height: a probe page framing the report
         }
       }
     }
-    p.textContent = "probe images=" + im.length + " broken=" + broken +
+    // The figures' text at its displayed size: the PNG's text height
+    // (TEXT_PX, figures/style.gp's) scaled as the page scales the figure.
+    var figs = d.querySelectorAll(".figure-scroll img"), small = 1e9;
+    for (var f = 0; f < figs.length; f++)
+      if (figs[f].naturalWidth) small = Math.min(small, TEXT_PX * figs[f].getBoundingClientRect().width / figs[f].naturalWidth);
+    // The right edge of a table's column n, the furthest of its cells.
+    function right(id, n) {
+      var cells = d.querySelectorAll("#" + id + " tr > :nth-child(" + n + ")"), r = 0;
+      for (var k = 0; k < cells.length; k++) r = Math.max(r, cells[k].getBoundingClientRect().right);
+      return Math.round(r);
+    }
+    // A paragraph of some length that the page says twice.
+    var ps = d.querySelectorAll("p"), seen = {}, repeated = 0, again = "-";
+    for (var q = 0; q < ps.length; q++) {
+      var t = ps[q].textContent.replace(/\s+/g, " ").trim();
+      if (t.length < 60) continue;
+      if (seen[t]) { repeated++; if (again === "-") again = t.slice(0, 40).replace(/ /g, "_"); }
+      seen[t] = 1;
+    }
+    var maths = d.querySelectorAll("math"), unrendered = 0;
+    for (var mm = 0; mm < maths.length; mm++) {
+      var b = maths[mm].getBoundingClientRect();
+      if (b.width === 0 || b.height === 0) unrendered++;
+    }
+    p.textContent = "probe figtext=" + small.toFixed(1) + " status=" + right("verdict-table", 2) +
+      " readings=" + right("readings-table", 4) + " repeated=" + repeated + " again=" + again +
+      " math=" + maths.length + " unrendered=" + unrendered + " images=" + im.length + " broken=" + broken +
       " width=" + d.documentElement.scrollWidth + " viewport=" + this.contentWindow.innerWidth +
       " numbers=" + numbers + " split=" + split + " example=" + example;
   }
@@ -59,12 +88,15 @@ browse() { # window-width window-height args...: headless, a fresh profile
 for w in 1280 390; do
     frame $w 900 > "$out/probe-$w.html"
     line=$(browse 1400 1000 --dump-dom "file://$PWD/$out/probe-$w.html" |
-           grep -o 'probe images=[0-9]* broken=[0-9]* width=[0-9]* viewport=[0-9]* numbers=[0-9]* split=[0-9]* example=[^ <]*')
+           grep -o 'probe figtext=[0-9.]* status=[0-9]* readings=[0-9]* repeated=[0-9]* again=[^ ]* math=[0-9]* unrendered=[0-9]* images=[0-9]* broken=[0-9]* width=[0-9]* viewport=[0-9]* numbers=[0-9]* split=[0-9]* example=[^ <]*')
     if [ -z "$line" ]; then
         echo "FAIL browser at $w px: the page did not load or the probe did not run"
         continue
     fi
-    set -- $(echo "$line" | sed 's/[a-z]*=//g') # probe images broken width viewport numbers split example
+    set -- $(echo "$line" | sed 's/[a-z]*=//g') # probe figtext status readings repeated again math unrendered, then:
+    figtext=$2 status=$3 readings=$4 repeated=$5 again=$6 math=$7 unrendered=$8
+    shift 8
+    set -- probe "$@" # images broken width viewport numbers split example
     [ "$5" -eq "$w" ] && [ "$2" -ge 17 ] && [ "$3" -eq 0 ] &&
         echo "PASS browser at $w px: all $2 images load" ||
         echo "FAIL browser at $w px: $3 of $2 images did not load (viewport $5 px)"
@@ -72,6 +104,19 @@ for w in 1280 390; do
         echo "FAIL browser at $w px: the page is $4 px wide in a $5 px viewport"
     [ "$6" -gt 100 ] && [ "$7" -eq 0 ] && echo "PASS browser at $w px: none of the $6 numbers in table cells is broken across lines" ||
         echo "FAIL browser at $w px: $7 of $6 numbers in table cells break across lines (e.g. $8)"
+    # The rules for a reader at this width: figure text of 9 px or more,
+    # the verdict table's status and the readings' fits in view, no
+    # paragraph said twice, every formula rendered.
+    awk -v t="$figtext" 'BEGIN { exit !(t >= 9) }' &&
+        echo "PASS browser at $w px: the figures' text is $figtext px or taller" ||
+        echo "FAIL browser at $w px: the figures' text is $figtext px, under 9"
+    [ "$status" -gt 0 ] && [ "$status" -le "$w" ] && [ "$readings" -gt 0 ] && [ "$readings" -le "$w" ] &&
+        echo "PASS browser at $w px: the verdict table's status (to $status px) and the readings' fits (to $readings px) are in view" ||
+        echo "FAIL browser at $w px: the verdict table's status ends at $status px, the readings' fits at $readings px, in a $w px view"
+    [ "$repeated" -eq 0 ] && echo "PASS browser at $w px: no paragraph is said twice" ||
+        echo "FAIL browser at $w px: $repeated paragraphs are said twice (e.g. $again)"
+    [ "$math" -gt 0 ] && [ "$unrendered" -eq 0 ] && echo "PASS browser at $w px: all $math formulas are rendered (MathML)" ||
+        echo "FAIL browser at $w px: $unrendered of $math formulas are not rendered"
     frame $w 2400 > "$out/shot-$w.html"
     browse $(( w > 500 ? w : 500 )) 2400 --screenshot="$PWD/$out/report-$w.png" "file://$PWD/$out/shot-$w.html" >/dev/null
     [ -s "$out/report-$w.png" ] && echo "PASS browser at $w px: screenshot $out/report-$w.png" ||

@@ -149,21 +149,6 @@ done
 others=$(cd "$t" && find data figures report -newer "$dir/marker" -type f | grep -v -E '^(data/beam4-[a-z-]+\.dat|figures/cases/beam4-(mass|tip)\.(png|pdf)|report/cases/beam4\.(md|html))$' | head -n 5 | paste -sd ' ')
 [ -z "$others" ] && pass "make case wrote no file but the case's own" || fail "make case wrote others: $others"
 
-# The page's check that the matched perturbation solution moves the energy
-# as the run does (report/lookup.sh amplitudes_agree), on made-up envelopes:
-# within half of each largest amplitude, yes; a mass or a tip amplitude
-# off by more, no.
-mkdir -p "$dir/amp/data"
-printf '# galerkin-integrate sources:0\n# se = 0.5  (made up)\nt s tip\n0 0.5 0\n' > "$dir/amp/data/x-numerical.dat"
-printf '# envelope\nt s_min s_max tip_min tip_max\n1 0.45 0.55 -0.1 0.1\n2 0.49 0.51 -0.01 0.01\n' > "$dir/amp/data/x-numerical-envelope.dat"
-for want in "yes 0.04 0.09" "no 0.02 0.1" "no 0.05 0.0001" "no 0.08 0.1"; do
-    set -- $want
-    printf '# envelope\nt s1_min s1_max tip_min tip_max\n1 -%s %s -%s %s\n' "$2" "$2" "$3" "$3" > "$dir/amp/data/x-perturbation-envelope.dat"
-    got=$(cd "$dir/amp" && BIN=$OLDPWD/$BIN sh -c '. "$0"; amplitudes_agree x' "$OLDPWD/report/lookup.sh")
-    [ "$got" = "$1" ] && pass "amplitudes agree with a mass amplitude $2 and a tip amplitude $3 against 0.05 and 0.1: $got" ||
-        fail "amplitudes_agree with $2, $3 against 0.05, 0.1: $got, want $1"
-done
-
 # The optional studies of make case are its goals (a list read before the
 # rules that define it would leave them out, or make them intermediate
 # files, removed once made): READINGS=... lists those readings' matches,

@@ -75,9 +75,14 @@ case_files() {
 # result dtau_dsigma = 1000
 # result tau_allowed = 0.01
 # result omega1_onemode = 1
+beat t_start t_end period
+1 0 100 100
+2 100 200.5 100.5
 EOT
-    printf '# perturb-elliptic (made up)\n# result tau_b = %s\n' "$( [ "$good" = 1 ] && echo 100.01 || echo 150)" > "$d/$c-published-summary.dat"
-    printf '# galerkin-integrate (made up)\n# omega = 2.0008  (made up)\n# se = 0.5  (made up)\n# vt0 = 0.00001  (made up)\nt s tip\n0 0.5 0.00001\n' > "$d/$c-numerical.dat"
+    printf '# perturb-elliptic (made up)\n# result tau_b = %s\n# result p1min = 0.01\n# result p1max = 0.03\n' \
+        "$( [ "$good" = 1 ] && echo 100.01 || echo 150)" > "$d/$c-published-summary.dat"
+    printf '# perturb-elliptic (made up)\n# result tau_b = 100\n# result p1min = 0.01\n# result p1max = 0.03\n' > "$d/$c-matched-summary.dat"
+    printf '# galerkin-integrate (made up)\n# model = nm1  (made up)\n# omega = 2.0008  (made up)\n# se = 0.5  (made up)\n# vt0 = 0.00001  (made up)\nt s tip\n0 0.5 0.00001\n' > "$d/$c-numerical.dat"
     tip=$( [ "$good" = 1 ] && echo 0.01 || echo 0.0001)
     printf '# envelope (made up)\nt s_min s_max tip_min tip_max\n0 0.47 0.53 -%s %s\n1 0.48 0.52 -0.00001 0.00001\n' "$tip" "$tip" > "$d/$c-numerical-envelope.dat"
     pm1=$( [ "$good" = 1 ] && echo "$tip" || echo 0.0000001)
@@ -155,6 +160,22 @@ done > "$dir/edge.out"
 [ "$(paste -sd ' ' "$dir/edge.out")" = "-0.00084 reproduced -0.00086 differs" ] &&
     pass "report-facts: sigma within its tolerance agrees, beyond it differs" ||
     fail "report-facts: either side of the tolerance: $(paste -sd ' ' "$dir/edge.out")"
+
+# The energy exchange at the matched sigma, which a case's page warns on:
+# PM1 within half of the run's largest mass (0.05) and tip (0.1)
+# amplitudes reproduces it; a mass or a tip amplitude off by more differs.
+mkdir -p "$dir/amp/data" "$dir/amp/tests"
+case_files "$dir/amp/data" x 1
+printf '# envelope\nt s_min s_max tip_min tip_max\n1 0.45 0.55 -0.1 0.1\n2 0.49 0.51 -0.01 0.01\n' > "$dir/amp/data/x-numerical-envelope.dat"
+printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\n' > "$dir/amp/tests/published.tsv"
+for want in "reproduced 0.04 0.09" "differs 0.02 0.1" "differs 0.05 0.0001" "differs 0.08 0.1"; do
+    set -- $want
+    printf '# envelope\nt s1_min s1_max tip_min tip_max\n1 -%s %s -%s %s\n' "$2" "$2" "$3" "$3" > "$dir/amp/data/x-perturbation-envelope.dat"
+    got=$(cd "$dir/amp" && "$BIN/report-facts" -q -o facts.dat claims="$OLDPWD/report/case-claims.tsv" cases=case=x count_published=no &&
+          "$BIN/datum" facts.dat @case_exchange_outcome)
+    [ "$got" = "$1" ] && pass "report-facts: the exchange with a mass amplitude $2 and a tip amplitude $3 against 0.05 and 0.1 $got" ||
+        fail "report-facts: the exchange with $2, $3 against 0.05, 0.1: $got, want $1"
+done
 
 # Bad claim tables: each refused with its file and line, no output left.
 cd "$dir/good"
