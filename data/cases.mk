@@ -88,7 +88,7 @@ LAUNCH =
 # when a match needs them, removed when make is done.
 CERTIFICATE_TIGHT = tolerance_scale=0.01
 CERTIFICATE_SECOND = method=adams tolerance_scale=0.001
-SETTINGS += CERTIFICATE_TIGHT CERTIFICATE_SECOND RUN_COLUMNS HISTORY_COLUMNS PSD_SEGMENT
+SETTINGS += CERTIFICATE_TIGHT CERTIFICATE_SECOND RUN_COLUMNS HISTORY_COLUMNS PSD_SEGMENT FINE_SEGMENTS
 TYPE.CERTIFICATE_TIGHT = assignments
 TYPE.CERTIFICATE_SECOND = assignments
 CERTIFICATE = $(call setting,CERTIFICATE_TIGHT) $(call setting,CERTIFICATE_SECOND)
@@ -165,6 +165,15 @@ data/%-spectrogram-mass.dat: $$(call case_par,$$*) data/%-numerical.dat $(BIN)/s
 	$(call stft,column=s mode=spectrogram detrend=mean)
 data/%-spectrogram-tip.dat: $$(call case_par,$$*) data/%-numerical.dat $(BIN)/stft
 	$(call stft,column=tip mode=spectrogram)
+# Beside the case's (the paper's) spectrogram, a finer window of ours:
+# FINE_SEGMENTS segments a column, which resolves the beats in time where
+# the paper's window averages over most of a beat.
+FINE_SEGMENTS = 1
+TYPE.FINE_SEGMENTS = count
+data/%-spectrogram-mass-fine.dat: $$(call case_par,$$*) data/%-numerical.dat $(BIN)/stft $(call setting,FINE_SEGMENTS)
+	$(call stft,column=s mode=spectrogram detrend=mean segments=$(FINE_SEGMENTS))
+data/%-spectrogram-tip-fine.dat: $$(call case_par,$$*) data/%-numerical.dat $(BIN)/stft $(call setting,FINE_SEGMENTS)
+	$(call stft,column=tip mode=spectrogram segments=$(FINE_SEGMENTS))
 data/%-psd-mass.dat: $$(call case_par,$$*) data/%-numerical.dat $(BIN)/stft $(call setting,PSD_SEGMENT)
 	$(call stft,column=s mode=psd detrend=mean segment=$(PSD_SEGMENT))
 data/%-psd-tip.dat: $$(call case_par,$$*) data/%-numerical.dat $(BIN)/stft $(call setting,PSD_SEGMENT)
@@ -174,7 +183,7 @@ data/%-psd-tip.dat: $$(call case_par,$$*) data/%-numerical.dat $(BIN)/stft $(cal
 # solution where tests/published.tsv has one; the eq. (41) phases where
 # the case's figures draw them (Figures 2-5).
 case_data = $(foreach k,case frequencies numerical numerical-envelope match perturbation-envelope matched-summary \
-              spectrogram-mass spectrogram-tip psd-mass psd-tip \
+              spectrogram-mass spectrogram-tip spectrogram-mass-fine spectrogram-tip-fine psd-mass psd-tip \
               $(if $(call case_fact,$1,published),published-envelope published-summary) \
               $(if $(filter yes,$(call case_fact,$1,eq41_phases)),eq41-envelope),data/$1-$k.dat)
 histories: $(foreach c,$(CASES),$(call case_data,$c))

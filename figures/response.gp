@@ -11,6 +11,8 @@
 #            omega / omega_1, one panel each; empty for one full panel
 #   spectrum 1 to add the power-spectrum panel (Figures 14-17)
 #   phases   1 to add the phase panel (Figures 2-5)
+#   fine     1 to add, below the spectrogram at the case's window, one at
+#            our finer window (data/CASE-spectrogram-PART-fine.dat)
 load "figures/style.gp"
 # Histories are drawn from their envelopes (solvers/envelope.c): the band
 # between the least and greatest sample of each time bin, which is what a
@@ -21,6 +23,8 @@ pert = "data/".case."-perturbation-envelope.dat"
 pub = "data/".case."-published-envelope.dat"
 eq41 = "data/".case."-eq41-envelope.dat"
 spec = "data/".case."-spectrogram-".part.".dat"
+if (!exists("fine")) fine = 0
+spec_fine = "data/".case."-spectrogram-".part."-fine.dat"
 psd = "data/".case."-psd-".part.".dat"
 match = "data/".case."-match.dat"
 se = real(param(parfile, "se"))
@@ -50,7 +54,7 @@ offset = (part eq "mass" ? se : 0)
 # axes line up, each with its letter (and key) in the gap above it and its
 # tick labels in the gap below; the power spectrum is taller, for its
 # decades.  Lengths in cm.
-rows = 2 + phases + (nb > 0 ? nb : 1)
+rows = 2 + phases + (nb > 0 ? nb : 1) + fine
 top = 1.6; bottom = 1.3; gap = 1.2
 weights = rows + 1.4 * spectrum
 unit = (height - top - bottom - gap * (rows + spectrum - 1)) / weights
@@ -152,20 +156,27 @@ set cblabel "PSD (4 decades)" offset -0.5, 0
 in_band(lo, hi) = (column("omega") / w1 >= lo && column("omega") / w1 <= hi)
 half_bin = result(spec, "resolution_omega") / w1 / 2
 set ylabel "{/Symbol w} / {/Symbol w}_1"; set ytics 0.5
-do for [b = 1 : (nb > 0 ? nb : 1)] {
-    range = nb > 0 ? word(bands, b) : "0:4"
+# the panels: each band of the case's window, then our finer window's
+panels = (nb > 0 ? nb : 1) + fine
+# each window's name above its panel's right end
+window(file) = sprintf("window %d × %d points", header(file, "segments"), header(file, "segment"))
+do for [b = 1 : panels] {
+    file = b > (nb > 0 ? nb : 1) ? spec_fine : spec
+    range = (nb > 0 && b <= nb) ? word(bands, b) : "0:4"
     lo = real(substr(range, 1, strstrt(range, ":") - 1))
     hi = real(substr(range, strstrt(range, ":") + 1, strlen(range)))
     set autoscale xy
-    stats spec using (in_band(lo, hi) ? column("psd") : NaN) name "BAND" nooutput
-    stats spec using (in_band(lo, hi) ? column("omega") / w1 : NaN) name "BIN" nooutput
+    stats file using (in_band(lo, hi) ? column("psd") : NaN) name "BAND" nooutput
+    stats file using (in_band(lo, hi) ? column("omega") / w1 : NaN) name "BIN" nooutput
     set cbrange [BAND_max * 1e-4 : BAND_max]
     eval time_range
     set yrange [big(0, BIN_min - half_bin) : BIN_max + half_bin]
     eval place(unit); eval letter(label = label + 1)
-    plot spec using "t":(column("omega") / w1):"psd" with image
+    set label 4 window(file).(file eq spec_fine ? ", ours" : "") at graph 1, graph 1 right offset 0, character 0.6 front
+    plot file using "t":(column("omega") / w1):"psd" with image
     cursor = cursor + unit + gap
 }
+unset label 4
 set autoscale y; set ytics autofreq
 unset logscale cb; unset colorbox
 unset label 3

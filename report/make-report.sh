@@ -168,6 +168,12 @@ echo "### Candidate readings of the matched sigma"
 echo
 fill report/text/readings.md
 echo
+echo "::: figure-scroll"
+echo "[![Candidate readings](../figures/readings.png)](../figures/readings.png)"
+echo ":::"
+echo
+echo "The table's matched sigma drawn against the number of modes, each with its interval, one curve a model; the published value's band is its printed tolerance (\`figures/readings.gp\`; [PDF](../figures/readings.pdf))."
+echo
 # The decisive columns first, so that a narrow screen shows them; whether
 # each fits is bin/report-facts' (data/report-facts.dat).
 echo "::: {#readings-table}"

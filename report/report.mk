@@ -36,6 +36,14 @@ data/report-facts.dat: report/claims.tsv tests/published.tsv $(BIN)/report-facts
 	    cases='$(FIGURE_CASES)' reading_matches='$(READING_DATA)' table3_files='$(TABLE3_DATA)' \
 	    settings_file=data/settings.dat)
 
+# The candidate readings drawn: each case with a published sigma, its
+# readings' matched sigma against the number of modes.
+PUBLISHED_CASES = $(foreach c,$(CASES),$(if $(call case_fact,$c,published),$c))
+READINGS_FIGURE_INPUTS = figures/readings.gp figures/style.gp tests/published.tsv data/report-facts.dat bin/datum \
+    $(READING_DATA) $(foreach c,$(PUBLISHED_CASES),data/$c-match.dat data/$c-numerical.dat)
+figures/readings.png figures/readings.pdf: figures/readings.%: $(READINGS_FIGURE_INPUTS) $(call setting,READINGS)
+	$(call step,PLOT,sh figures/plot.sh $* $@ $< cases='$(PUBLISHED_CASES)' readings='$(READINGS)')
+
 # The continuum study where make continuum has built it (all of its
 # tables and figures), else none: the report then says it is not built.
 REPORT_CONTINUUM = $(if $(filter $(words $(CONTINUUM_DATA)),$(words $(wildcard $(CONTINUUM_DATA)))),\
@@ -56,6 +64,7 @@ report/report.md: report/make-report.sh report/lookup.sh report/figures.tsv repo
                   report/table1.md report/table2.md report/table3.md report/table4.md data/settings.dat \
                   data/report-facts.dat \
                   $(foreach f,$(FIGURES),figures/$f.png figures/$f.pdf) $(READING_DATA) \
+                  figures/readings.png figures/readings.pdf \
                   $(foreach c,$(CASES),$(call case_data,$c)) $(REPORT_ATLAS).md $(REPORT_ATLAS).html \
                   report/continuum-section.sh report/continuum-verdict.sh $(REPORT_CONTINUUM) \
                   $(call setting,READINGS) $(call setting,CONTINUUM_MODELS)

@@ -32,6 +32,10 @@
  *                     even (mass) or odd (tip) multiples k omega_1, k <=
  *                     13, stands above its neighbours' (the largest value
  *                     within 0.3 omega_1 of each multiple), above 1.
+ *   fading_mass, fading_tip  the mass's line at omega or the tip's at
+ *                     omega_1 in our finer spectrogram window: the ratio
+ *                     of its greatest to its least power over the run, at
+ *                     least 10 (it fades and returns with the beats).
  *   coupling_widens   the sigma range where xi3 - xi2 > 1/2 (eq. 33's
  *                     roots: strong coupling) widens at every step of m.
  *   roots_meet        xi3 - xi2 at the sweep's ends, at most 0.01 (one
@@ -317,6 +321,45 @@ static struct outcome rule_lines(const char *p, const char *c, int parity)
     return (struct outcome){margin, 1, 1, 1};
 }
 
+/* The spread over time of a spectrogram's power at one line: the ratio of
+ * its greatest to its least value over the windows, at the bin nearest
+ * the line. */
+static double line_spread(const char *path, double line)
+{
+    long n;
+    double *t = lookup_numbers(path, "t", &n), *w = lookup_numbers(path, "omega", &n),
+           *s = lookup_numbers(path, "psd", &n);
+    double hi = 0, lo = INFINITY;
+    for (long i = 0; i < n;) { /* one window: the rows of one t */
+        long best = i, j = i;
+        for (; j < n && t[j] == t[i]; j++)
+            if (fabs(w[j] - line) < fabs(w[best] - line))
+                best = j;
+        hi = fmax(hi, s[best]), lo = fmin(lo, s[best]);
+        i = j;
+    }
+    free(t), free(w), free(s);
+    if (!(lo > 0))
+        die_input("%s%s: no power at omega = %g in some window", lookup_where, path, line);
+    return hi / lo;
+}
+
+/* The beats in a spectrogram: the mass's line at omega (arg 0) or the
+ * tip's at omega_1 (arg 1) rises and falls over the run by a factor of at
+ * least 10 in our finer window (data/CASE-spectrogram-PART-fine.dat); the
+ * paper's window's factor beside it. */
+static struct outcome rule_fading(const char *p, const char *c, int tip)
+{
+    double omega = lookup_number(case_file(c, "numerical"), "@omega", NULL), line = tip ? omega / 2 : omega;
+    const char *fine = case_file(c, tip ? "spectrogram-tip-fine" : "spectrogram-mass-fine");
+    const char *paper = case_file(c, tip ? "spectrogram-tip" : "spectrogram-mass");
+    number(p, "paper_ratio", line_spread(paper, line));
+    number(p, "segments", lookup_number(fine, "@segments", NULL));
+    number(p, "segment", lookup_number(fine, "@segment", NULL));
+    number(p, "paper_segments", lookup_number(paper, "@segments", NULL));
+    return (struct outcome){line_spread(fine, line), 10, 1, 1};
+}
+
 /* The width of the sigma range where xi3 - xi2 > 1/2, per mass; the gaps at
  * the sweep's two ends over all masses. */
 static struct outcome rule_coupling(const char *p, const char *path, int widens)
@@ -525,6 +568,8 @@ static const struct rule {
     {"exchange", rule_exchange, 0, 1},
     {"tip_grows", rule_tip_grows, 0, 1},
     {"even_lines", rule_lines, 0, 1},
+    {"fading_mass", rule_fading, 0, 1},
+    {"fading_tip", rule_fading, 1, 1},
     {"odd_lines", rule_lines, 1, 1},
     {"coupling_widens", rule_coupling, 1, 0},
     {"roots_meet", rule_coupling, 0, 0},
@@ -781,13 +826,10 @@ int main(int argc, char **argv)
         counts[k]++;
         char text[TEXT_LEN], numbers[NAME_LEN * 2];
         snprintf(text, sizeof text, "%s %s", row[subject_col], word);
-        if (k == 1) { /* "Figures 4-5: sigma, the beat period ...; Figure 6: ..." */
+        if (k == 1 && strcmp(last_differing, row[figures_col]) != 0) {
+            /* the figures with a differing claim: "4-5, 6, 12" */
             figure_numbers(row[figures_col], numbers, sizeof numbers);
-            char item[TEXT_LEN];
-            int same_block = strcmp(last_differing, row[figures_col]) == 0;
-            snprintf(item, sizeof item, "%s%s%s", same_block ? "" : numbers, same_block ? "" : ": ",
-                     row[subject_col]);
-            append(differing, same_block ? ", " : "; ", item);
+            append(differing, ", ", numbers + strcspn(numbers, " ") + 1);
             snprintf(last_differing, sizeof last_differing, "%s", row[figures_col]);
         }
         char copy[TEXT_LEN];
