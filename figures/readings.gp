@@ -39,11 +39,11 @@ do for [k = 1 : words(cases)] {
     unset print
     p = published(c, "published"); tol = published(c, "tolerance")
     natural = real(datum("data/report-facts.dat", "#".c."_natural"))
-    set object 1 rect from graph 0, first p - tol to graph 1, first p + tol fc rgb "#f2c2b8" fs solid noborder behind
+    set object 1 rect from graph 0, first p - tol to graph 1, first p + tol fc rgb "#fbd9b0" fs solid noborder behind
     set ylabel "{/Symbol s}"
     set label 1 sprintf("(%s) case %s", substr("abcdefgh", k, k), c) at graph 0, 1 left offset 0, character 0.6 front
     if (k == words(cases)) { set xlabel "N (modes)" }
-    plot p with lines ls 3 title (k == 1 ? "published" : ""), \
+    plot p with lines lc rgb "#e07b00" lw 2 title (k == 1 ? "published" : ""), \
          natural with lines ls 5 title (k == 1 ? "natural detuning" : ""), \
          for [m = 1 : words(models)] $points index (m - 1) using 1:2:3:4 with yerrorlines ls (m == 4 ? 1 : m + 1) pt (m == 4 ? 5 : 7) \
              title (k == 1 ? word(models, m) : "")

@@ -109,7 +109,7 @@ rows report/figures.tsv | while IFS=$us read -r fig inputs caption; do
     echo
     echo "Larger: [PNG](../figures/$fig.png), [PDF](../figures/$fig.pdf)."
     echo
-    echo "**The paper's caption:** *$caption*"
+    echo "**The paper's caption** (our notes in square brackets): *$caption*"
     echo
     fill "report/judgements/$fig.md" > "$work/figure.md"
     while IFS= read -r line; do
@@ -140,7 +140,7 @@ rows report/figures.tsv | while IFS=$us read -r fig inputs caption; do
         case "$f" in
         params/*) echo "- [\`$f\`](../$f), the parameter file";;
         *) from=$(value "$f" '@parameter file' 2>/dev/null || :)
-           echo "- [\`$f\`](../$f): written by \`$(head -n 1 "$f" | sed 's/^# //')\`${from:+ from \`$from\`}";;
+           echo "- [\`$f\`](../$f): written by \`$(head -n 1 "$f" | sed 's/^# \([^ ]*\).*/\1/')\`${from:+ from \`$from\`}";;
         esac
     done
     echo
@@ -159,7 +159,7 @@ for k in slip solver model; do
         quantity=$(fill "$work/quantity.md")
         reason=$(fill "$work/reason.md")
         echo
-        echo "**$id** ($source, $quantity): $reason"
+        echo "**$quantity** ($source; \`$id\`): $reason"
     done
 done
 

@@ -33,9 +33,10 @@
  *                     13, stands above its neighbours' (the largest value
  *                     within 0.3 omega_1 of each multiple), above 1.
  *   fading_mass, fading_tip  the mass's line at omega or the tip's at
- *                     omega_1 in our finer spectrogram window: the ratio
+ *                     omega_1 in the case's spectrogram window: the ratio
  *                     of its greatest to its least power over the run, at
- *                     least 10 (it fades and returns with the beats).
+ *                     least 10, a decade (it fades and returns with the
+ *                     beats); our finer window's ratio beside it.
  *   coupling_widens   the sigma range where xi3 - xi2 > 1/2 (eq. 33's
  *                     roots: strong coupling) widens at every step of m.
  *   roots_meet        xi3 - xi2 at the sweep's ends, at most 0.01 (one
@@ -180,7 +181,8 @@ static const char *case_file(const char *c, const char *kind)
 {
     static int k;
     k = (k + 1) % 4;
-    snprintf(path_buf[k], TEXT_LEN, "data/%s-%s.dat", c, kind);
+    if (snprintf(path_buf[k], TEXT_LEN, "data/%s-%s.dat", c, kind) >= TEXT_LEN)
+        die_input("case name '%s' too long", c);
     return path_buf[k];
 }
 
@@ -346,18 +348,20 @@ static double line_spread(const char *path, double line)
 
 /* The beats in a spectrogram: the mass's line at omega (arg 0) or the
  * tip's at omega_1 (arg 1) rises and falls over the run by a factor of at
- * least 10 in our finer window (data/CASE-spectrogram-PART-fine.dat); the
- * paper's window's factor beside it. */
+ * least 10 in the case's window, the one its figure draws (the paper's,
+ * where it prints one); our finer window's factor beside it
+ * (data/CASE-spectrogram-PART-fine.dat), which says whether the beats are
+ * in the signal where the case's window averages them out. */
 static struct outcome rule_fading(const char *p, const char *c, int tip)
 {
     double omega = lookup_number(case_file(c, "numerical"), "@omega", NULL), line = tip ? omega / 2 : omega;
     const char *fine = case_file(c, tip ? "spectrogram-tip-fine" : "spectrogram-mass-fine");
     const char *paper = case_file(c, tip ? "spectrogram-tip" : "spectrogram-mass");
-    number(p, "paper_ratio", line_spread(paper, line));
-    number(p, "segments", lookup_number(fine, "@segments", NULL));
-    number(p, "segment", lookup_number(fine, "@segment", NULL));
-    number(p, "paper_segments", lookup_number(paper, "@segments", NULL));
-    return (struct outcome){line_spread(fine, line), 10, 1, 1};
+    number(p, "fine_ratio", line_spread(fine, line));
+    number(p, "fine_segments", lookup_number(fine, "@segments", NULL));
+    number(p, "segments", lookup_number(paper, "@segments", NULL));
+    number(p, "segment", lookup_number(paper, "@segment", NULL));
+    return (struct outcome){line_spread(paper, line), 10, 1, 1};
 }
 
 /* The width of the sigma range where xi3 - xi2 > 1/2, per mass; the gaps at
@@ -646,18 +650,30 @@ static void figure_numbers(const char *block, char *out, size_t n)
         snprintf(out, n, "Figures %d-%d", first, last);
 }
 
-static const char *case_of(const char *cases, const char *figure)
+/* The cases= mapping, FIGURE=CASE, as two lists. */
+enum { CASES_MAX = 64 };
+static char case_figure[CASES_MAX][NAME_LEN], case_name[CASES_MAX][NAME_LEN];
+static int ncase;
+
+static void cases_read(const char *cases)
 {
-    static char found[NAME_LEN];
-    size_t n = strlen(figure);
     for (const char *w = cases; *w; w += strspn(w, " ")) {
         size_t len = strcspn(w, " ");
-        if (len > n + 1 && strncmp(w, figure, n) == 0 && w[n] == '=') {
-            snprintf(found, sizeof found, "%.*s", (int)(len - n - 1), w + n + 1);
-            return found;
-        }
+        const char *eq = memchr(w, '=', len);
+        if (!eq || eq == w || eq == w + len - 1 || ncase == CASES_MAX ||
+            (size_t)(eq - w) >= NAME_LEN || len - (eq - w) > NAME_LEN)
+            die_input("cases: '%.*s' is not FIGURE=CASE (at most %d of them)", (int)len, w, CASES_MAX);
+        snprintf(case_figure[ncase], NAME_LEN, "%.*s", (int)(eq - w), w);
+        snprintf(case_name[ncase++], NAME_LEN, "%.*s", (int)(len - (eq - w) - 1), eq + 1);
         w += len;
     }
+}
+
+static const char *case_of(const char *figure)
+{
+    for (int i = 0; i < ncase; i++)
+        if (strcmp(case_figure[i], figure) == 0)
+            return case_name[i];
     return NULL;
 }
 
@@ -668,6 +684,7 @@ static void published_counts(void)
         kc = lookup_column(f, "kind"), ic = lookup_column(f, "id");
     static const char *const kinds[] = {"slip", "solver", "model"};
     long agree = 0, sigmas = 0, sigmas_agree = 0, by_kind[3] = {0};
+    char differing[TEXT_LEN] = "";
     for (long r = 0; r < f->nrow; r++) {
         char row[32];
         snprintf(row, sizeof row, "%ld", r + 1);
@@ -681,6 +698,19 @@ static void published_counts(void)
         agree += same;
         sigmas += sigma;
         sigmas_agree += sigma && same;
+        if (sigma && !same) { /* "Figures 4-5": the figures of the match's case */
+            char block[TEXT_LEN] = "", numbers[2 * NAME_LEN];
+            for (int i = 0; i < ncase; i++) {
+                char file[TEXT_LEN];
+                if (snprintf(file, sizeof file, "data/%s-match.dat", case_name[i]) < (int)sizeof file &&
+                    strcmp(file, f->rows[r][fc]) == 0)
+                    append(block, " ", case_figure[i]);
+            }
+            if (*block) {
+                figure_numbers(block, numbers, sizeof numbers);
+                append(differing, ", ", numbers + strcspn(numbers, " ") + 1);
+            }
+        }
         for (int k = 0; k < 3; k++)
             by_kind[k] += !same && strcmp(f->rows[r][kc], kinds[k]) == 0;
     }
@@ -692,27 +722,23 @@ static void published_counts(void)
     out_result(o, "sigmas", sigmas);
     out_result(o, "sigmas_agree", sigmas_agree);
     out_result(o, "sigmas_differ", sigmas - sigmas_agree);
+    out_comment(o, "sigmas_differing: %s", *differing ? differing : "none");
 }
 
 /* The readings of each case with a published sigma: READING_fits, yes or
  * no, for the case's run (CASE_fits), each reading (data/CASE-reading-R-
  * match.dat: CASE-reading-R_fits) and the natural detuning
  * (CASE_natural_fits), and CASE_fitting, the list of those that fit. */
-static void readings(const char *cases, const char *matches)
+static void readings(const char *matches)
 {
-    char seen[TEXT_LEN] = "";
-    for (const char *w = cases; *w; w += strspn(w, " ")) {
-        size_t len = strcspn(w, " ");
-        const char *eq = memchr(w, '=', len);
-        char c[NAME_LEN];
-        snprintf(c, sizeof c, "%.*s", (int)(len - (eq - w) - 1), eq + 1);
-        w += len;
-        char key[NAME_LEN + 2];
-        snprintf(key, sizeof key, " %s ", c);
+    for (int k = 0; k < ncase; k++) {
+        const char *c = case_name[k];
         double pub, tol;
-        if (strstr(seen, key) || !published_sigma(c, &pub, &tol))
+        int seen = 0;
+        for (int j = 0; j < k; j++)
+            seen |= strcmp(case_name[j], c) == 0;
+        if (seen || !published_sigma(c, &pub, &tol))
             continue;
-        append(seen, "", key);
         char fitting[TEXT_LEN] = "", prefix[TEXT_LEN], name[TEXT_LEN];
         const char *run = case_file(c, "numerical");
         const char *model = lookup(run, "@model", NULL);
@@ -723,7 +749,8 @@ static void readings(const char *cases, const char *matches)
         if (fabs(lookup_number(case_file(c, "match"), "#sigma", NULL) - pub) <= tol)
             append(fitting, "; ", name);
         words(c, "fits", fabs(lookup_number(case_file(c, "match"), "#sigma", NULL) - pub) <= tol ? "yes" : "no");
-        snprintf(prefix, sizeof prefix, "data/%s-reading-", c);
+        if (snprintf(prefix, sizeof prefix, "data/%s-reading-", c) >= (int)sizeof prefix)
+            die_input("case name '%s' too long", c);
         char *list = xstrdup(matches ? matches : ""), *save;
         for (char *m = strtok_r(list, " ", &save); m; m = strtok_r(NULL, " ", &save)) {
             size_t np = strlen(prefix), nm = strlen(m), ns = strlen("-match.dat");
@@ -793,6 +820,7 @@ int main(int argc, char **argv)
     struct params *p = cli.par;
     const char *claims = par_word(p, "claims"), *cases = par_word(p, "cases");
     published_table = par_word(p, "published");
+    cases_read(cases);
     const struct lookup_file *t = lookup_file(claims);
     int figures_col = lookup_column(t, "figures"), claim_col = lookup_column(t, "claim"),
         subject_col = lookup_column(t, "subject"), rule_col = lookup_column(t, "rule"),
@@ -803,7 +831,7 @@ int main(int argc, char **argv)
     o = out_open(cli.output);
     out_begin(o, "report-facts", p);
     long counts[3] = {0}; /* reproduced, differs, not checked */
-    char differing[TEXT_LEN] = "", last_differing[NAME_LEN] = "";
+    char differing[TEXT_LEN] = "";
     for (long r = 0; r < t->nrow; r++) {
         char **row = t->rows[r], block[NAME_LEN], prefix[2 * NAME_LEN];
         snprintf(lookup_where, sizeof lookup_where, "%s:%ld: ", claims, r + 2);
@@ -814,7 +842,7 @@ int main(int argc, char **argv)
                 strchr(" ", t->rows[q][figures_col][strlen(block)]) &&
                 strcmp(t->rows[q][claim_col], row[claim_col]) == 0)
                 die_input("%sclaim %s of %s is listed twice", lookup_where, row[claim_col], block);
-        struct outcome res = decide(prefix, row[rule_col], row[input_col], case_of(cases, block));
+        struct outcome res = decide(prefix, row[rule_col], row[input_col], case_of(block));
         const char *word = outcome_word(res);
         words(prefix, "outcome", word);
         if (res.checked) {
@@ -824,14 +852,8 @@ int main(int argc, char **argv)
         }
         int k = !res.checked ? 2 : word[0] == 'd';
         counts[k]++;
-        char text[TEXT_LEN], numbers[NAME_LEN * 2];
+        char text[TEXT_LEN];
         snprintf(text, sizeof text, "%s %s", row[subject_col], word);
-        if (k == 1 && strcmp(last_differing, row[figures_col]) != 0) {
-            /* the figures with a differing claim: "4-5, 6, 12" */
-            figure_numbers(row[figures_col], numbers, sizeof numbers);
-            append(differing, ", ", numbers + strcspn(numbers, " ") + 1);
-            snprintf(last_differing, sizeof last_differing, "%s", row[figures_col]);
-        }
         char copy[TEXT_LEN];
         snprintf(copy, sizeof copy, "%s", row[figures_col]);
         for (char *f = strtok(copy, " "); f; f = strtok(NULL, " ")) {
@@ -846,6 +868,23 @@ int main(int argc, char **argv)
     }
     snprintf(lookup_where, sizeof lookup_where, "%s", "");
     long figures[3] = {0};
+    /* the figures with a claim that differs, their numbers in runs: "2-6, 12" */
+    for (int i = 0, run = 0; i < nfigs; i++) {
+        int n = atoi(figs[i].name + strcspn(figs[i].name, "0123456789"));
+        int next = i + 1 < nfigs ? atoi(figs[i + 1].name + strcspn(figs[i + 1].name, "0123456789")) : -1;
+        if (!figs[i].differs)
+            continue;
+        char number[NAME_LEN];
+        int continues = next == n + 1 && figs[i + 1].differs;
+        if (!run)
+            snprintf(number, sizeof number, "%d", n), append(differing, ", ", number);
+        else if (!continues) {
+            snprintf(number, sizeof number, "-%d", n);
+            size_t len = strlen(differing);
+            snprintf(differing + len, TEXT_LEN - len, "%s", number);
+        }
+        run = continues;
+    }
     for (int i = 0; i < nfigs; i++) {
         struct figure *f = &figs[i];
         const char *word = f->differs ? "differs" : f->reproduced ? "reproduced" : "not checked";
@@ -868,7 +907,7 @@ int main(int argc, char **argv)
     out_comment(o, "differing: %s", *differing ? differing : "none");
     if (strcmp(par_word(p, "count_published"), "yes") == 0)
         published_counts();
-    readings(cases, par_has(p, "reading_matches") ? par_word(p, "reading_matches") : NULL);
+    readings(par_has(p, "reading_matches") ? par_word(p, "reading_matches") : NULL);
     if (par_has(p, "table3_files"))
         table3(par_word(p, "table3_files"));
     if (par_has(p, "settings_file"))

@@ -63,10 +63,10 @@ sweep() {
 # published, the published sigma's tau_b is the run's, PM1 reaches the
 # run's amplitudes, the tip grows a thousandfold, the mass's power is at
 # the even multiples of omega_1 and the tip's at the odd, and the lines
-# of the finer spectrograms fade and return.  Bad: each of them fails
-# (sigma ten times the published, tau_b 50% off, PM1's tip a thousandth
-# of the run's, the tip grows tenfold, the lines swapped, the lines
-# varying by half).
+# of the spectrograms fade and return.  Bad: each of them fails (sigma ten
+# times the published, tau_b 50% off, PM1's tip a thousandth of the
+# run's, the tip grows tenfold, the lines swapped, the lines of the
+# case's window varying by half).
 case_files() {
     d=$1 c=$2 good=$3
     sigma=$( [ "$good" = 1 ] && echo -0.0008 || echo -0.008)
@@ -89,9 +89,10 @@ EOT
     printf '# envelope (made up)\nt s_min s_max tip_min tip_max\n0 0.47 0.53 -%s %s\n1 0.48 0.52 -0.00001 0.00001\n' "$tip" "$tip" > "$d/$c-numerical-envelope.dat"
     pm1=$( [ "$good" = 1 ] && echo "$tip" || echo 0.0000001)
     printf '# envelope (made up)\nt s1_min s1_max tip_min tip_max\n0 -0.03 0.03 -%s %s\n' "$pm1" "$pm1" > "$d/$c-perturbation-envelope.dat"
-    # spectrograms, the paper's window and our finer one: the line (omega
+    # spectrograms, the case's window and our finer one: the line (omega
     # for the mass, omega_1 for the tip) rises and falls a thousandfold in
-    # the finer window (good) or by half (bad)
+    # both (good), or only in the finer one, the case's window averaging
+    # it to a factor of two (bad)
     for part in mass tip; do
         for kind in "" -fine; do
             awk -v part="$part" -v good="$good" -v fine="$kind" 'BEGIN {
@@ -100,7 +101,7 @@ EOT
                 line = part == "tip" ? 1.0004 : 2.0008
                 for (k = 0; k < 8; k++) for (j = 0; j <= 40; j++) { w = j / 10
                     near = (w - line) ^ 2 < 0.0025
-                    deep = fine ? (good == 1 ? 0.001 : 0.5) : 0.5
+                    deep = (fine || good == 1) ? 0.001 : 0.5
                     printf "%g %g %g %g\n", 10 * k, w, w / 6.283, near ? (k % 2 ? deep : 1) : 0.0001 } }' \
                 > "$d/$c-spectrogram-$part$kind.dat"
         done
