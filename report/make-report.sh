@@ -152,7 +152,7 @@ echo "## Discrepancies"
 for k in slip solver model; do
     echo
     echo "### Differences that are $(kind_words $k)"
-    rows tests/published.tsv | while IFS=$us read -r id source quantity published digits tol status file column row reason kind printed documented; do
+    rows tests/published.tsv | while IFS=$us read -r id source quantity published digits tol status file column row reason kind printed documented class; do
         [ "$kind" = "$k" ] || continue
         printf '%s\n' "$reason" > "$work/reason.md"
         printf '%s\n' "$quantity" > "$work/quantity.md"

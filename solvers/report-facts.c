@@ -16,13 +16,13 @@
  *   sigma             |ours - published| <= the printed tolerance, the
  *                     matched sigma of Algorithm 4.1 (eqs. 39-40) against
  *                     tests/published.tsv (not checked where none is);
+ *                     also PM1's tau_b at the published sigma against the
+ *                     run's beat period, in percent, and the percentage
+ *                     the printed precision of sigma allows
+ *                     (|dtau/dsigma| x tolerance, plus the certificate's);
  *                     also the run's natural detuning omega - 2 omega_1
  *                     and, where it is not near zero, ours' distance
  *                     from it in percent.
- *   published_period  PM1's tau_b at the published sigma against the
- *                     measured beat period, in percent, at most the change
- *                     that the printed precision of sigma allows
- *                     (|dtau/dsigma| x tolerance) plus the certificate's.
  *   exchange          PM1 at the matched sigma reaches the run's largest
  *                     mass and tip amplitudes within half of each: the
  *                     largest |PM1 / run - 1| at most 0.5.
@@ -37,6 +37,9 @@
  *                     of its greatest to its least power over the run, at
  *                     least 10, a decade (it fades and returns with the
  *                     beats); our finer window's ratio beside it.
+ *                     fading_mass_fine, fading_tip_fine decide it in our
+ *                     finer window, for a figure whose window the paper
+ *                     does not give.
  *   coupling_widens   the sigma range where xi3 - xi2 > 1/2 (eq. 33's
  *                     roots: strong coupling) widens at every step of m.
  *   roots_meet        xi3 - xi2 at the sweep's ends, at most 0.01 (one
@@ -227,25 +230,18 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
         return (struct outcome){0};
     number(p, "published", pub);
     number(p, "ratio", ours / pub);
-    words(p, "published_vs_natural", fabs(pub - natural) <= tol ? "equals" : "differs from");
-    return (struct outcome){fabs(ours - pub), tol, 0, 1};
-}
-
-static struct outcome rule_published_period(const char *p, const char *c, int unused)
-{
-    (void)unused; /* the table of rules gives every rule an argument */
-    double pub, tol;
-    if (!published_sigma(c, &pub, &tol))
-        return (struct outcome){0};
+    /* what the published sigma means for the beat period: PM1's tau_b
+     * there against the run's, the same test as sigma's, seen as periods */
     const char *m = case_file(c, "match");
     double tau = lookup_number(m, "#tau_measured", NULL);
     double tau_pub = lookup_number(case_file(c, "published-summary"), "#tau_b", NULL);
-    double allowed = fabs(lookup_number(m, "#dtau_dsigma", NULL)) * tol +
-                     lookup_number(m, "#tau_allowed", NULL);
+    double allowed = fabs(lookup_number(m, "#dtau_dsigma", NULL)) * tol + lookup_number(m, "#tau_allowed", NULL);
     number(p, "tau_published", tau_pub);
     number(p, "tau_measured", tau);
-    number(p, "signed", 100 * (tau_pub / tau - 1));
-    return (struct outcome){100 * fabs(tau_pub / tau - 1), 100 * allowed / tau, 0, 1};
+    number(p, "period_percent", 100 * (tau_pub / tau - 1));
+    number(p, "period_allowed_percent", 100 * allowed / tau);
+    words(p, "published_vs_natural", fabs(pub - natural) <= tol ? "equals" : "differs from");
+    return (struct outcome){fabs(ours - pub), tol, 0, 1};
 }
 
 static struct outcome rule_exchange(const char *p, const char *c, int unused)
@@ -352,16 +348,20 @@ static double line_spread(const char *path, double line)
  * where it prints one); our finer window's factor beside it
  * (data/CASE-spectrogram-PART-fine.dat), which says whether the beats are
  * in the signal where the case's window averages them out. */
-static struct outcome rule_fading(const char *p, const char *c, int tip)
+static struct outcome rule_fading(const char *p, const char *c, int how)
 {
+    int tip = how & 1, fine_decides = how & 2;
     double omega = lookup_number(case_file(c, "numerical"), "@omega", NULL), line = tip ? omega / 2 : omega;
     const char *fine = case_file(c, tip ? "spectrogram-tip-fine" : "spectrogram-mass-fine");
     const char *paper = case_file(c, tip ? "spectrogram-tip" : "spectrogram-mass");
-    number(p, "fine_ratio", line_spread(fine, line));
+    double fine_ratio = line_spread(fine, line);
+    number(p, "fine_ratio", fine_ratio);
     number(p, "fine_segments", lookup_number(fine, "@segments", NULL));
     number(p, "segments", lookup_number(paper, "@segments", NULL));
     number(p, "segment", lookup_number(paper, "@segment", NULL));
-    return (struct outcome){line_spread(paper, line), 10, 1, 1};
+    double case_ratio = line_spread(paper, line);
+    number(p, "case_ratio", case_ratio);
+    return (struct outcome){fine_decides ? fine_ratio : case_ratio, 10, 1, 1};
 }
 
 /* The width of the sigma range where xi3 - xi2 > 1/2, per mass; the gaps at
@@ -514,6 +514,7 @@ static struct outcome rule_peaks_separate(const char *p, const char *path, int u
     free(x), free(t), free(s.start);
     number(p, "first", first);
     number(p, "last", last);
+    number(p, "steps", s.nblock - 1);
     return (struct outcome){closing, 0, 0, 1};
 }
 
@@ -568,12 +569,13 @@ static const struct rule {
     int arg, of_case;
 } rules[] = {
     {"sigma", rule_sigma, 0, 1},
-    {"published_period", rule_published_period, 0, 1},
     {"exchange", rule_exchange, 0, 1},
     {"tip_grows", rule_tip_grows, 0, 1},
     {"even_lines", rule_lines, 0, 1},
     {"fading_mass", rule_fading, 0, 1},
     {"fading_tip", rule_fading, 1, 1},
+    {"fading_mass_fine", rule_fading, 2, 1},
+    {"fading_tip_fine", rule_fading, 3, 1},
     {"odd_lines", rule_lines, 1, 1},
     {"coupling_widens", rule_coupling, 1, 0},
     {"roots_meet", rule_coupling, 0, 0},
@@ -681,7 +683,9 @@ static void published_counts(void)
 {
     const struct lookup_file *f = lookup_file(published_table);
     int fc = lookup_column(f, "file"), cc = lookup_column(f, "column"), rc = lookup_column(f, "row"),
-        kc = lookup_column(f, "kind"), ic = lookup_column(f, "id");
+        kc = lookup_column(f, "kind"), ic = lookup_column(f, "id"), cl = lookup_column(f, "class");
+    static const char *const classes[] = {"linear", "dynamic", "solver"};
+    long class_rows[3] = {0}, class_agree[3] = {0};
     static const char *const kinds[] = {"slip", "solver", "model"};
     long agree = 0, sigmas = 0, sigmas_agree = 0, by_kind[3] = {0};
     char differing[TEXT_LEN] = "";
@@ -696,6 +700,9 @@ static void published_counts(void)
         number(f->rows[r][ic], "ours", ours);
         number(f->rows[r][ic], "difference", ours - pub);
         agree += same;
+        for (int k = 0; k < 3; k++)
+            if (strcmp(f->rows[r][cl], classes[k]) == 0)
+                class_rows[k]++, class_agree[k] += same;
         sigmas += sigma;
         sigmas_agree += sigma && same;
         if (sigma && !same) { /* "Figures 4-5": the figures of the match's case */
@@ -719,6 +726,12 @@ static void published_counts(void)
     out_result(o, "published_differ", f->nrow - agree);
     for (int k = 0; k < 3; k++)
         number("published_differ", kinds[k], by_kind[k]);
+    for (int k = 0; k < 3; k++) {
+        char prefix[NAME_LEN];
+        snprintf(prefix, sizeof prefix, "published_%s", classes[k]);
+        number(prefix, "rows", class_rows[k]);
+        number(prefix, "agree", class_agree[k]);
+    }
     out_result(o, "sigmas", sigmas);
     out_result(o, "sigmas_agree", sigmas_agree);
     out_result(o, "sigmas_differ", sigmas - sigmas_agree);
@@ -889,7 +902,9 @@ int main(int argc, char **argv)
         struct figure *f = &figs[i];
         const char *word = f->differs ? "differs" : f->reproduced ? "reproduced" : "not checked";
         figures[f->differs ? 1 : f->reproduced ? 0 : 2]++;
-        if (f->unchecked) {
+        if (f->unchecked && !*f->headline)
+            snprintf(f->headline, TEXT_LEN, "no claim checked by a number");
+        else if (f->unchecked) {
             char more[NAME_LEN];
             snprintf(more, sizeof more, "%d not checked", f->unchecked);
             append(f->headline, "; ", more);

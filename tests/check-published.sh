@@ -22,7 +22,7 @@ if [ $mode = table ]; then
 fi
 # Fields split on a non-blank separator: tabs in IFS would merge empty fields.
 us=$(printf '\037')
-tail -n +2 "$table" | tr '\t' "$us" | while IFS=$us read -r id source quantity published digits tol status file column row reason kind printed documented; do
+tail -n +2 "$table" | tr '\t' "$us" | while IFS=$us read -r id source quantity published digits tol status file column row reason kind printed documented class; do
     if ours=$("${BIN:-bin}/datum" "$file" "$column" "$row" 2>/dev/null); then :; else
         echo "FAIL $id: no value for column '$column' row $row in $file"; continue
     fi

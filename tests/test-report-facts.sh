@@ -65,8 +65,8 @@ sweep() {
 # the even multiples of omega_1 and the tip's at the odd, and the lines
 # of the spectrograms fade and return.  Bad: each of them fails (sigma ten
 # times the published, tau_b 50% off, PM1's tip a thousandth of the
-# run's, the tip grows tenfold, the lines swapped, the lines of the
-# case's window varying by half).
+# run's, the tip grows tenfold, the lines swapped, the spectrograms'
+# lines varying by half).
 case_files() {
     d=$1 c=$2 good=$3
     sigma=$( [ "$good" = 1 ] && echo -0.0008 || echo -0.008)
@@ -90,9 +90,8 @@ EOT
     pm1=$( [ "$good" = 1 ] && echo "$tip" || echo 0.0000001)
     printf '# envelope (made up)\nt s1_min s1_max tip_min tip_max\n0 -0.03 0.03 -%s %s\n' "$pm1" "$pm1" > "$d/$c-perturbation-envelope.dat"
     # spectrograms, the case's window and our finer one: the line (omega
-    # for the mass, omega_1 for the tip) rises and falls a thousandfold in
-    # both (good), or only in the finer one, the case's window averaging
-    # it to a factor of two (bad)
+    # for the mass, omega_1 for the tip) rises and falls a thousandfold
+    # (good) or by a factor of two (bad)
     for part in mass tip; do
         for kind in "" -fine; do
             awk -v part="$part" -v good="$good" -v fine="$kind" 'BEGIN {
@@ -101,7 +100,7 @@ EOT
                 line = part == "tip" ? 1.0004 : 2.0008
                 for (k = 0; k < 8; k++) for (j = 0; j <= 40; j++) { w = j / 10
                     near = (w - line) ^ 2 < 0.0025
-                    deep = (fine || good == 1) ? 0.001 : 0.5
+                    deep = good == 1 ? 0.001 : 0.5
                     printf "%g %g %g %g\n", 10 * k, w, w / 6.283, near ? (k % 2 ? deep : 1) : 0.0001 } }' \
                 > "$d/$c-spectrogram-$part$kind.dat"
         done
@@ -121,9 +120,9 @@ world() { # DIR GOOD
     sweep "$1/data/pm1-se-beam.dat" se "$2"
     sweep "$1/data/pm1-se-mass.dat" se "$2"
     for c in $(echo "$cases" | tr ' ' '\n' | sed 's/.*=//' | sort -u); do case_files "$1/data" "$c" "$2"; done
-    { printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\n'
+    { printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\n'
       for c in $(echo "$cases" | tr ' ' '\n' | sed 's/.*=//' | sort -u); do
-          printf '%s\t-0.0008\t0.00005\tdata/%s-match.dat\t#sigma\t-\tmodel\n' "$c" "$c"; done
+          printf '%s\t-0.0008\t0.00005\tdata/%s-match.dat\t#sigma\t-\tmodel\tdynamic\n' "$c" "$c"; done
     } > "$1/tests/published.tsv"
 }
 BIN=$(cd "$BIN" && pwd)
@@ -170,7 +169,7 @@ done
 mkdir -p "$dir/edge/data" "$dir/edge/tests"
 case_files "$dir/edge/data" edge 1
 printf 'figures\tclaim\tsubject\trule\tinput\nfig90\tsigma\tsigma\tsigma\tCASE\n' > "$dir/edge/claims.tsv"
-printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\nx\t-0.0008\t0.00005\tdata/edge-match.dat\t#sigma\t-\tmodel\n' > "$dir/edge/tests/published.tsv"
+printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\nx\t-0.0008\t0.00005\tdata/edge-match.dat\t#sigma\t-\tmodel\tdynamic\n' > "$dir/edge/tests/published.tsv"
 for s in -0.00084 -0.00086; do
     sed -i "s/^# result sigma = .*/# result sigma = $s/" "$dir/edge/data/edge-match.dat"
     (cd "$dir/edge" && "$BIN/report-facts" -q -o facts.dat claims=claims.tsv cases=fig90=edge) &&
@@ -186,7 +185,7 @@ done > "$dir/edge.out"
 mkdir -p "$dir/amp/data" "$dir/amp/tests"
 case_files "$dir/amp/data" x 1
 printf '# envelope\nt s_min s_max tip_min tip_max\n1 0.45 0.55 -0.1 0.1\n2 0.49 0.51 -0.01 0.01\n' > "$dir/amp/data/x-numerical-envelope.dat"
-printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\n' > "$dir/amp/tests/published.tsv"
+printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\n' > "$dir/amp/tests/published.tsv"
 for want in "reproduced 0.04 0.09" "differs 0.02 0.1" "differs 0.05 0.0001" "differs 0.08 0.1"; do
     set -- $want
     printf '# envelope\nt s1_min s1_max tip_min tip_max\n1 -%s %s -%s %s\n' "$2" "$2" "$3" "$3" > "$dir/amp/data/x-perturbation-envelope.dat"
