@@ -32,6 +32,6 @@ figures/cases/%.pdf: $$(call case_figure_inputs,$$(call case_of_part,$$*))
 $(FIGURES): %: figures/%.pdf figures/%.png
 # Every case of the registry is drawn: the paper's in their figures, any
 # other in its own.
-figures: $(FIGURES) figures/readings.png figures/readings.pdf table1 table2 table3 table4 $(foreach c,$(CASES),$(call case_figures,$c))
+figures: $(FIGURES) table1 table2 table3 table4 $(foreach c,$(CASES),$(call case_figures,$c))
 
 .PHONY: $(FIGURES)

@@ -38,7 +38,8 @@ do for [k = 1 : words(cases)] {
     }
     unset print
     p = published(c, "published"); tol = published(c, "tolerance")
-    natural = real(datum("data/report-facts.dat", "#".c."_natural"))
+    # the run's natural detuning, omega - 2 omega_1 (omega_1 of eq. 10)
+    natural = real(datum("data/".c."-numerical.dat", "@omega")) - 2 * real(datum("data/".c."-match.dat", "#omega1_onemode"))
     set object 1 rect from graph 0, first p - tol to graph 1, first p + tol fc rgb "#fbd9b0" fs solid noborder behind
     set ylabel "{/Symbol s}"
     set label 1 sprintf("(%s) case %s", substr("abcdefgh", k, k), c) at graph 0, 1 left offset 0, character 0.6 front

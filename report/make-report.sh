@@ -204,7 +204,7 @@ for c in $CASES; do
 done
 echo ":::"
 echo
-echo "Which readings each published sigma fits, from the table above:"
+echo "Which readings, and whether the natural detuning, each published sigma fits, from the table above:"
 echo
 for c in $CASES; do
     [ -n "$(published "data/$c-match.dat" '#sigma')" ] || continue

@@ -36,13 +36,16 @@ data/report-facts.dat: report/claims.tsv tests/published.tsv $(BIN)/report-facts
 	    cases='$(FIGURE_CASES)' reading_matches='$(READING_DATA)' table3_files='$(TABLE3_DATA)' \
 	    settings_file=data/settings.dat)
 
-# The candidate readings drawn: each case with a published sigma, its
-# readings' matched sigma against the number of modes.
+# The candidate readings drawn (make readings, and the report): each case
+# with a published sigma, its readings' matched sigma against the number
+# of modes.
 PUBLISHED_CASES = $(foreach c,$(CASES),$(if $(call case_fact,$c,published),$c))
-READINGS_FIGURE_INPUTS = figures/readings.gp figures/style.gp tests/published.tsv data/report-facts.dat bin/datum \
-    $(READING_DATA) $(foreach c,$(PUBLISHED_CASES),data/$c-match.dat data/$c-numerical.dat)
+READINGS_FIGURE_INPUTS = figures/readings.gp figures/style.gp tests/published.tsv bin/datum \
+    $(filter $(foreach c,$(PUBLISHED_CASES),data/$c-%),$(READING_DATA)) \
+    $(foreach c,$(PUBLISHED_CASES),data/$c-match.dat data/$c-numerical.dat)
 figures/readings.png figures/readings.pdf: figures/readings.%: $(READINGS_FIGURE_INPUTS) $(call setting,READINGS)
 	$(call step,PLOT,sh figures/plot.sh $* $@ $< cases='$(PUBLISHED_CASES)' readings='$(READINGS)')
+readings: figures/readings.png figures/readings.pdf
 
 # The continuum study where make continuum has built it (all of its
 # tables and figures), else none: the report then says it is not built.
