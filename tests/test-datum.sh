@@ -66,6 +66,9 @@ done
 # status 2, the file, the line and why, and print nothing.
 printf '# t sources:0\n# result x = inf\n# result y = nan\na b\n1 2\n' > "$dir/inf.dat"
 printf '# t sources:0\n# result x = 1\n# result x = 2\na b\n1 2\n' > "$dir/twice.dat"
+# header lines shorter than the name looked up: a lookup reads no further
+# than each line (the sanitizer build checks it)
+printf '# t\n# x: 1\n# y = 2\na\n1\n' > "$dir/shortheader.dat"
 printf '# t sources:0\na b\n1 2\n3\n' > "$dir/short.dat"
 deep=$(awk 'BEGIN { for (i = 0; i < 5000; i++) o = o "("; c = o; gsub(/\(/, ")", c); print "{{ " o "1" c " }}" }')
 while IFS='|' read -r what line want; do
@@ -88,6 +91,8 @@ a width of three digits|{{ 2 ¦ %100g }}|is not a format
 an infinite value in a file|{{ $dir/inf.dat:#x }}|not a finite number
 a nan in a file|{{ $dir/inf.dat:#y }}|not a finite number
 a result given twice|{{ $dir/twice.dat:#x }}|given twice
+a name longer than every header line|{{ $dir/shortheader.dat:@a_name_longer_than_any_line }}|has no parameter line
+a result name longer than every header line|{{ $dir/shortheader.dat:#a_name_longer_than_any_line }}|has no result
 a row shorter than its header|{{ $dir/short.dat:b:2 }}|1 cells where the columns are 2
 EOT
 # Inputs that are not data files, and a byte-order mark, which is not part

@@ -124,8 +124,10 @@ static const char *header_value(const struct lookup_file *f, const char *prefix,
             h += strlen(prefix);
         }
         size_t n = strlen(name);
+        if (strncmp(h, name, n) != 0)
+            continue; /* (only now is h at least n long) */
         int colon = !*prefix && strncmp(h + n, ": ", 2) == 0;
-        if (strncmp(h, name, n) != 0 || (strncmp(h + n, " = ", 3) != 0 && !colon))
+        if (strncmp(h + n, " = ", 3) != 0 && !colon)
             continue;
         v = h + n + (colon ? 2 : 3);
         const char *end = strstr(v, *prefix ? " " : colon ? " (" : "  (");
