@@ -134,12 +134,36 @@ static double greatest(const double *x, long n)
     return m;
 }
 
-static double greatest_size(const double *lo, const double *hi, long n, double centre)
+/* The largest |x - centre| of an envelope's band NAME_min .. NAME_max
+ * (solvers/envelope.c): a history's largest amplitude about centre. */
+static double largest_amplitude(const char *path, const char *name, double centre)
 {
-    double m = 0;
+    char lo_name[NAME_LEN], hi_name[NAME_LEN];
+    snprintf(lo_name, sizeof lo_name, "%s_min", name);
+    snprintf(hi_name, sizeof hi_name, "%s_max", name);
+    long n, k;
+    double *lo = lookup_numbers(path, lo_name, &n), *hi = lookup_numbers(path, hi_name, &k), m = 0;
     for (long i = 0; i < n; i++)
         m = fmax(m, fmax(fabs(lo[i] - centre), fabs(hi[i] - centre)));
+    free(lo), free(hi);
     return m;
+}
+
+/* How far the mass's amplitude falls over a beat in a PM1 summary, in
+ * percent of its largest: 100 (1 - p1min / p1max), eq. (19)'s amplitudes. */
+static double fall_percent(const char *summary)
+{
+    return 100 * (1 - lookup_number(summary, "#p1min", NULL) / lookup_number(summary, "#p1max", NULL));
+}
+
+/* The row of the greatest t[i] of rows from .. to, the first of equals. */
+static long top_row(const double *t, long from, long to)
+{
+    long top = from;
+    for (long i = from; i <= to; i++)
+        if (t[i] > t[top])
+            top = i;
+    return top;
 }
 
 /* A sweep: its rows in blocks of one mass each, in increasing m. */
@@ -179,14 +203,22 @@ static const char *outcome_word(struct outcome r)
 
 /* ---- the rules: each writes its facts under prefix and returns its outcome ---- */
 
-static char path_buf[4][TEXT_LEN];
+/* data/CASE-KIND.dat, each path made once and kept for the run, so that
+ * every pointer returned stays valid however many follow. */
 static const char *case_file(const char *c, const char *kind)
 {
-    static int k;
-    k = (k + 1) % 4;
-    if (snprintf(path_buf[k], TEXT_LEN, "data/%s-%s.dat", c, kind) >= TEXT_LEN)
+    enum { PATHS_MAX = 512 };
+    static char *paths[PATHS_MAX];
+    static int npaths;
+    char path[TEXT_LEN];
+    if (snprintf(path, sizeof path, "data/%s-%s.dat", c, kind) >= (int)sizeof path)
         die_input("case name '%s' too long", c);
-    return path_buf[k];
+    for (int i = 0; i < npaths; i++)
+        if (strcmp(paths[i], path) == 0)
+            return paths[i];
+    if (npaths == PATHS_MAX)
+        die_input("more than %d case files", PATHS_MAX);
+    return paths[npaths++] = xstrdup(path);
 }
 
 /* The published row of a case's matched sigma: 1 with its value and
@@ -207,19 +239,32 @@ static int published_sigma(const char *c, double *value, double *tol)
     return 0;
 }
 
+/* Whether a value agrees with a published one: within its printed
+ * tolerance (every agreement the report states is decided here). */
+static int within(double x, double published, double tol)
+{
+    return fabs(x - published) <= tol;
+}
+
+/* The run's own detuning, omega - 2 omega_1 with the one-mode omega_1 of
+ * eq. (10): where the one-mode model's error is its frequency, the matched
+ * sigma lies near it. */
+static double natural_detuning(const char *c)
+{
+    return lookup_number(case_file(c, "numerical"), "@omega", NULL) -
+           2 * lookup_number(case_file(c, "match"), "#omega1_onemode", NULL);
+}
+
 static struct outcome rule_sigma(const char *p, const char *c, int unused)
 {
     (void)unused; /* the table of rules gives every rule an argument */
-    double ours = lookup_number(case_file(c, "match"), "#sigma", NULL), pub, tol;
+    const char *m = case_file(c, "match");
+    double ours = lookup_number(m, "#sigma", NULL), pub, tol;
     number(p, "ours", ours);
-    /* The run's own detuning, omega - 2 omega_1 with the one-mode omega_1
-     * of eq. (10): where the one-mode model's error is its frequency, the
-     * matched sigma lies near it. */
-    double natural = lookup_number(case_file(c, "numerical"), "@omega", NULL) -
-                     2 * lookup_number(case_file(c, "match"), "#omega1_onemode", NULL);
+    double natural = natural_detuning(c);
     number(p, "natural", natural);
     long n;
-    double *period = lookup_numbers(case_file(c, "match"), "period", &n), lo = INFINITY, hi = -INFINITY;
+    double *period = lookup_numbers(m, "period", &n), lo = INFINITY, hi = -INFINITY;
     for (long i = 0; i < n; i++)
         lo = fmin(lo, period[i]), hi = fmax(hi, period[i]);
     free(period);
@@ -232,7 +277,6 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
     number(p, "ratio", ours / pub);
     /* what the published sigma means for the beat period: PM1's tau_b
      * there against the run's, the same test as sigma's, seen as periods */
-    const char *m = case_file(c, "match");
     double tau = lookup_number(m, "#tau_measured", NULL);
     double tau_pub = lookup_number(case_file(c, "published-summary"), "#tau_b", NULL);
     double allowed = fabs(lookup_number(m, "#dtau_dsigma", NULL)) * tol + lookup_number(m, "#tau_allowed", NULL);
@@ -240,8 +284,8 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
     number(p, "tau_measured", tau);
     number(p, "period_percent", 100 * (tau_pub / tau - 1));
     number(p, "period_allowed_percent", 100 * allowed / tau);
-    words(p, "published_vs_natural", fabs(pub - natural) <= tol ? "equals" : "differs from");
-    return (struct outcome){fabs(ours - pub), tol, 0, 1};
+    words(p, "published_vs_natural", within(natural, pub, tol) ? "equals" : "differs from");
+    return (struct outcome){fabs(ours - pub), tol, 0, 1}; /* within(), as outcome_word decides it */
 }
 
 static struct outcome rule_exchange(const char *p, const char *c, int unused)
@@ -249,30 +293,12 @@ static struct outcome rule_exchange(const char *p, const char *c, int unused)
     (void)unused; /* the table of rules gives every rule an argument */
     const char *run = case_file(c, "numerical-envelope"), *pm1 = case_file(c, "perturbation-envelope");
     double se = lookup_number(case_file(c, "numerical"), "@se", NULL);
-    long n, k;
-    double *lo = lookup_numbers(run, "s_min", &n), *hi = lookup_numbers(run, "s_max", &k);
-    double mass_run = greatest_size(lo, hi, n, se);
-    free(lo), free(hi);
-    lo = lookup_numbers(run, "tip_min", &n), hi = lookup_numbers(run, "tip_max", &k);
-    double tip_run = greatest_size(lo, hi, n, 0);
-    free(lo), free(hi);
-    lo = lookup_numbers(pm1, "s1_min", &n), hi = lookup_numbers(pm1, "s1_max", &k);
-    double mass_pm1 = greatest_size(lo, hi, n, 0);
-    free(lo), free(hi);
-    lo = lookup_numbers(pm1, "tip_min", &n), hi = lookup_numbers(pm1, "tip_max", &k);
-    double tip_pm1 = greatest_size(lo, hi, n, 0);
-    free(lo), free(hi);
-    /* How far the mass's amplitude falls over a beat: 100 (1 - p1min /
-     * p1max) of eq. (19)'s summary, at our sigma and at the published. */
-    const char *summary = case_file(c, "matched-summary");
-    number(p, "matched_fall_percent",
-           100 * (1 - lookup_number(summary, "#p1min", NULL) / lookup_number(summary, "#p1max", NULL)));
+    double mass_run = largest_amplitude(run, "s", se), tip_run = largest_amplitude(run, "tip", 0);
+    double mass_pm1 = largest_amplitude(pm1, "s1", 0), tip_pm1 = largest_amplitude(pm1, "tip", 0);
+    number(p, "matched_fall_percent", fall_percent(case_file(c, "matched-summary")));
     double pub, tol;
-    if (published_sigma(c, &pub, &tol)) {
-        summary = case_file(c, "published-summary");
-        number(p, "published_fall_percent",
-               100 * (1 - lookup_number(summary, "#p1min", NULL) / lookup_number(summary, "#p1max", NULL)));
-    }
+    if (published_sigma(c, &pub, &tol))
+        number(p, "published_fall_percent", fall_percent(case_file(c, "published-summary")));
     number(p, "mass_run", mass_run);
     number(p, "mass_pm1", mass_pm1);
     number(p, "tip_run", tip_run);
@@ -473,10 +499,7 @@ static struct outcome rule_single_peak(const char *p, const char *path, int unus
     long n, away = 0, steps = 0;
     double *x = lookup_numbers(path, "sigma", &n), *t = lookup_numbers(path, "tau_b", &n), far = 0;
     for (long b = 0; b < s.nblock; b++) {
-        long top = s.start[b];
-        for (long i = s.start[b]; i < s.start[b + 1]; i++)
-            if (t[i] > t[top])
-                top = i;
+        long top = top_row(t, s.start[b], s.start[b + 1] - 1);
         far = fmax(far, fabs(x[top]));
         for (long i = s.start[b] + 1; i < s.start[b + 1]; i++, steps++)
             away += i <= top ? t[i] < t[i - 1] : t[i] > t[i - 1];
@@ -527,10 +550,7 @@ static struct outcome rule_falls_outwards(const char *p, const char *path, int m
     double *se = lookup_numbers(path, "se", &n), *t = lookup_numbers(path, "tau_b", &n);
     double rise = 0, from = INFINITY, to = -INFINITY, peak_first = 0, peak_last = 0;
     for (long b = 0; b < s.nblock; b++) {
-        long top = s.start[b], end = s.start[b + 1] - 1;
-        for (long i = s.start[b]; i <= end; i++)
-            if (t[i] > t[top])
-                top = i;
+        long end = s.start[b + 1] - 1, top = top_row(t, s.start[b], end);
         long lo = top;
         for (long i = top; i <= end; i++)
             if (t[i] < t[lo])
@@ -696,7 +716,7 @@ static void published_counts(void)
         double ours = lookup_number(f->rows[r][fc], f->rows[r][cc], at);
         double pub = lookup_number(published_table, "published", row);
         double tol = lookup_number(published_table, "tolerance", row);
-        int same = fabs(ours - pub) <= tol, sigma = strcmp(f->rows[r][cc], "#sigma") == 0;
+        int same = within(ours, pub, tol), sigma = strcmp(f->rows[r][cc], "#sigma") == 0;
         number(f->rows[r][ic], "ours", ours);
         number(f->rows[r][ic], "difference", ours - pub);
         agree += same;
@@ -759,9 +779,10 @@ static void readings(const char *matches)
             snprintf(name, sizeof name, "nm-%s, the figures' run", lookup(run, "@modes", NULL));
         else
             snprintf(name, sizeof name, "%s, the figures' run", model);
-        if (fabs(lookup_number(case_file(c, "match"), "#sigma", NULL) - pub) <= tol)
+        int fits = within(lookup_number(case_file(c, "match"), "#sigma", NULL), pub, tol);
+        if (fits)
             append(fitting, "; ", name);
-        words(c, "fits", fabs(lookup_number(case_file(c, "match"), "#sigma", NULL) - pub) <= tol ? "yes" : "no");
+        words(c, "fits", fits ? "yes" : "no");
         if (snprintf(prefix, sizeof prefix, "data/%s-reading-", c) >= (int)sizeof prefix)
             die_input("case name '%s' too long", c);
         char *list = xstrdup(matches ? matches : ""), *save;
@@ -769,7 +790,7 @@ static void readings(const char *matches)
             size_t np = strlen(prefix), nm = strlen(m), ns = strlen("-match.dat");
             if (strncmp(m, prefix, np) != 0 || nm <= np + ns || strcmp(m + nm - ns, "-match.dat") != 0)
                 continue;
-            int fits = fabs(lookup_number(m, "#sigma", NULL) - pub) <= tol;
+            fits = within(lookup_number(m, "#sigma", NULL), pub, tol);
             snprintf(name, sizeof name, "%.*s", (int)(nm - ns - strlen("data/")), m + strlen("data/"));
             words(name, "fits", fits ? "yes" : "no");
             if (fits) {
@@ -778,11 +799,11 @@ static void readings(const char *matches)
             }
         }
         free(list);
-        double natural = lookup_number(run, "@omega", NULL) -
-                         2 * lookup_number(case_file(c, "match"), "#omega1_onemode", NULL);
+        double natural = natural_detuning(c);
         number(c, "natural", natural);
-        words(c, "natural_fits", fabs(natural - pub) <= tol ? "yes" : "no");
-        if (fabs(natural - pub) <= tol)
+        fits = within(natural, pub, tol);
+        words(c, "natural_fits", fits ? "yes" : "no");
+        if (fits)
             append(fitting, "; ", "the natural detuning");
         words(c, "fitting", *fitting ? fitting : "none of them");
     }
