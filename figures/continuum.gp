@@ -19,7 +19,6 @@ with_static = int(system(sprintf("test -f '%s' && echo 1 || echo 0", corrected(1
 static_style = 'with linespoints lw 1 dt 3 pt 6 ps 1.2 lc rgb ramp(i, 3) title word(models, i)." + static",'
 static_tau = with_static ? 'for [i = 1:3] corrected(i) using "N":"tau" '.static_style : ''
 static_change = with_static ? 'for [i = 1:3] corrected(i) using "N":(change(column("tau"))) '.static_style : ''
-datum(file, key) = real(system(sprintf("bin/datum '%s' '%s'", file, key)))
 # Each model its own point, so that the completions, often within a
 # point's width of each other, both show: the open square of lagrangian
 # around the filled triangle of arclength.
@@ -29,16 +28,15 @@ size(i) = (i == 2 ? 1.8 : 1)
 # sample): each model's limits, NaN where they are not in range.
 array L[3]; array S[3]
 do for [i = 1:3] {
-    in_range = datum(table(i), "#asymptotic") == 1
-    L[i] = in_range ? datum(table(i), "#tau_limit") : NaN
-    S[i] = in_range ? datum(table(i), "#sigma_limit") : NaN
+    in_range = real(datum(table(i), "#asymptotic")) == 1
+    L[i] = in_range ? real(datum(table(i), "#tau_limit")) : NaN
+    S[i] = in_range ? real(datum(table(i), "#sigma_limit")) : NaN
 }
 limit_title(i) = (L[i] == L[i] ? word(models, i)." limit" : "")
-paper = datum(table(1), "#paper_modes")
+paper = real(datum(table(1), "#paper_modes"))
 modes_last = real(system(sprintf("bin/datum '%s' N last", table(1))))
 # The published sigma and its printed tolerance (tests/published.tsv).
-published(column) = real(system(sprintf("bin/datum tests/published.tsv %s 'file=data/%s-match.dat&column=#sigma&row=-'", \
-    column, case)))
+published(column) = real(published_sigma(case, column))
 # (none for a case that tests/published.tsv does not list: has_published,
 # from make, is 0; its curves are drawn alone)
 has_published = int(has_published)
@@ -54,7 +52,7 @@ set key outside right top
 # The paper's mode count, where its run has that many modes (a case of
 # eq. (9) is one mode), and the line's key entry: a curve with no
 # points, in the line's style.
-one_mode = system(sprintf("bin/datum data/%s-numerical.dat @model", case)) eq "nm1"
+one_mode = datum("data/".case."-numerical.dat", "@model") eq "nm1"
 if (!one_mode) { set arrow 1 from first paper, graph 0 to first paper, graph 1 nohead dt 4 lc rgb "#000000" }
 paper_line = one_mode ? '' : sprintf('NaN with lines dt 4 lc rgb "#000000" title "N = %d (NM%d)", ', paper, paper)
 

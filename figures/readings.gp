@@ -9,8 +9,6 @@ width = 16; height = 5 + 4.5 * words(cases)
 load "figures/style.gp"
 # the points are an inline block without a line of column names
 set datafile nocolumnheaders
-datum(file, key) = system(sprintf("bin/datum '%s' '%s'", file, key))
-published(c, column) = real(system(sprintf("bin/datum tests/published.tsv %s 'file=data/%s-match.dat&column=#sigma&row=-'", column, c)))
 # the match of a reading: the case's own where the case's run is that model
 native(c) = (datum("data/".c."-numerical.dat", "@model") eq "nm" ? "nm-".datum("data/".c."-numerical.dat", "@modes") : datum("data/".c."-numerical.dat", "@model"))
 match(c, r) = (r eq native(c) ? "data/".c."-match.dat" : "data/".c."-reading-".r."-match.dat")
@@ -37,7 +35,7 @@ do for [k = 1 : words(cases)] {
         print ""; print ""
     }
     unset print
-    p = published(c, "published"); tol = published(c, "tolerance")
+    p = real(published_sigma(c, "published")); tol = real(published_sigma(c, "tolerance"))
     # the run's natural detuning, omega - 2 omega_1 (omega_1 of eq. 10)
     natural = real(datum("data/".c."-numerical.dat", "@omega")) - 2 * real(datum("data/".c."-match.dat", "#omega1_onemode"))
     set object 1 rect from graph 0, first p - tol to graph 1, first p + tol fc rgb "#fbd9b0" fs solid noborder behind

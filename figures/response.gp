@@ -29,14 +29,14 @@ psd = "data/".case."-psd-".part.".dat"
 match = "data/".case."-match.dat"
 se = real(param(parfile, "se"))
 # a file's values by name, through the project's one reader
-header(file, key) = real(system(sprintf("bin/datum '%s' '@%s'", file, key)))
-result(file, key) = real(system(sprintf("bin/datum '%s' '#%s'", file, key)))
+header(file, key) = real(datum(file, "@".key))
+result(file, key) = real(datum(file, "#".key))
 w1 = header(run, "omega") / 2
 # our sigma, matched to the numerical beat period, and the paper's, as
 # tests/published.tsv lists it against the match file
 paper = int(paper)
 sigma = result(match, "sigma")
-published = paper ? system(sprintf("bin/datum tests/published.tsv published 'file=%s&column=#sigma&row=-'", match)) : ""
+published = paper ? published_sigma(case, "published") : ""
 nb = words(bands)
 
 # The band of a history over one carrier period (figures/envelope.awk): the

@@ -29,6 +29,12 @@ set palette gray negative
 # Curves of a sweep are selected by value, since gnuplot maps column names
 # only in the first data block: pick("m", 0.4, "tau_b").
 pick(key, value, name) = (column(key) == value ? column(name) : NaN)
+# A value of one of the project's files (a data file's #result or @line, a
+# table's cell), as text, through its one reader; and the published value
+# or tolerance (COLUMN of tests/published.tsv) of a case's matched sigma.
+datum(file, key) = system(sprintf("bin/datum '%s' '%s'", file, key))
+published_sigma(c, column) = system(sprintf("bin/datum tests/published.tsv %s 'file=data/%s-match.dat&column=#sigma&row=-'", \
+    column, c))
 # A value of a parameter file, lists as blank-separated words, so that a
 # figure plots exactly the masses its parameter file swept.
 param(file, key) = system(sprintf("sed -n 's/^%s *= *//p' %s | sed 's/#.*//; s/,/ /g'", key, file))
