@@ -62,7 +62,9 @@
  * each claim's outcome.  The published values (count_published=yes): how
  * many rows of `published` agree within their tolerance, how many differ,
  * by the kind their row gives, and each row's ours and difference (ours
- * minus published).  Besides the claims, the numbers the report's text
+ * minus published), whether it agrees and whether its difference is the
+ * one the row documents (claims=none: these alone, for
+ * tests/check-published.sh).  Besides the claims, the numbers the report's text
  * states: for each case, whether each of its readings (reading_matches)
  * and its natural detuning fit the published sigma, the spread of its
  * beat periods and how far PM1's mass amplitude falls; for Table 3
@@ -80,11 +82,12 @@
 #include "core/err.h"
 #include "core/lookup.h"
 #include "core/out.h"
+#include "core/published.h"
 
 static const struct par_use use[] = {
     {"claims", "report/claims.tsv"},
     {"published", "tests/published.tsv"},
-    {"cases", PAR_REQUIRED},
+    {"cases", PAR_OPTIONAL},
     {"count_published", "yes"},
     {"reading_matches", PAR_OPTIONAL},
     {"table3_files", PAR_OPTIONAL},
@@ -225,25 +228,7 @@ static const char *case_file(const char *c, const char *kind)
  * tolerance, or 0 where the paper has none. */
 static int published_sigma(const char *c, double *value, double *tol)
 {
-    const struct lookup_file *f = lookup_file(published_table);
-    int fc = lookup_column(f, "file"), cc = lookup_column(f, "column");
-    const char *match = case_file(c, "match");
-    for (long r = 0; r < f->nrow; r++)
-        if (strcmp(f->rows[r][fc], match) == 0 && strcmp(f->rows[r][cc], "#sigma") == 0) {
-            char row[TEXT_LEN];
-            snprintf(row, sizeof row, "%ld", r + 1);
-            *value = lookup_number(published_table, "published", row);
-            *tol = lookup_number(published_table, "tolerance", row);
-            return 1;
-        }
-    return 0;
-}
-
-/* Whether a value agrees with a published one: within its printed
- * tolerance (every agreement the report states is decided here). */
-static int within(double x, double published, double tol)
-{
-    return fabs(x - published) <= tol;
+    return published_find(published_table, case_file(c, "match"), "#sigma", value, tol);
 }
 
 /* The run's own detuning, omega - 2 omega_1 with the one-mode omega_1 of
@@ -284,8 +269,8 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
     number(p, "tau_measured", tau);
     number(p, "period_percent", 100 * (tau_pub / tau - 1));
     number(p, "period_allowed_percent", 100 * allowed / tau);
-    words(p, "published_vs_natural", within(natural, pub, tol) ? "equals" : "differs from");
-    return (struct outcome){fabs(ours - pub), tol, 0, 1}; /* within(), as outcome_word decides it */
+    words(p, "published_vs_natural", published_within(natural, pub, tol) ? "equals" : "differs from");
+    return (struct outcome){fabs(ours - pub), tol, 0, 1}; /* published_within(), as outcome_word decides it */
 }
 
 static struct outcome rule_exchange(const char *p, const char *c, int unused)
@@ -699,11 +684,30 @@ static const char *case_of(const char *figure)
     return NULL;
 }
 
+/* Whether a difference is the one a row documents (ours minus
+ * published, as written there): within half a unit of its last digit, in
+ * its mantissa's decimals and its exponent; "none" where it documents
+ * none. */
+static const char *documented(double difference, const char *doc)
+{
+    if (!*doc)
+        return "none";
+    char *end;
+    double d = strtod(doc, &end);
+    if (end == doc || *end)
+        die_input("%s%s: documented difference '%s' is not a number", lookup_where, published_table, doc);
+    const char *dot = strchr(doc, '.'), *e = strpbrk(doc, "eE");
+    int decimals = dot ? (int)((e ? e : doc + strlen(doc)) - dot - 1) : 0;
+    double half = 0.5 * pow(10, (e ? atoi(e + 1) : 0) - decimals);
+    return fabs(difference - d) <= half ? "documented" : "undocumented";
+}
+
 static void published_counts(void)
 {
     const struct lookup_file *f = lookup_file(published_table);
     int fc = lookup_column(f, "file"), cc = lookup_column(f, "column"), rc = lookup_column(f, "row"),
-        kc = lookup_column(f, "kind"), ic = lookup_column(f, "id"), cl = lookup_column(f, "class");
+        kc = lookup_column(f, "kind"), ic = lookup_column(f, "id"), cl = lookup_column(f, "class"),
+        dc = lookup_column(f, "documented");
     static const char *const classes[] = {"linear", "dynamic", "solver"};
     long class_rows[3] = {0}, class_agree[3] = {0};
     static const char *const kinds[] = {"slip", "solver", "model"};
@@ -716,9 +720,16 @@ static void published_counts(void)
         double ours = lookup_number(f->rows[r][fc], f->rows[r][cc], at);
         double pub = lookup_number(published_table, "published", row);
         double tol = lookup_number(published_table, "tolerance", row);
-        int same = within(ours, pub, tol), sigma = strcmp(f->rows[r][cc], "#sigma") == 0;
+        int same = published_within(ours, pub, tol), sigma = strcmp(f->rows[r][cc], "#sigma") == 0;
         number(f->rows[r][ic], "ours", ours);
         number(f->rows[r][ic], "difference", ours - pub);
+        words(f->rows[r][ic], "agrees", same ? "yes" : "no");
+        words(f->rows[r][ic], "documented", documented(ours - pub, f->rows[r][dc]));
+        char text[64];
+        snprintf(text, sizeof text, "%.*f", (int)lookup_number(published_table, "digits", row) + 2, ours);
+        words(f->rows[r][ic], "ours_printed", text);
+        snprintf(text, sizeof text, "%+.2e", ours - pub);
+        words(f->rows[r][ic], "difference_printed", text);
         agree += same;
         for (int k = 0; k < 3; k++)
             if (strcmp(f->rows[r][cl], classes[k]) == 0)
@@ -779,7 +790,7 @@ static void readings(const char *matches)
             snprintf(name, sizeof name, "nm-%s, the figures' run", lookup(run, "@modes", NULL));
         else
             snprintf(name, sizeof name, "%s, the figures' run", model);
-        int fits = within(lookup_number(case_file(c, "match"), "#sigma", NULL), pub, tol);
+        int fits = published_within(lookup_number(case_file(c, "match"), "#sigma", NULL), pub, tol);
         if (fits)
             append(fitting, "; ", name);
         words(c, "fits", fits ? "yes" : "no");
@@ -790,7 +801,7 @@ static void readings(const char *matches)
             size_t np = strlen(prefix), nm = strlen(m), ns = strlen("-match.dat");
             if (strncmp(m, prefix, np) != 0 || nm <= np + ns || strcmp(m + nm - ns, "-match.dat") != 0)
                 continue;
-            fits = within(lookup_number(m, "#sigma", NULL), pub, tol);
+            fits = published_within(lookup_number(m, "#sigma", NULL), pub, tol);
             snprintf(name, sizeof name, "%.*s", (int)(nm - ns - strlen("data/")), m + strlen("data/"));
             words(name, "fits", fits ? "yes" : "no");
             if (fits) {
@@ -801,7 +812,7 @@ static void readings(const char *matches)
         free(list);
         double natural = natural_detuning(c);
         number(c, "natural", natural);
-        fits = within(natural, pub, tol);
+        fits = published_within(natural, pub, tol);
         words(c, "natural_fits", fits ? "yes" : "no");
         if (fits)
             append(fitting, "; ", "the natural detuning");
@@ -847,23 +858,16 @@ static void settings(const char *file)
     }
 }
 
-int main(int argc, char **argv)
+/* Each claim of the table decided, each figure's outcome and headline,
+ * and the counts. */
+static void claims_decide(const char *claims)
 {
-    struct cli cli = {0};
-    cli_parse(argc, argv, synopsis, use, sizeof use / sizeof use[0], &cli);
-    struct params *p = cli.par;
-    const char *claims = par_word(p, "claims"), *cases = par_word(p, "cases");
-    published_table = par_word(p, "published");
-    cases_read(cases);
     const struct lookup_file *t = lookup_file(claims);
     int figures_col = lookup_column(t, "figures"), claim_col = lookup_column(t, "claim"),
         subject_col = lookup_column(t, "subject"), rule_col = lookup_column(t, "rule"),
         input_col = lookup_column(t, "input");
     if (t->nrow > CLAIMS_MAX)
         die_input("%s: more than %d claims", claims, CLAIMS_MAX);
-
-    o = out_open(cli.output);
-    out_begin(o, "report-facts", p);
     long counts[3] = {0}; /* reproduced, differs, not checked */
     char differing[TEXT_LEN] = "";
     for (long r = 0; r < t->nrow; r++) {
@@ -941,6 +945,20 @@ int main(int argc, char **argv)
         number("figures", names[k], figures[k]);
     }
     out_comment(o, "differing: %s", *differing ? differing : "none");
+}
+
+int main(int argc, char **argv)
+{
+    struct cli cli = {0};
+    cli_parse(argc, argv, synopsis, use, sizeof use / sizeof use[0], &cli);
+    struct params *p = cli.par;
+    published_table = par_word(p, "published");
+    if (par_has(p, "cases"))
+        cases_read(par_word(p, "cases"));
+    o = out_open(cli.output);
+    out_begin(o, "report-facts", p);
+    if (strcmp(par_word(p, "claims"), "none") != 0)
+        claims_decide(par_word(p, "claims"));
     if (strcmp(par_word(p, "count_published"), "yes") == 0)
         published_counts();
     readings(par_has(p, "reading_matches") ? par_word(p, "reading_matches") : NULL);
