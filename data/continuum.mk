@@ -78,18 +78,17 @@ table_rows = $(if $(call table_static,$1),$(foreach n,$(call static_modes,$(call
 # A table depends on the list of its rows: its case's file, or the default.
 table_list = $(if $(call case_fact,$(call table_case,$1),continuum_modes),$(call case_par,$(call table_case,$1)),$(call \
     setting,CONTINUUM_MODES))
-data/continuum/%.dat: data/continuum.sh $(BIN)/datum $$(foreach r,$$(call table_rows,$$*),$$(lastword $$(subst =, ,$$r))) \
-                      $$(call table_list,$$*) $(call setting,CONTINUUM_PAPER_MODES) $(call setting,CONTINUUM_NEAR) \
-                      $(call setting,CONTINUUM_MODELS)
-	$(call markdown,data/continuum.sh $(call table_case,$*) $(patsubst $(call table_case,$*)-%,%,$*) \
-	    $(CONTINUUM_PAPER_MODES) $(CONTINUUM_NEAR) $(call table_rows,$*))
+data/continuum/%.dat: $(BIN)/continuum-limit $$(foreach r,$$(call table_rows,$$*),$$(lastword $$(subst =, ,$$r))) \
+                      $$(call table_list,$$*) $(call setting,CONTINUUM_PAPER_MODES) $(call setting,CONTINUUM_NEAR)
+	$(call step,LIMIT,$(BIN)/continuum-limit -q -o $@ rows='$(call table_rows,$*)' \
+	    paper_modes=$(CONTINUUM_PAPER_MODES) near=$(CONTINUUM_NEAR))
 CONTINUUM_DATA = $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),data/continuum/$c-$m.dat)) \
     $(foreach c,$(CONTINUUM_STATIC_CASES),$(foreach m,$(CONTINUUM_MODELS),data/continuum/$c-$m-static.dat))
 
-continuum_plot = $(call step,PLOT,sh figures/plot.sh $1 $@ figures/continuum.gp case=$* \
-    has_published=$(if $(call case_fact,$*,published),1,0))
+continuum_plot = $(call step,PLOT,sh figures/plot.sh $1 $@ figures/continuum.gp case=$* models='$(CONTINUUM_MODELS)' \
+    with_static=$(if $(call static_modes,$*),1,0) has_published=$(if $(call case_fact,$*,published),1,0))
 # A case's figure draws its corrected series where it has one.
-continuum_figure_data = figures/continuum.gp figures/style.gp tests/published.tsv $(BIN)/datum \
+continuum_figure_data = figures/continuum.gp figures/style.gp tests/published.tsv $(BIN)/datum $(call setting,CONTINUUM_MODELS) \
     $(foreach m,$(CONTINUUM_MODELS),data/continuum/$1-$m.dat $(if $(call static_modes,$1),data/continuum/$1-$m-static.dat))
 figures/continuum/%.png: $$(call continuum_figure_data,$$*)
 	$(call continuum_plot,png)

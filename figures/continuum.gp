@@ -6,35 +6,35 @@
 # (grey, its printed tolerance dotted, often within the line's width); (c) the change of the beat period
 # from half as many modes, the error estimate of the smaller N.  A
 # vertical dash-dot line marks the paper's mode count (NM4), where its
-# run has that many.  Make passes the case;
-# the tables are data/continuum/CASE-MODEL.dat.
+# run has that many.  Make passes the case, the study's models (its
+# CONTINUUM_MODELS) and with_static, 1 where the study runs the case with
+# the static correction; the tables are data/continuum/CASE-MODEL.dat.
 width = 16; height = 20
 load "figures/style.gp"
-models = "nm lagrangian arclength"
+n = words(models)
 table(i) = sprintf("data/continuum/%s-%s.dat", case, word(models, i))
 corrected(i) = sprintf("data/continuum/%s-%s-static.dat", case, word(models, i))
-# The cases that make continuum runs with the correction have its tables.
-with_static = int(system(sprintf("test -f '%s' && echo 1 || echo 0", corrected(1))))
+with_static = int(with_static)
 # Their curves, as plot elements (macros), empty for the other cases.
-static_style = 'with linespoints lw 1 dt 3 pt 6 ps 1.2 lc rgb ramp(i, 3) title word(models, i)." + static",'
-static_tau = with_static ? 'for [i = 1:3] corrected(i) using "N":"tau" '.static_style : ''
-static_change = with_static ? 'for [i = 1:3] corrected(i) using "N":(change(column("tau"))) '.static_style : ''
+static_style = 'with linespoints lw 1 dt 3 pt 6 ps 1.2 lc rgb ramp(i, n) title word(models, i)." + static",'
+static_tau = with_static ? 'for [i = 1:n] corrected(i) using "N":"tau" '.static_style : ''
+static_change = with_static ? 'for [i = 1:n] corrected(i) using "N":(change(column("tau"))) '.static_style : ''
 # Each model its own point, so that the completions, often within a
 # point's width of each other, both show: the open square of lagrangian
 # around the filled triangle of arclength.
 point(i) = (i == 1 ? 7 : i == 2 ? 4 : 9)
 size(i) = (i == 2 ? 1.8 : 1)
 # Read once (a function called in a plot would run datum at every
-# sample): each model's limits, NaN where they are not in range.
-array L[3]; array S[3]
-do for [i = 1:3] {
-    in_range = real(datum(table(i), "#asymptotic")) == 1
-    L[i] = in_range ? real(datum(table(i), "#tau_limit")) : NaN
-    S[i] = in_range ? real(datum(table(i), "#sigma_limit")) : NaN
+# sample): each model's limits, NaN where they are not in range (tau's
+# and sigma's each its own).
+array L[n]; array S[n]
+do for [i = 1:n] {
+    L[i] = real(datum(table(i), "#asymptotic")) == 1 ? real(datum(table(i), "#tau_limit")) : NaN
+    S[i] = real(datum(table(i), "#sigma_asymptotic")) == 1 ? real(datum(table(i), "#sigma_limit")) : NaN
 }
 limit_title(i) = (L[i] == L[i] ? word(models, i)." limit" : "")
 paper = real(datum(table(1), "#paper_modes"))
-modes_last = real(system(sprintf("bin/datum '%s' N last", table(1))))
+modes_last = real(cell(table(1), "N", "last"))
 # The published sigma and its printed tolerance (tests/published.tsv).
 published(column) = real(published_sigma(case, column))
 # (none for a case that tests/published.tsv does not list: has_published,
@@ -58,17 +58,17 @@ paper_line = one_mode ? '' : sprintf('NaN with lines dt 4 lc rgb "#000000" title
 
 set ylabel "{/Symbol t}_b"
 set label 1 "(a)" at graph -0.12, graph 1.06
-plot for [i = 1:3] table(i) using "N":"tau" with linespoints lw 1.5 pt point(i) ps size(i) lc rgb ramp(i, 3) \
+plot for [i = 1:n] table(i) using "N":"tau" with linespoints lw 1.5 pt point(i) ps size(i) lc rgb ramp(i, n) \
          title word(models, i), \
-     for [i = 1:3] L[i] with lines dt 2 lc rgb ramp(i, 3) title limit_title(i), \
+     for [i = 1:n] L[i] with lines dt 2 lc rgb ramp(i, n) title limit_title(i), \
      @static_tau @paper_line \
      NaN notitle
 
 set ylabel "{/Symbol s}"
 set label 1 "(b)"
-plot for [i = 1:3] table(i) using "N":"sigma" with linespoints lw 1.5 pt point(i) ps size(i) lc rgb ramp(i, 3) \
+plot for [i = 1:n] table(i) using "N":"sigma" with linespoints lw 1.5 pt point(i) ps size(i) lc rgb ramp(i, n) \
          title word(models, i), \
-     for [i = 1:3] S[i] with lines dt 2 lc rgb ramp(i, 3) title limit_title(i), \
+     for [i = 1:n] S[i] with lines dt 2 lc rgb ramp(i, n) title limit_title(i), \
      P with lines lw 2 lc rgb "#7a7a7a" title (has_published ? (one_mode ? "published (NM1)" : "published") : ""), \
      P - P_tol with lines dt 3 lc rgb "#7a7a7a", P + P_tol with lines dt 3 lc rgb "#7a7a7a", \
      @paper_line NaN notitle
@@ -79,8 +79,8 @@ set label 1 "(c)"
 set datafile missing "NaN"
 # The first row of each table has no half; prev carries the row before.
 change(v) = (column(0) == 0 ? (prev = v, NaN) : (d = abs(v - prev), prev = v, d > 0 ? d : NaN))
-plot for [i = 1:3] table(i) using "N":(change(column("tau"))) \
-         with linespoints lw 1.5 pt point(i) ps size(i) lc rgb ramp(i, 3) title word(models, i), \
+plot for [i = 1:n] table(i) using "N":(change(column("tau"))) \
+         with linespoints lw 1.5 pt point(i) ps size(i) lc rgb ramp(i, n) title word(models, i), \
      @static_change @paper_line \
      NaN notitle
 unset multiplot

@@ -33,6 +33,7 @@ pick(key, value, name) = (column(key) == value ? column(name) : NaN)
 # table's cell), as text, through its one reader; and the published value
 # or tolerance (COLUMN of tests/published.tsv) of a case's matched sigma.
 datum(file, key) = system(sprintf("bin/datum '%s' '%s'", file, key))
+cell(file, column, row) = system(sprintf("bin/datum '%s' '%s' '%s'", file, column, row))
 published_sigma(c, column) = system(sprintf("bin/datum tests/published.tsv %s 'file=data/%s-match.dat&column=#sigma&row=-'", \
     column, c))
 # A value of a parameter file, lists as blank-separated words, so that a

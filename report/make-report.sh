@@ -124,8 +124,7 @@ rows report/figures.tsv | while IFS=$us read -r fig inputs caption; do
     done < "$work/figure.md"
     # restated against the continuum limit once the study is built (the
     # section on it says so where it is not)
-    if [ -n "$case" ] && [ "$case" != "$previous_case" ] && [ -n "$(published "data/$case-match.dat" '#sigma')" ] &&
-       continuum_built "$case"; then
+    if [ -n "$case" ] && [ "$case" != "$previous_case" ] && [ -n "${CONTINUUM_FACTS-}" ]; then
         echo
         sh report/continuum-verdict.sh "$case"
     fi

@@ -50,17 +50,25 @@ readings: figures/readings.png figures/readings.pdf
 # The continuum study where make continuum has built it (all of its
 # tables and figures), else none: the report then says it is not built.
 REPORT_CONTINUUM = $(if $(filter $(words $(CONTINUUM_DATA)),$(words $(wildcard $(CONTINUUM_DATA)))),\
-    $(CONTINUUM_DATA) $(foreach c,$(CASES),figures/continuum/$c.png))
+    $(CONTINUUM_DATA) $(foreach c,$(CASES),figures/continuum/$c.png) data/continuum-facts.dat)
+# Its decisions (solvers/continuum-facts.c), the file the continuum
+# section's scripts read, or nothing where the study is not built.
+CONTINUUM_FACTS = $(filter data/continuum-facts.dat,$(REPORT_CONTINUUM))
+data/continuum-facts.dat: $(CONTINUUM_DATA) tests/published.tsv $(BIN)/continuum-facts \
+                          $(foreach c,$(CASES),data/$c-numerical.dat) $(call setting,CONTINUUM_MODELS)
+	$(call step,FACTS,$(BIN)/continuum-facts -q -o $@ study_cases='$(CASES)' study_models='$(CONTINUUM_MODELS)' \
+	    static_cases='$(CONTINUUM_STATIC_CASES)' published=tests/published.tsv)
 
 # The atlas the report shows: the default one where make atlas has built
 # it, else the quick one, which the report builds (report/atlas-section.sh).
 REPORT_ATLAS = $(if $(wildcard report/atlas.md),report/atlas,report/atlas-quick)
-# The continuum study's models and corrected cases, for its scripts.
+# The continuum study's models, corrected cases and facts, for its scripts.
 report/report.md: export CASES := $(CASES)
 report/report.md: export READING_DATA := $(READING_DATA)
 report/report.md: export FIGURE_CASES := $(FIGURE_CASES)
 report/report.md: export CONTINUUM_MODELS := $(CONTINUUM_MODELS)
 report/report.md: export CONTINUUM_STATIC_CASES := $(CONTINUUM_STATIC_CASES)
+report/report.md: export CONTINUUM_FACTS := $(CONTINUUM_FACTS)
 report/report.md: report/make-report.sh report/lookup.sh report/figures.tsv report/claims.tsv report/paper.tsv tests/published.tsv \
                   tests/check-published.sh $(BIN)/datum report/atlas-section.sh report/environment.sh \
                   $(wildcard report/text/*.md) $(foreach f,$(FIGURES),report/judgements/$f.md) \

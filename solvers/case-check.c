@@ -50,7 +50,7 @@ static const char synopsis[] =
 
 /* A list of mode counts: whole numbers, each twice the one before, at
  * least four (the continuum study extrapolates over the last three and
- * checks the triple before: data/continuum.sh). */
+ * checks the triple before: solvers/continuum-limit.c). */
 static void check_modes(const struct params *p, const char *key)
 {
     if (!par_has(p, key))

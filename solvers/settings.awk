@@ -8,7 +8,7 @@
 #   number       a decimal number above zero
 #   doubling     counts, each twice the one before, at least four (the
 #                continuum study extrapolates over the last three and checks
-#                the triple before: data/continuum.sh)
+#                the triple before: bin/continuum-limit)
 #   words        names (lower-case letters, digits, '_'), at least one, none twice
 #   readings     MODEL or MODEL-N words (data/readings.mk), none twice
 #   assignments  KEY=VALUE words, each KEY a name given once, each VALUE a

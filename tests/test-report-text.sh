@@ -51,21 +51,15 @@ found=$(perl tests/typed-numbers.pl "$dir/probe" | wc -l)
 # report's texts, of the published table's texts and of the report's
 # scripts is a lookup, FILE:KEY[:ROW] with an optional | FORMAT, or the
 # format interval(LOOKUP, LOOKUP); what is computed or chosen is
-# bin/report-facts'.  The continuum study's scripts are not yet so: they
-# are named, and counted, as what is left (the report shows the study
-# only where make continuum has built it).
-continuum_scripts="report/continuum-section.sh report/continuum-verdict.sh report/lookup.sh report/text/continuum.md"
+# bin/report-facts' and bin/continuum-facts'.
 # computing FILE...: each placeholder that is not a lookup, FILE:LINE: {{...}}
 computing() {
     perl -ne 'while (/\{\{(.*?)\}\}/g) { my $p = $1; my $ref = qr/[^\s:(),|?]+:[^\s(),|?]+/;
         print "$ARGV:$.: {{$p}}\n" unless $p =~ /^\s*(interval\(\s*$ref\s*,\s*$ref\s*\)|$ref)\s*(\|\s*%[-+ #0]*\d{0,2}(\.\d{1,2})?[eEfgG])?\s*$/ }' "$@"
 }
-for f in report/text/*.md report/judgements/*.md tests/published.tsv report/*.sh; do
-    case " $continuum_scripts " in *" $f "*) ;; *) computing "$f";; esac
-done > "$dir/computed"
+computing report/text/*.md report/judgements/*.md tests/published.tsv report/*.sh > "$dir/computed"
 [ -s "$dir/computed" ] && { fail "report text: placeholders that compute or choose:"; cat "$dir/computed"; } ||
-    pass "report text: every placeholder outside the continuum's texts and scripts is a lookup"
-pass "report text: left for the continuum's texts and scripts: $(computing $continuum_scripts | wc -l) placeholders that compute or choose"
+    pass "report text: every placeholder of the texts, the published table and the scripts is a lookup"
 # The check itself: made-up placeholders that compute or choose are found.
 printf '%s\n' '{{ a:#x - a:#y }}' '{{ a:#x > 0 ? yes : no }}' '{{ abs(a:#x) }}' '{{ 100 * a:#x | %g }}' '{{ a:#x | %.3g }}' > "$dir/probe.md"
 found=$(computing "$dir/probe.md" | wc -l)
