@@ -97,10 +97,11 @@ $(patsubst %,$(ATLAS_DIR)/%.dat,$(ATLAS_FAMILY_NAMES)): $(ATLAS_DIR)/%.dat: $(AT
 
 # Each family's figure (PM1 curves, the numerical points, their relative
 # difference and PM1's validity map) and the atlas report.
-atlas_plot = $(call step,PLOT,sh figures/plot.sh $1 $@ figures/atlas.gp table=$(ATLAS_DIR)/$*.dat curves=$(ATLAS_DIR)/curves/$*.dat)
-$(ATLAS_FIGURES)/%.png: figures/atlas.gp figures/style.gp $(ATLAS_DIR)/%.dat $(ATLAS_DIR)/curves/%.dat
+atlas_plot = $(call step,PLOT,sh figures/plot.sh $1 $@ figures/atlas.gp table=$(ATLAS_DIR)/$*.dat \
+    curves=$(ATLAS_DIR)/curves/$*.dat facts=$(ATLAS_DIR)/facts/$*.dat)
+$(ATLAS_FIGURES)/%.png: figures/atlas.gp figures/style.gp $(ATLAS_DIR)/%.dat $(ATLAS_DIR)/curves/%.dat $(ATLAS_DIR)/facts/%.dat
 	$(call atlas_plot,png)
-$(ATLAS_FIGURES)/%.pdf: figures/atlas.gp figures/style.gp $(ATLAS_DIR)/%.dat $(ATLAS_DIR)/curves/%.dat
+$(ATLAS_FIGURES)/%.pdf: figures/atlas.gp figures/style.gp $(ATLAS_DIR)/%.dat $(ATLAS_DIR)/curves/%.dat $(ATLAS_DIR)/facts/%.dat
 	$(call atlas_plot,pdf)
 # The bands of the atlas's verdict: PM1's beat period within ATLAS_CLOSE,
 # within ATLAS_FAR, or further from the numerical one (relative).
@@ -109,9 +110,14 @@ ATLAS_FAR = 0.1
 SETTINGS += ATLAS_CLOSE ATLAS_FAR
 TYPE.ATLAS_CLOSE = number
 TYPE.ATLAS_FAR = number
+# What each family shows (solvers/atlas-facts.c), which the pages only
+# look up.
+$(ATLAS_DIR)/facts/%.dat: $(ATLAS_DIR)/%.dat $(BIN)/atlas-facts data/settings.dat
+	$(call step,FACTS,$(BIN)/atlas-facts -q -o $@ in=$< settings_file=data/settings.dat)
 $(ATLAS_REPORT).md: report/make-atlas-report.sh report/lookup.sh $(BIN)/datum report/text/atlas-method.md \
-                    report/atlas-findings.awk data/settings.dat $(ATLAS_DIR)/plan.dat \
-                    $(foreach f,$(ATLAS_FAMILY_NAMES),$(ATLAS_DIR)/$f.dat $(ATLAS_FIGURES)/$f.png $(ATLAS_FIGURES)/$f.pdf)
+                    report/atlas-findings.sh $(ATLAS_DIR)/plan.dat \
+                    $(foreach f,$(ATLAS_FAMILY_NAMES),$(ATLAS_DIR)/$f.dat $(ATLAS_DIR)/facts/$f.dat \
+                        $(ATLAS_FIGURES)/$f.png $(ATLAS_FIGURES)/$f.pdf)
 	$(call markdown,report/make-atlas-report.sh $(ATLAS_PAR) $(ATLAS_DIR) $(ATLAS_FIGURES))
 $(ATLAS_REPORT).html: $(ATLAS_REPORT).md $(HTML_PAGE)
 	$(call html_page,Numerical atlas)
@@ -162,8 +168,8 @@ ATLAS_CORES = $(CORES)
 ifneq ($(ATLAS_NAME),quick)
 -include data/atlas/quick/plan.d
 QUICK_ATLAS_INPUTS = params/atlas-quick.par $(ATLAS_FAMILY_FILES.quick) \
-    $(addprefix $(BIN)/,atlas-plan atlas-point atlas-collect galerkin-integrate datum) \
-    data/certified.sh report/make-atlas-report.sh report/atlas-findings.awk report/text/atlas-method.md figures/atlas.gp \
+    $(addprefix $(BIN)/,atlas-plan atlas-point atlas-collect atlas-facts galerkin-integrate datum) \
+    data/certified.sh report/make-atlas-report.sh report/atlas-findings.sh report/lookup.sh report/text/atlas-method.md figures/atlas.gp \
     figures/style.gp $(HTML_PAGE) data/settings.dat
 # Its make decides what to remake, on inputs of its own; the pages are
 # then as new as what this make asks of them, or this make would ask again.

@@ -70,7 +70,7 @@ report/report.md: export CONTINUUM_MODELS := $(CONTINUUM_MODELS)
 report/report.md: export CONTINUUM_STATIC_CASES := $(CONTINUUM_STATIC_CASES)
 report/report.md: export CONTINUUM_FACTS := $(CONTINUUM_FACTS)
 report/report.md: report/make-report.sh report/lookup.sh report/figures.tsv report/claims.tsv report/paper.tsv tests/published.tsv \
-                  tests/check-published.sh $(BIN)/datum report/atlas-section.sh report/environment.sh \
+                  tests/check-published.sh $(BIN)/datum report/atlas-section.sh report/atlas-findings.sh report/environment.sh \
                   $(wildcard report/text/*.md) $(foreach f,$(FIGURES),report/judgements/$f.md) \
                   report/table1.md report/table2.md report/table3.md report/table4.md data/settings.dat \
                   data/report-facts.dat \

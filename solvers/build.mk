@@ -29,7 +29,7 @@ endif
 
 PROGRAMS = fem-frequencies perturb-elliptic galerkin-integrate stft sigma-match \
            envelope atlas-plan atlas-point atlas-collect datum case-check report-facts \
-           continuum-limit continuum-facts
+           continuum-limit continuum-facts atlas-facts
 CORE_OBJ = $(patsubst solvers/core/%.c,$(BUILD)/core/%.o,\
              $(filter-out solvers/core/version.c,$(wildcard solvers/core/*.c)))
 CORE_HEADERS = $(wildcard solvers/core/*.h)

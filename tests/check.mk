@@ -5,7 +5,7 @@ C_TESTS = test-modes test-frequencies test-perturb test-galerkin test-spectrum \
           test-beats test-out test-lists
 FUZZERS = fuzz-params fuzz-table
 SH_TESTS = test-datum test-report-text test-checks test-params test-tables test-outputs test-stft \
-           test-sigma-match test-report-facts test-envelope test-atlas test-continuum test-continuum-facts test-robust test-repeat test-make test-settings test-inputs test-scripts
+           test-sigma-match test-report-facts test-envelope test-atlas test-continuum test-continuum-facts test-atlas-facts test-robust test-repeat test-make test-settings test-inputs test-scripts
 # Tests of the pipeline's outputs in data/ and report/ (release build only;
 # test-browser loads the report in headless Chromium), and of the CVODE
 # build against Debian's library.

@@ -219,7 +219,7 @@ double lookup_number(const char *path, const char *key, const char *row)
     return x;
 }
 
-double *lookup_numbers(const char *path, const char *column, long *n)
+static double *numbers(const char *path, const char *column, long *n, int gaps)
 {
     const struct lookup_file *f = lookup_file(path);
     int c = lookup_column(f, column);
@@ -229,10 +229,20 @@ double *lookup_numbers(const char *path, const char *column, long *n)
     for (long r = 0; r < f->nrow; r++) {
         char *end;
         x[r] = strtod(f->rows[r][c], &end);
-        if (!*f->rows[r][c] || *end || !isfinite(x[r]))
+        if (!*f->rows[r][c] || *end || !(isfinite(x[r]) || (gaps && isnan(x[r]))))
             die_input("%s%s: row %ld of '%s' is '%s', not a finite number", where,
                       f->path, r + 1, column, f->rows[r][c]);
     }
     *n = f->nrow;
     return x;
+}
+
+double *lookup_numbers(const char *path, const char *column, long *n)
+{
+    return numbers(path, column, n, 0);
+}
+
+double *lookup_numbers_gaps(const char *path, const char *column, long *n)
+{
+    return numbers(path, column, n, 1);
 }

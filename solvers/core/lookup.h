@@ -39,5 +39,7 @@ const char *lookup(const char *path, const char *key, const char *row);
 double lookup_number(const char *path, const char *key, const char *row);
 /* A whole column as numbers (free it); *n its rows, at least one. */
 double *lookup_numbers(const char *path, const char *column, long *n);
+/* The same, with NaN for a value not measured (out.h's out_row_gaps). */
+double *lookup_numbers_gaps(const char *path, const char *column, long *n);
 
 #endif
