@@ -17,17 +17,16 @@
  *            NAME=VALUE[&NAME=VALUE...], the first row whose columns
  *            hold those values.
  *
- * A placeholder holds an expression, an optional format and an optional
- * choice of words:  {{ EXPR }},  {{ EXPR | %.3g }},  {{ EXPR ? yes : no }}.
- * EXPR is built from references FILE:KEY or FILE:COLUMN:ROW (a reference
- * alone prints its text unchanged; FILE a relative or absolute path),
- * numbers, + - * / (with spaces around them), comparisons < <= > >= (1 or 0), parentheses and the functions
- * abs, min, max, interval(LO, HI) (the two printed with one digit more
- * than it takes to tell them apart), and over a whole column colmin(FILE:COL),
- * colmax(FILE:COL), argmax(FILE:COL, FILE:XCOL), the XCOL of the row
- * where COL is greatest, and maxdiff(FILE:A, FILE:B), the greatest |A - B|
- * of a row.  A missing file, key or row fails with the
- * template's file and line, so that a page with a hole is never written.
+ * A placeholder is a lookup, and nothing else: {{ FILE:KEY }} or
+ * {{ FILE:COLUMN:ROW }} prints the value exactly as the file has it
+ * (FILE a relative or absolute path), {{ LOOKUP | %.3g }} in a format of
+ * one double, and {{ interval(LOOKUP, LOOKUP) }} the two values with one
+ * digit more than it takes to tell them apart.  A template computes and
+ * chooses nothing: what the report states is decided by the programs that
+ * write the facts it looks up (bin/report-facts, bin/continuum-facts,
+ * bin/atlas-facts), where the tests reach it.  A missing file, key or
+ * row, and anything else in a placeholder, fails with the template's file
+ * and line, so that a page with a hole is never written.
  */
 #include <ctype.h>
 #include <math.h>
@@ -61,7 +60,7 @@ struct value {
     char text[TEXT_MAX];
 };
 
-static const char *pos; /* the expression being read */
+static const char *pos; /* the placeholder being read */
 
 static char *token(void)
 {
@@ -108,17 +107,6 @@ static void expect(const char *t)
         die_input("%sexpected '%s' before '%s'", where, t, pos);
 }
 
-/* Every result of arithmetic: a finite number, or an error (1 / 0 is not
- * printed as inf, nor 0 / 0 as nan, nor chosen by a test on one). */
-static struct value number(double x)
-{
-    if (!isfinite(x))
-        die_input("%sthe expression's value is not a finite number (%g)", where, x);
-    struct value v = {.numeric = 1, .x = x};
-    snprintf(v.text, sizeof v.text, "%.17g", x);
-    return v;
-}
-
 static double numeric(struct value v)
 {
     if (!v.numeric)
@@ -153,26 +141,6 @@ static const char *reference(char *ref, const char **key, const char **row)
     return ref;
 }
 
-/* A whole column of FILE:COL, as numbers. */
-static double *column(const char *ref, long *n, const struct lookup_file **of)
-{
-    char copy[TEXT_MAX];
-    snprintf(copy, sizeof copy, "%s", ref);
-    const char *key, *row;
-    const char *path = reference(copy, &key, &row);
-    const struct lookup_file *f = lookup_file(path);
-    int c = lookup_column(f, key);
-    double *x = xrealloc(NULL, f->nrow * sizeof *x);
-    for (long r = 0; r < f->nrow; r++)
-        x[r] = numeric(text(f->rows[r][c]));
-    *n = f->nrow;
-    if (of)
-        *of = f;
-    if (*n == 0)
-        die_input("%s%s has no rows", where, f->path);
-    return x;
-}
-
 static struct value interval(double lo, double hi)
 {
     char a[64], b[64];
@@ -193,148 +161,16 @@ static struct value interval(double lo, double hi)
     return v;
 }
 
-static struct value expression(void);
-
-static struct value function(const char *name)
+/* The value of a lookup, FILE:KEY or FILE:COLUMN:ROW: the placeholder's
+ * only kind of value. */
+static struct value lookup_value(char *t)
 {
-    expect("(");
-    if (strcmp(name, "maxdiff") == 0) {
-        long n, nb;
-        double *a = column(next(), &n, NULL), worst = 0;
-        expect(",");
-        double *b = column(next(), &nb, NULL);
-        if (nb != n)
-            die_input("%smaxdiff: the columns have %ld and %ld rows", where, n, nb);
-        for (long r = 0; r < n; r++)
-            worst = fmax(worst, fabs(a[r] - b[r]));
-        free(a);
-        free(b);
-        expect(")");
-        return number(worst);
-    }
-    if (strcmp(name, "colmin") == 0 || strcmp(name, "colmax") == 0 ||
-        strcmp(name, "argmax") == 0) {
-        long n, nx;
-        double *y = column(next(), &n, NULL), best = y[0];
-        long at = 0;
-        int least = strcmp(name, "colmin") == 0;
-        for (long r = 1; r < n; r++)
-            if (least ? y[r] < best : y[r] > best)
-                best = y[at = r];
-        free(y);
-        if (name[0] == 'a') {
-            expect(",");
-            double *x = column(next(), &nx, NULL);
-            if (nx != n)
-                die_input("%sargmax: the columns have %ld and %ld rows", where, n, nx);
-            best = x[at];
-            free(x);
-        }
-        expect(")");
-        return number(best);
-    }
-    struct value arg[8];
-    int n = 0;
-    do {
-        if (n == 8)
-            die_input("%s%s: more than 8 arguments", where, name);
-        arg[n++] = expression();
-    } while (accept(","));
-    expect(")");
-    if (strcmp(name, "abs") == 0 && n == 1)
-        return number(fabs(numeric(arg[0])));
-    if (strcmp(name, "interval") == 0 && n == 2)
-        return interval(numeric(arg[0]), numeric(arg[1]));
-    if (strcmp(name, "min") == 0 || strcmp(name, "max") == 0) {
-        double r = numeric(arg[0]);
-        for (int i = 1; i < n; i++)
-            r = (name[1] == 'i') == (numeric(arg[i]) < r) ? numeric(arg[i]) : r;
-        return number(r);
-    }
-    die_input("%sno function %s of %d arguments", where, name, n);
-}
-
-/* Nesting (parentheses, signs, arguments) deeper than this is refused
- * rather than overflowing the stack. */
-enum { DEPTH_MAX = 64 };
-static int depth;
-
-static struct value primary_at(void);
-
-static struct value primary(void)
-{
-    if (++depth > DEPTH_MAX)
-        die_input("%san expression nested deeper than %d", where, DEPTH_MAX);
-    struct value v = primary_at();
-    depth--;
-    return v;
-}
-
-static struct value primary_at(void)
-{
-    char *t = next();
-    if (strcmp(t, "(") == 0) {
-        struct value v = expression();
-        expect(")");
-        return v;
-    }
-    if (strcmp(t, "-") == 0)
-        return number(-numeric(primary()));
-    if (isdigit((unsigned char)t[0]) || t[0] == '.') {
-        struct value v = text(t);
-        if (!v.numeric)
-            die_input("%s'%s' is not a number", where, t);
-        return v;
-    }
-    if (!isalpha((unsigned char)t[0]) && t[0] != '_' && !(t[0] == '/' && t[1]))
-        die_input("%sexpected a value, not '%s'", where, *t ? t : "the end");
-    if (*pos == '(') {
-        char name[32];
-        snprintf(name, sizeof name, "%s", t);
-        return function(name);
-    }
+    if (!strchr(t, ':') || !(isalpha((unsigned char)t[0]) || t[0] == '_' || t[0] == '/'))
+        die_input("%s'%s' is not a lookup FILE:KEY[:ROW]: a template computes and chooses nothing", where,
+                  *t ? t : "the end");
     const char *key, *row;
     const char *path = reference(t, &key, &row);
     return text(lookup(path, key, row));
-}
-
-static struct value product(void)
-{
-    struct value v = primary();
-    for (;;) {
-        if (accept("*"))
-            v = number(numeric(v) * numeric(primary()));
-        else if (accept("/"))
-            v = number(numeric(v) / numeric(primary()));
-        else
-            return v;
-    }
-}
-
-static struct value sum(void)
-{
-    struct value v = product();
-    for (;;) {
-        if (accept("+"))
-            v = number(numeric(v) + numeric(product()));
-        else if (accept("-"))
-            v = number(numeric(v) - numeric(product()));
-        else
-            return v;
-    }
-}
-
-static struct value expression(void)
-{
-    struct value v = sum();
-    static const char *const op[] = {"<=", ">=", "<", ">"};
-    for (int i = 0; i < 4; i++)
-        if (accept(op[i])) {
-            double a = numeric(v), b = numeric(sum());
-            int r = i == 0 ? a <= b : i == 1 ? a >= b : i == 2 ? a < b : a > b;
-            return number(r);
-        }
-    return v;
 }
 
 /* Whether the n characters of fmt are one printf conversion of a double
@@ -361,27 +197,23 @@ static int is_format(const char *fmt, size_t n)
     return i == n - 1 && strchr("eEfgG", fmt[i]) != NULL;
 }
 
-/* The text of one placeholder's body: EXPR [| FORMAT] [? TRUE : FALSE]. */
+/* The text of one placeholder's body: LOOKUP [| FORMAT], or
+ * interval(LOOKUP, LOOKUP). */
 static void fill(const char *body, FILE *out)
 {
     pos = body;
-    struct value v = expression();
+    char *t = next();
+    struct value v;
+    if (strcmp(t, "interval") == 0 && token()[0] == '(') {
+        expect("(");
+        double lo = numeric(lookup_value(next()));
+        expect(",");
+        double hi = numeric(lookup_value(next()));
+        expect(")");
+        v = interval(lo, hi);
+    } else
+        v = lookup_value(t);
     pos += strspn(pos, " \t");
-    if (*pos == '?') {
-        const char *colon = strchr(pos, ':');
-        if (!colon)
-            die_input("%sa choice '?' without its ':'", where);
-        const char *a = pos + 1, *b = colon + 1;
-        size_t na = colon - a, nb = strlen(b);
-        if (numeric(v) == 0)
-            a = b, na = nb;
-        while (na && isspace((unsigned char)*a))
-            a++, na--;
-        while (na && isspace((unsigned char)a[na - 1]))
-            na--;
-        fprintf(out, "%.*s", (int)na, a);
-        return;
-    }
     if (*pos == '|') {
         const char *fmt = pos + 1 + strspn(pos + 1, " \t");
         size_t n = strcspn(fmt, " \t");
@@ -393,7 +225,7 @@ static void fill(const char *body, FILE *out)
         return;
     }
     if (*pos)
-        die_input("%sunexpected '%s'", where, pos);
+        die_input("%sunexpected '%s': a placeholder is a lookup, with a format at most", where, pos);
     fputs(v.text, out);
 }
 

@@ -2,7 +2,9 @@
 # datum, the one reader of the project's files: each kind of key and row
 # on a small file whose answers are known, every value exactly as the file
 # writes it (a reader that reformats would change the report's digits);
-# templates: formats, arithmetic, choices, intervals, columns; and a missing file,
+# templates: lookups, formats, intervals and parameters, and nothing else
+# (arithmetic, a choice, a function, a bare number: each refused, so that
+# a template cannot decide what the report states); and a missing file,
 # key or row exits 2 naming the template's file and line.
 SUITE=datum
 . tests/lib.sh
@@ -41,20 +43,21 @@ for bad in "$dir/none.dat:#sigma:cannot open" "$dir/d.dat:#nope:has no result 'n
         fail "'$args' gave status $rc: $(cat "$dir/err")"
 done
 cat > "$dir/in.md" <<EOT
-a {{ $dir/d.dat:#sigma | %.6f }} b {{ abs($dir/d.dat:fem:1 - $dir/d.dat:exact:1) | %.1e }}
-c {{ $dir/d.dat:#tau * 2 + 1 }} d {{ -(1 - 3) / 4 }} e {{ max(1, 3, 2) }} f {{ min(4, -1) }}
-g {{ $dir/d.dat:fem:2 > $dir/d.dat:fem:1 ? grows : falls }}{{ 1 >= 2 ? no : }}.
-h {{ interval($dir/d.dat:fem:1, $dir/d.dat:exact:1) }} i {{ colmax($dir/d.dat:fem) }} j {{ argmax($dir/d.dat:exact, $dir/d.dat:n) }} k {{ maxdiff($dir/d.dat:fem, $dir/d.dat:exact) | %.1e }}
+a {{ $dir/d.dat:#sigma | %.6f }} b {{$dir/d.dat:fem:1}} c {{ $dir/d.dat:#tau | %+.1e }}
+h {{ interval($dir/d.dat:fem:1, $dir/d.dat:exact:1) }} p {{ $dir/{file}:exact:last | %.3f }}
 EOT
-printf 'a -0.009750 b 5.4e-12\nc 1.0002 d 0.5 e 3 f -1\ng grows.\nh [2.8912383956855, 2.8912383956909] i 14.22542831676955 j 2 k 5.4e-12\n' > "$dir/want"
-if d -t "$dir/in.md" > "$dir/out"; then
-    cmp -s "$dir/out" "$dir/want" && pass "a template filled: formats, arithmetic, choices, interval, columns" ||
+printf 'a -0.009750 b 2.8912383956854506 c +1.0e-04\nh [2.8912383956855, 2.8912383956909] p 14.225\n' > "$dir/want"
+if d -t "$dir/in.md" file=d.dat > "$dir/out"; then
+    cmp -s "$dir/out" "$dir/want" && pass "a template filled: lookups, formats, an interval, a parameter" ||
         fail "template: got $(cat "$dir/out"), expected $(cat "$dir/want")"
 else
     fail "template: $(cat "$dir/err")"
 fi
-for bad in "x {{ $dir/d.dat:#nope }};in.md:1: .*has no result" "ok\nx {{ 1 + }};in.md:2: expected a value" \
-           "x {{ 1;in.md:1: a '{{' without" "{{ 1 | %d }};in.md:1: .*is not a format" "{{ 2 ? a }};without its ':'"; do
+for bad in "x {{ $dir/d.dat:#nope }};in.md:1: .*has no result" "ok\nx {{ $dir/d.dat:#tau + 1 }};in.md:2: unexpected '+ 1" \
+           "x {{ $dir/d.dat:#tau;in.md:1: a '{{' without" "{{ $dir/d.dat:#tau | %d }};in.md:1: .*is not a format" \
+           "{{ $dir/d.dat:#tau > 0 ? a : b }};in.md:1: unexpected '> 0" "{{ abs($dir/d.dat:#tau) }};in.md:1: 'abs' is not a lookup" \
+           "{{ 1 }};in.md:1: '1' is not a lookup" "{{ (1) }};in.md:1: '(' is not a lookup" \
+           "{{ colmax($dir/d.dat:fem) }};in.md:1: 'colmax' is not a lookup" "{{ }};in.md:1: 'the end' is not a lookup"; do
     printf "${bad%%;*}\n" > "$dir/in.md"; want=${bad#*;}
     d -t "$dir/in.md" >/dev/null; rc=$?
     [ $rc -eq 2 ] && grep -q "$want" "$dir/err" && pass "a template refused: $want" ||
@@ -70,24 +73,18 @@ printf '# t sources:0\n# result x = 1\n# result x = 2\na b\n1 2\n' > "$dir/twice
 # than each line (the sanitizer build checks it)
 printf '# t\n# x: 1\n# y = 2\na\n1\n' > "$dir/shortheader.dat"
 printf '# t sources:0\na b\n1 2\n3\n' > "$dir/short.dat"
-deep=$(awk 'BEGIN { for (i = 0; i < 5000; i++) o = o "("; c = o; gsub(/\(/, ")", c); print "{{ " o "1" c " }}" }')
 while IFS='|' read -r what line want; do
     printf '%s\n' "$line" | sed 's/¦/|/g' > "$dir/in.md"
     d -t "$dir/in.md" > "$dir/out"; rc=$?
     [ $rc -eq 2 ] && [ ! -s "$dir/out" ] && grep -q "in.md:1: .*$want" "$dir/err" && pass "a template refused, $what: $want" ||
         fail "template $what gave status $rc, printed '$(cat "$dir/out")': $(cat "$dir/err")"
 done <<EOT
-1 / 0|{{ 1 / 0 }}|not a finite number
-0 / 0|{{ 0 / 0 }}|not a finite number
-0 / 0 as a choice|{{ 0 / 0 ? yes : no }}|not a finite number
-max with 0 / 0|{{ max(1, 0 / 0) }}|not a finite number
-%ng|{{ 2 ¦ %ng }}|is not a format
-%sg|{{ 2 ¦ %sg }}|is not a format
-%dg|{{ 2 ¦ %dg }}|is not a format
-%Lg|{{ 2 ¦ %Lg }}|is not a format
-%*g|{{ 2 ¦ %*g }}|is not a format
-a width of three digits|{{ 2 ¦ %100g }}|is not a format
-5000 nested parentheses|$deep|nested deeper than
+%ng|{{ $dir/d.dat:#tau ¦ %ng }}|is not a format
+%sg|{{ $dir/d.dat:#tau ¦ %sg }}|is not a format
+%dg|{{ $dir/d.dat:#tau ¦ %dg }}|is not a format
+%Lg|{{ $dir/d.dat:#tau ¦ %Lg }}|is not a format
+%*g|{{ $dir/d.dat:#tau ¦ %*g }}|is not a format
+a width of three digits|{{ $dir/d.dat:#tau ¦ %100g }}|is not a format
 an infinite value in a file|{{ $dir/inf.dat:#x }}|not a finite number
 a nan in a file|{{ $dir/inf.dat:#y }}|not a finite number
 a result given twice|{{ $dir/twice.dat:#x }}|given twice
