@@ -18,9 +18,11 @@ TYPE.READING_PERIODS = number
 reading_periods = $(or $(call case_fact,$1,reading_periods),$(READING_PERIODS))
 # What a reading's span depends on: the case's match, and the default
 # span where the case's file gives none.
-reading_span_inputs = data/$1-match.dat $(if $(call case_fact,$1,reading_periods),,$(call setting,READING_PERIODS))
-# $(call reading_span,CASE): t_end, that many of the case's beat periods.
-reading_span = t_end=$$(awk -v k=$(call reading_periods,$1) '$$3 == "tau_measured" { print k * $$5 }' data/$1-match.dat)
+reading_span_inputs = data/$1-match.dat $(BIN)/datum $(if $(call case_fact,$1,reading_periods),,$(call setting,READING_PERIODS))
+# $(call reading_span,CASE): t_end, that many of the case's beat periods
+# (its match's tau_measured).
+reading_span = t_end=$$(awk -v k=$(call reading_periods,$1) -v tau=$$($(BIN)/datum data/$1-match.dat '\#tau_measured') \
+    'BEGIN { print k * tau }')
 
 # A measurement's stem: CASE (the case's own run, data/CASE-numerical.dat)
 # or CASE-reading-READING (a run of its own, data/runs/STEM.dat); case
