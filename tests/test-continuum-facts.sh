@@ -89,9 +89,11 @@ check "the beat periods listed, 100 + 30/N^2" @beam_nm_taus "130, 107.5, 101.875
 # The report's section and verdicts from these facts: a row for each case
 # and model, one for each corrected one, each cell the facts' or the
 # table's, and the one-mode case's verdict its own text.  (The section's
-# prose names Figures 14-15's table: here a copy of beam's.)
+# prose names the tables of a case of the paper's: here copies of beam's.)
 ln -s "$OLDPWD/report" report
-cp data/continuum/beam-nm.dat data/continuum/fig14-15-nm.dat
+for t in $(grep -o 'data/continuum/[^:}]*\.dat' report/text/continuum.md | sort -u); do
+    cp data/continuum/beam-nm.dat "$t"
+done
 printf '# result omega1_onemode = 0.5\n' > data/one-match.dat
 printf '# model = nm1  (made up)\n# omega = 1.1  (made up)\n' > data/one-numerical.dat
 CONTINUUM_FACTS=facts.dat CONTINUUM_MODELS='nm lagrangian arclength' CONTINUUM_STATIC_CASES=beam BIN=$B \
