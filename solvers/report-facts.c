@@ -9,7 +9,9 @@
  * one case share it), a name, the subject as the headline writes it, the
  * rule that checks it and the rule's input (a data file, or CASE: the
  * files of the case that the block's first figure draws, from `cases`,
- * FIGURE=CASE ...).  Each rule measures one deciding number and compares
+ * FIGURE=CASE ...), and optionally its window: "COLUMN LO HI", the rows
+ * of a data file's sweep that the figure draws where the caption gives
+ * its range (the claim is about what the figure shows), or "-".  Each rule measures one deciding number and compares
  * it with a threshold; its outcome is "reproduced" or "differs" (or "not
  * checked" for a claim no number here decides):
  *
@@ -169,6 +171,34 @@ static long top_row(const double *t, long from, long to)
     return top;
 }
 
+/* The claim's window (claims.tsv): the rows of a sweep that its figure
+ * draws, COLUMN from LO to HI, where the paper's caption gives a range;
+ * off, every row.  A bound holds to a billionth of the range, so that a
+ * grid point printed as 0.9 is in. */
+static struct {
+    char column[NAME_LEN];
+    double lo, hi;
+    int on;
+} window;
+
+/* A sweep's column, its rows in the window. */
+static double *sweep_numbers(const char *path, const char *column, long *n)
+{
+    double *x = lookup_numbers(path, column, n);
+    if (!window.on)
+        return x;
+    long k, j = 0;
+    double *w = lookup_numbers(path, window.column, &k), slack = 1e-9 * (window.hi - window.lo);
+    for (long i = 0; i < *n; i++)
+        if (w[i] >= window.lo - slack && w[i] <= window.hi + slack)
+            x[j++] = x[i];
+    free(w);
+    if (j == 0)
+        die_input("%s%s: no row with %s from %g to %g", lookup_where, path, window.column, window.lo, window.hi);
+    *n = j;
+    return x;
+}
+
 /* A sweep: its rows in blocks of one mass each, in increasing m. */
 struct sweep {
     long n, nblock;
@@ -178,7 +208,7 @@ struct sweep {
 static struct sweep sweep_blocks(const char *path)
 {
     long n;
-    double *m = lookup_numbers(path, "m", &n);
+    double *m = sweep_numbers(path, "m", &n);
     struct sweep s = {.n = n, .start = xmalloc((n + 1) * sizeof(long))};
     for (long i = 0; i < n; i++)
         if (i == 0 || m[i] != m[i - 1]) {
@@ -381,8 +411,8 @@ static struct outcome rule_coupling(const char *p, const char *path, int widens)
 {
     struct sweep s = sweep_blocks(path);
     long n;
-    double *x = lookup_numbers(path, "sigma", &n), *x2 = lookup_numbers(path, "xi2", &n),
-           *x3 = lookup_numbers(path, "xi3", &n);
+    double *x = sweep_numbers(path, "sigma", &n), *x2 = sweep_numbers(path, "xi2", &n),
+           *x3 = sweep_numbers(path, "xi3", &n);
     double xmin = INFINITY, xmax = -INFINITY;
     for (long i = 0; i < n; i++)
         xmin = fmin(xmin, x[i]), xmax = fmax(xmax, x[i]);
@@ -423,7 +453,7 @@ static struct outcome rule_p2min_falls(const char *p, const char *path, int unus
 {
     (void)unused; /* the table of rules gives every rule an argument */
     long n;
-    double *se = lookup_numbers(path, "se", &n), *v = lookup_numbers(path, "p2min", &n);
+    double *se = sweep_numbers(path, "se", &n), *v = sweep_numbers(path, "p2min", &n);
     double p20 = lookup_number(path, "@p20", NULL), floor = INFINITY, semin = INFINITY, clamp = INFINITY;
     for (long i = 0; i < n; i++)
         floor = fmin(floor, v[i]), semin = fmin(semin, se[i]);
@@ -440,7 +470,7 @@ static struct outcome rule_p1max_falls_with_mass(const char *p, const char *path
     (void)unused; /* the table of rules gives every rule an argument */
     struct sweep s = sweep_blocks(path);
     long n, pairs = 0, rising = 0;
-    double *se = lookup_numbers(path, "se", &n), *a = lookup_numbers(path, "p1max", &n);
+    double *se = sweep_numbers(path, "se", &n), *a = sweep_numbers(path, "p1max", &n);
     for (long b = 1; b < s.nblock; b++)
         for (long i = s.start[b]; i < s.start[b + 1]; i++)
             for (long j = s.start[b - 1]; j < s.start[b]; j++)
@@ -460,7 +490,7 @@ static struct outcome rule_p1min_drops(const char *p, const char *path, int unus
     (void)unused; /* the table of rules gives every rule an argument */
     struct sweep s = sweep_blocks(path);
     long n, missing = 0;
-    double *se = lookup_numbers(path, "se", &n), *v = lookup_numbers(path, "p1min", &n);
+    double *se = sweep_numbers(path, "se", &n), *v = sweep_numbers(path, "p1min", &n);
     double p10 = lookup_number(path, "@p10", NULL);
     for (long b = 0; b < s.nblock; b++) {
         double at = NAN;
@@ -482,7 +512,7 @@ static struct outcome rule_single_peak(const char *p, const char *path, int unus
     (void)unused; /* the table of rules gives every rule an argument */
     struct sweep s = sweep_blocks(path);
     long n, away = 0, steps = 0;
-    double *x = lookup_numbers(path, "sigma", &n), *t = lookup_numbers(path, "tau_b", &n), far = 0;
+    double *x = sweep_numbers(path, "sigma", &n), *t = sweep_numbers(path, "tau_b", &n), far = 0;
     for (long b = 0; b < s.nblock; b++) {
         long top = top_row(t, s.start[b], s.start[b + 1] - 1);
         far = fmax(far, fabs(x[top]));
@@ -500,7 +530,7 @@ static struct outcome rule_peaks_separate(const char *p, const char *path, int u
     (void)unused; /* the table of rules gives every rule an argument */
     struct sweep s = sweep_blocks(path);
     long n, closing = 0;
-    double *x = lookup_numbers(path, "sigma", &n), *t = lookup_numbers(path, "tau_b", &n);
+    double *x = sweep_numbers(path, "sigma", &n), *t = sweep_numbers(path, "tau_b", &n);
     double first = 0, last = 0;
     for (long b = 0; b < s.nblock; b++) {
         long l = -1, r = -1;
@@ -532,7 +562,7 @@ static struct outcome rule_falls_outwards(const char *p, const char *path, int m
 {
     struct sweep s = sweep_blocks(path);
     long n, rising = 0;
-    double *se = lookup_numbers(path, "se", &n), *t = lookup_numbers(path, "tau_b", &n);
+    double *se = sweep_numbers(path, "se", &n), *t = sweep_numbers(path, "tau_b", &n);
     double rise = 0, from = INFINITY, to = -INFINITY, peak_first = 0, peak_last = 0;
     for (long b = 0; b < s.nblock; b++) {
         long end = s.start[b + 1] - 1, top = top_row(t, s.start[b], end);
@@ -865,7 +895,10 @@ static void claims_decide(const char *claims)
     const struct lookup_file *t = lookup_file(claims);
     int figures_col = lookup_column(t, "figures"), claim_col = lookup_column(t, "claim"),
         subject_col = lookup_column(t, "subject"), rule_col = lookup_column(t, "rule"),
-        input_col = lookup_column(t, "input");
+        input_col = lookup_column(t, "input"), window_col = -1; /* window: an optional column */
+    for (int c = 0; c < t->ncol; c++)
+        if (strcmp(t->names[c], "window") == 0)
+            window_col = c;
     if (t->nrow > CLAIMS_MAX)
         die_input("%s: more than %d claims", claims, CLAIMS_MAX);
     long counts[3] = {0}; /* reproduced, differs, not checked */
@@ -880,7 +913,18 @@ static void claims_decide(const char *claims)
                 strchr(" ", t->rows[q][figures_col][strlen(block)]) &&
                 strcmp(t->rows[q][claim_col], row[claim_col]) == 0)
                 die_input("%sclaim %s of %s is listed twice", lookup_where, row[claim_col], block);
+        window.on = 0;
+        if (window_col >= 0 && strcmp(row[window_col], "-") != 0) {
+            char extra;
+            if (sscanf(row[window_col], "%63s %lf %lf %c", window.column, &window.lo, &window.hi, &extra) != 3 ||
+                !(window.lo < window.hi))
+                die_input("%swindow '%s' is not COLUMN LO HI with LO < HI, or -", lookup_where, row[window_col]);
+            if (strcmp(row[input_col], "CASE") == 0)
+                die_input("%sa window is a sweep's rows, and a case's rule has none", lookup_where);
+            window.on = 1;
+        }
         struct outcome res = decide(prefix, row[rule_col], row[input_col], case_of(block));
+        window.on = 0;
         const char *word = outcome_word(res);
         words(prefix, "outcome", word);
         if (res.checked) {

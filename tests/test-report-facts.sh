@@ -206,3 +206,18 @@ bad "a missing input" "$(printf 'fig06\tx\tx\troots_meet\tdata/none.dat')" "bad.
 bad "a claim listed twice" "$(printf 'fig06\tx\tx\tunchecked\t-\nfig06\tx\tx\tunchecked\t-')" "claim x of fig06 is listed twice"
 printf 'figures\tclaim\tsubject\trule\n' > bad.tsv
 refuses "report-facts refuses a claims table without its input column" "has no column 'input'" report-facts -q -o "$dir/out" claims=bad.tsv cases="$cases"
+# A window: the rows of a sweep that the figure draws.  The bad world's
+# tau_b rises again from s_e = 0.8: measured over s_e up to 0.75 it falls
+# to the end, over all of the sweep it does not.
+window() { # WINDOW: the outcome of fig12's fall in the bad world over it
+    printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig12\tfalls\tthe fall\tfalls_outwards\tdata/pm1-se-beam.dat\t%s\n' "$1" > w.tsv
+    (cd "$dir/bad" && "$BIN/report-facts" -q -o w.dat claims="$dir/good/w.tsv" cases="$cases" && "$BIN/datum" w.dat @fig12_falls_outcome)
+}
+[ "$(window 'se 0.1 0.75')" = reproduced ] && [ "$(window -)" = differs ] && [ "$(window 'se 0.1 0.9')" = differs ] &&
+    pass "a window decides on its rows: reproduced to s_e = 0.75, differs to 0.9 and over the whole sweep" ||
+    fail "windows: $(window 'se 0.1 0.75') to 0.75, $(window -) without, $(window 'se 0.1 0.9') to 0.9"
+windowed() { printf 'figures\tclaim\tsubject\trule\tinput\twindow\n%s\n' "$2" > bad.tsv; refuses "report-facts refuses $1" "$3" report-facts -q -o "$dir/out" claims=bad.tsv cases="$cases"; }
+windowed "a window whose ends are reversed" "$(printf 'fig12\tx\tx\tfalls_outwards\tdata/pm1-se-beam.dat\tse 0.9 0.1')" "bad.tsv:2: window 'se 0.9 0.1' is not COLUMN LO HI"
+windowed "a window of a case's rule" "$(printf 'fig02\tx\tx\tsigma\tCASE\tse 0.1 0.9')" "bad.tsv:2: a window is a sweep's rows"
+windowed "a window with no row" "$(printf 'fig12\tx\tx\tfalls_outwards\tdata/pm1-se-beam.dat\tse 2 3')" "no row with se from 2 to 3"
+windowed "a window of a column the file lacks" "$(printf 'fig12\tx\tx\tfalls_outwards\tdata/pm1-se-beam.dat\tnope 0 1')" "has no column 'nope'"
