@@ -1,11 +1,15 @@
 # The candidate readings as a figure: for each case with a published
-# sigma, one panel of the matched sigma of each reading against its number
-# of modes N (its interval as an error bar), one curve per model, the
-# one-mode model nm1 apart, the published sigma as a band of its printed
-# tolerance and the run's natural detuning as a dotted line.  make passes
+# sigma, a row of two panels against the number of modes N, one curve per
+# model, the one-mode model nm1 apart: on the left the matched sigma of
+# each reading (its interval as an error bar), with the published sigma
+# and the run's natural detuning (omega - 2 omega_1, data/report-facts.dat);
+# on the right its distance from the published sigma in units of the
+# printed tolerance, on a log scale, where the tolerance's band, invisible
+# on the left, is everything below the line at 1: a reading there fits.
+# make passes
 #   cases     the cases with a published sigma
 #   readings  the readings (READINGS: MODEL or MODEL-N)
-width = 16; height = 5 + 4.5 * words(cases)
+width = 24; height = 5 + 4.5 * words(cases)
 load "figures/style.gp"
 # the points are an inline block without a line of column names
 set datafile nocolumnheaders
@@ -14,38 +18,68 @@ native(c) = (datum("data/".c."-numerical.dat", "@model") eq "nm" ? "nm-".datum("
 match(c, r) = (r eq native(c) ? "data/".c."-match.dat" : "data/".c."-reading-".r."-match.dat")
 model(r) = (strstrt(r, "-") ? r[1:strstrt(r, "-") - 1] : r)
 modes(r) = (strstrt(r, "-") ? real(r[strstrt(r, "-") + 1:]) : 1)
-models = "nm lagrangian arclength nm1"
-stack_top = 2.2   # room for the two rows of the key
-eval stack(words(cases), "Candidate readings: matched {/Symbol s} against the number of modes N")
+# the models, in the order the readings first name them
+models = ""
+do for [i = 1 : words(readings)] {
+    m = model(word(readings, i))
+    if (strstrt(" ".models." ", " ".m." ") == 0) { models = models." ".m }
+}
+max(a, b) = (a > b ? a : b)
+# each model its own style whatever the readings' order (style.gp's ls 5
+# is the natural detuning's)
+named = "nm1 nm lagrangian arclength"
+style(m) = (strstrt(" ".named." ", " ".word(models, m)." ") ? \
+    words(substr(" ".named." ", 1, strstrt(" ".named." ", " ".word(models, m)." "))) + 1 : 5 + m)
+point(m) = (word(models, m) eq "nm1" ? 5 : 7)
+left = 2.5; right = 0.6; top = 2.9; bottom = 1.3; gap = 1.3; middle = 2.6   # cm
+set multiplot title "Candidate readings: matched {/Symbol s} against the number of modes N"
 set logscale x 2; set xrange [0.8 : 11]; set xtics ("1" 1, "2" 2, "4" 4, "8" 8)
-# the key above the first panel, ending at its frame's right
-set key at graph 1, graph 1 right bottom horizontal maxrows 1 samplen 2 width -1
-do for [k = 1 : words(cases)] {
+rows = words(cases)
+row_height = (height - top - bottom - (rows - 1) * gap) / rows
+column_width = (width - left - right - middle) / 2
+do for [k = 1 : rows] {
     c = word(cases, k)
-    # the readings' points, one block per model
+    # the readings' points, one block per model: N, sigma, its interval,
+    # and |sigma - published| / tolerance
+    p = real(published_sigma(c, "published")); tol = real(published_sigma(c, "tolerance"))
     set print $points
     do for [m = 1 : words(models)] {
         do for [i = 1 : words(readings)] {
             r = word(readings, i)
             if (model(r) eq word(models, m)) {
                 f = match(c, r)
-                print sprintf("%g %s %s %s", modes(r), datum(f, "#sigma"), datum(f, "#sigma_low"), datum(f, "#sigma_high"))
+                s = real(datum(f, "#sigma"))
+                print sprintf("%g %.17g %s %s %.17g", modes(r), s, datum(f, "#sigma_low"), datum(f, "#sigma_high"), abs(s - p) / tol)
             }
         }
         print ""; print ""
     }
     unset print
-    p = real(published_sigma(c, "published")); tol = real(published_sigma(c, "tolerance"))
-    # the run's natural detuning, omega - 2 omega_1 (omega_1 of eq. 10)
-    natural = real(datum("data/".c."-numerical.dat", "@omega")) - 2 * real(datum("data/".c."-match.dat", "#omega1_onemode"))
-    set object 1 rect from graph 0, first p - tol to graph 1, first p + tol fc rgb "#fbd9b0" fs solid noborder behind
-    set ylabel "{/Symbol s}"
-    set label 1 sprintf("(%s) case %s", substr("abcdefgh", k, k), c) at graph 0, 1 left offset 0, character 0.6 front
-    if (k == words(cases)) { set xlabel "N (modes)" }
-    plot p with lines lc rgb "#e07b00" lw 2 title (k == 1 ? "published" : ""), \
-         natural with lines ls 5 title (k == 1 ? "natural detuning" : ""), \
-         for [m = 1 : words(models)] $points index (m - 1) using 1:2:3:4 with yerrorlines ls (m == 4 ? 1 : m + 1) pt (m == 4 ? 5 : 7) \
-             title (k == 1 ? word(models, m) : "")
-    unset object 1; unset key
+    natural = real(datum("data/report-facts.dat", "#".c."_natural"))
+    y1 = 1 - (top + (k - 1) * (row_height + gap)) / height; y0 = y1 - row_height / height
+    if (k == rows) { set xlabel "N (modes)" } else { unset xlabel }
+    # left: sigma
+    set lmargin at screen left / width; set rmargin at screen (left + column_width) / width
+    set tmargin at screen y1; set bmargin at screen y0
+    unset logscale y; set ylabel "{/Symbol s}"; set format y "%g"
+    set label 1 sprintf("(%s) case %s", substr("abcdefgh", 2 * k - 1, 2 * k - 1), c) at graph 0, 1 left offset 0, character 0.6 front
+    if (k == 1) {
+        set key at screen 0.5, screen 1 - 1.1 / height center top horizontal maxrows 1 samplen 2 width -1
+    } else { unset key }
+    plot p with lines lc rgb "#e07b00" lw 2 title "published", \
+         natural with lines ls 5 title "natural detuning", \
+         for [m = 1 : words(models)] $points index (m - 1) using 1:2:3:4 with yerrorlines ls style(m) pt point(m) \
+             title word(models, m)
+    # right: the distance from the published sigma, in printed tolerances
+    unset key
+    set lmargin at screen (left + column_width + middle) / width; set rmargin at screen 1 - right / width
+    set logscale y; set ylabel "|{/Symbol s} - published| / tolerance"; set format y "10^{%T}"
+    set yrange [0.1 : *]
+    set label 1 sprintf("(%s) case %s: fits below 1", substr("abcdefgh", 2 * k, 2 * k), c)
+    set object 1 rect from graph 0, graph 0 to graph 1, first 1 fc rgb "#fbd9b0" fs solid noborder behind
+    plot 1 with lines lc rgb "#e07b00" lw 2 notitle, \
+         max(abs(natural - p) / tol, 1e-2) with lines ls 5 notitle, \
+         for [m = 1 : words(models)] $points index (m - 1) using 1:(max($5, 1e-2)) with linespoints ls style(m) pt point(m) notitle
+    unset object 1; set yrange [*:*]
 }
 unset multiplot

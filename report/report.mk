@@ -40,7 +40,7 @@ data/report-facts.dat: report/claims.tsv tests/published.tsv $(BIN)/report-facts
 # with a published sigma, its readings' matched sigma against the number
 # of modes.
 PUBLISHED_CASES = $(foreach c,$(CASES),$(if $(call case_fact,$c,published),$c))
-READINGS_FIGURE_INPUTS = figures/readings.gp figures/style.gp tests/published.tsv bin/datum \
+READINGS_FIGURE_INPUTS = figures/readings.gp figures/style.gp tests/published.tsv bin/datum data/report-facts.dat \
     $(filter $(foreach c,$(PUBLISHED_CASES),data/$c-%),$(READING_DATA)) \
     $(foreach c,$(PUBLISHED_CASES),data/$c-match.dat data/$c-numerical.dat)
 figures/readings.png figures/readings.pdf: figures/readings.%: $(READINGS_FIGURE_INPUTS) $(call setting,READINGS)
