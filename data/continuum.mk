@@ -56,8 +56,12 @@ data/continuum/%-match.dat: $$(call continuum_inputs,$$*) data/continuum/runs/%.
 	@rm -f data/continuum/runs/$*.dat data/continuum/runs/$*-tight.dat data/continuum/runs/$*-second.dat
 continuum_stems = $(foreach c,$(CASES),$(foreach m,$(CONTINUUM_MODELS),$(foreach n,$(call continuum_extra,$c),$c-$m-$n) \
     $(foreach n,$(call static_modes,$c),$c-$m-$n-static)))
+# The runs are removed once matched (the rule above) and never remade for
+# their own sake; the certified matches, a few lines each, are kept: as
+# intermediates make would delete them after make continuum, and a
+# change to the tables' program would then rerun every run.
 .SECONDARY: $(foreach s,$(continuum_stems),data/continuum/runs/$s.dat data/continuum/runs/$s-tight.dat \
-    data/continuum/runs/$s-second.dat)
+    data/continuum/runs/$s-second.dat data/continuum/$s-match.dat)
 
 # The table of one case and model, data/continuum/CASE-MODEL.dat, or of
 # its corrected runs, data/continuum/CASE-MODEL-static.dat; it also says

@@ -8,4 +8,5 @@
 # Usage: sh report/continuum-verdict.sh CASE
 set -eu
 . report/lookup.sh
+printf '**Against the continuum limit** (`make continuum`), case `%s`: ' "$1"
 "$DATUM" -t "report/text/continuum-verdict-$(value "$CONTINUUM_FACTS" "@${1}_verdict_kind").md" case="$1" facts="$CONTINUUM_FACTS"

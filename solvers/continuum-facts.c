@@ -285,7 +285,7 @@ int main(int argc, char **argv)
             char cell[TEXT_LEN];
             snprintf(cell, sizeof cell, "%s", near_word);
             if (!one_mode && in_range)
-                snprintf(cell, sizeof cell, "%+.2g%% +- %.2g%%: %s %g%%", 100 * lookup_number(t, "#paper_relative", NULL),
+                snprintf(cell, sizeof cell, "%+.3g%% +- %.2g%%: %s %g%%", 100 * lookup_number(t, "#paper_relative", NULL),
                          100 * lookup_number(t, "#paper_relative_error", NULL), near_word, 100 * margin);
             words(c, m, "near_cell", cell);
             column_list(c, m, "modes", t, "N", "%.0f");

@@ -101,13 +101,13 @@ CONTINUUM_FACTS=facts.dat CONTINUUM_MODELS='nm lagrangian arclength' CONTINUUM_S
 rows=$(grep -c '^| \(beam\|one\|free\) | [a-z]* |' section.md)
 static_rows=$(grep -c '^| beam | [a-z]* + static |' section.md)
 [ $rc -eq 0 ] && [ "$rows" = 9 ] && [ "$static_rows" = 3 ] && ! grep -q '{{' section.md &&
-    grep -q '^| beam | lagrangian | 1, 2, 4, 8, 16 | 130, 107.5, 101.875, 100.469, 100.117 | 100 +- .* | yes | 2 | holds | +1.9% +- .*: not within 1% | -0.002000 +- .* | -0.001 | no |$' section.md &&
+    grep -q '^| beam | lagrangian | 1, 2, 4, 8, 16 | 130, 107.5, 101.875, 100.469, 100.117 | 100 +- .* | yes | 2 | holds | +1.88% +- .*: not within 1% | -0.002000 +- .* | -0.001 | no |$' section.md &&
     grep -q '^| beam | lagrangian + static | .* | no | ' section.md && tr '\n' ' ' < section.md | grep -q 'disagrees in 1 (the cases: beam)' &&
     pass "the section: a row for each of the 9 tables and the 3 corrected ones, each cell from the facts" ||
     fail "the section: exit $rc, $rows rows and $static_rows corrected: $(cat err) $(grep '^| beam | lagrangian' section.md)"
 CONTINUUM_FACTS=facts.dat BIN=$B sh report/continuum-verdict.sh one > verdict.md 2> err &&
     grep -q 'omega = 1.100000, twice the one-mode omega_1 = 0.500000' verdict.md &&
-    CONTINUUM_FACTS=facts.dat BIN=$B sh report/continuum-verdict.sh beam | grep -q '^\*\*Against the continuum limit\*\* (`make continuum`, N up to 16): As N grows' &&
+    CONTINUUM_FACTS=facts.dat BIN=$B sh report/continuum-verdict.sh beam | grep -q '^\*\*Against the continuum limit\*\* (`make continuum`), case `beam`: with N up to 16: As N grows' &&
     pass "the verdicts: a case of eq. (9) its own text, the others the facts' sentences" || fail "the verdicts: $(cat err verdict.md)"
 rm report
 # Two cases whose static estimates agree: the second discretisation passes.
