@@ -9,7 +9,7 @@
 # make passes
 #   cases     the cases with a published sigma
 #   readings  the readings (READINGS: MODEL or MODEL-N)
-width = 24; height = 5 + 4.5 * words(cases)
+width = 16; height = 4.5 + 4.5 * words(cases)
 load "figures/style.gp"
 # the points are an inline block without a line of column names
 set datafile nocolumnheaders
@@ -31,10 +31,20 @@ named = "nm1 nm lagrangian arclength"
 style(m) = (strstrt(" ".named." ", " ".word(models, m)." ") ? \
     words(substr(" ".named." ", 1, strstrt(" ".named." ", " ".word(models, m)." "))) + 1 : 5 + m)
 point(m) = (word(models, m) eq "nm1" ? 5 : 7)
-left = 2.5; right = 0.6; top = 2.9; bottom = 1.3; gap = 1.3; middle = 2.6   # cm
+left = 2.4; right = 0.3; top = 3.2; bottom = 1.3; gap = 1.4; middle = 2.3   # cm
 set multiplot title "Candidate readings: matched {/Symbol s} against the number of modes N"
 set logscale x 2; set xrange [0.8 : 11]; set xtics ("1" 1, "2" 2, "4" 4, "8" 8)
 rows = words(cases)
+# the key, the page's width above the panels: a plot of its entries alone
+set lmargin at screen left / width; set rmargin at screen 1 - right / width
+set tmargin at screen 1 - 1.2 / height; set bmargin at screen 1 - (top - 0.4) / height
+unset border; unset xtics; unset ytics
+set key center center horizontal maxrows 1 samplen 2 width 1
+unset logscale x; set xrange [0 : 1]; set yrange [0 : 1]
+plot 2 with lines lc rgb "#e07b00" lw 2 title "published", 2 with lines ls 5 title "natural detuning", \
+     for [m = 1 : words(models)] 2 with linespoints ls style(m) pt point(m) title word(models, m)
+unset key; set border; set ytics; set yrange [*:*]
+set logscale x 2; set xrange [0.8 : 11]; set xtics ("1" 1, "2" 2, "4" 4, "8" 8)
 row_height = (height - top - bottom - (rows - 1) * gap) / rows
 column_width = (width - left - right - middle) / 2
 do for [k = 1 : rows] {
@@ -63,19 +73,13 @@ do for [k = 1 : rows] {
     set tmargin at screen y1; set bmargin at screen y0
     unset logscale y; set ylabel "{/Symbol s}"; set format y "%g"
     set label 1 sprintf("(%s) case %s", substr("abcdefgh", 2 * k - 1, 2 * k - 1), c) at graph 0, 1 left offset 0, character 0.6 front
-    if (k == 1) {
-        set key at screen 0.5, screen 1 - 1.1 / height center top horizontal maxrows 1 samplen 2 width -1
-    } else { unset key }
-    plot p with lines lc rgb "#e07b00" lw 2 title "published", \
-         natural with lines ls 5 title "natural detuning", \
-         for [m = 1 : words(models)] $points index (m - 1) using 1:2:3:4 with yerrorlines ls style(m) pt point(m) \
-             title word(models, m)
+    plot p with lines lc rgb "#e07b00" lw 2, natural with lines ls 5, \
+         for [m = 1 : words(models)] $points index (m - 1) using 1:2:3:4 with yerrorlines ls style(m) pt point(m)
     # right: the distance from the published sigma, in printed tolerances
-    unset key
     set lmargin at screen (left + column_width + middle) / width; set rmargin at screen 1 - right / width
-    set logscale y; set ylabel "|{/Symbol s} - published| / tolerance"; set format y "10^{%T}"
+    set logscale y; set ylabel "|{/Symbol s} - published| / tol."; set format y "10^{%T}"
     set yrange [0.1 : *]
-    set label 1 sprintf("(%s) case %s: fits below 1", substr("abcdefgh", 2 * k, 2 * k), c)
+    set label 1 sprintf("(%s) fits below 1", substr("abcdefgh", 2 * k, 2 * k))
     set object 1 rect from graph 0, graph 0 to graph 1, first 1 fc rgb "#fbd9b0" fs solid noborder behind
     plot 1 with lines lc rgb "#e07b00" lw 2 notitle, \
          max(abs(natural - p) / tol, 1e-2) with lines ls 5 notitle, \
