@@ -34,10 +34,12 @@ probe: agrees to 2e-12, see Figure 3 and `nm-4`
 probe: the period {{data/x.dat:#tau}} is 12% longer than NM4's
 probe: as in eq. (9), 0.5 of the mass
 probe: [the data](data/beam-match.dat) gives 85.07
+probe: $\omega = 2.5\omega_1$ and $s_{10} = 0.03$
 EOT
 cat > "$dir/clean" <<'EOT'
 clean: Figures 2-5 and Table 3, eq. (9), (3)-(4), the 1:2 resonance at 2 omega_1
 clean: NM4 and s10 in `params/cases/beam.par`, {{data/x.dat:#tau | %.3g}}
+clean: $\omega = 2\omega_1 + \sigma$ and $s_0 = s_e + s_{10}$
 EOT
 found=$(perl tests/typed-numbers.pl "$dir/probe" | wc -l)
 [ "$found" -eq "$(wc -l < "$dir/probe")" ] &&
