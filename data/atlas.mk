@@ -145,17 +145,19 @@ atlas:
 endif
 atlas-locked:
 	+@$(atlas_make) $(ATLAS_DIR)/plan.dat
-	@awk '$$2 == "result" && $$3 == "points" { n = $$5 } $$2 == "result" && $$3 == "cost_core_seconds" { c = $$5 } \
-	    END { if (n == "") { print "make atlas: $(ATLAS_DIR)/plan.dat is incomplete (no points line): remove it and rerun" > "/dev/stderr"; exit 2 } \
-	          printf "atlas $(ATLAS_NAME): %d points, estimated %.0f core-seconds (%.0f s on %d cores)\n", n, c, c / $(ATLAS_CORES), $(ATLAS_CORES) }' \
-	    $(ATLAS_DIR)/plan.dat
+	@n=$$($(BIN)/datum $(ATLAS_DIR)/plan.dat '#points' 2>/dev/null) && \
+	c=$$($(BIN)/datum $(ATLAS_DIR)/plan.dat '#cost_core_seconds' 2>/dev/null) || \
+	    { echo "make atlas: $(ATLAS_DIR)/plan.dat is incomplete (no points line): remove it and rerun" >&2; exit 2; }; \
+	awk -v n=$$n -v c=$$c 'BEGIN { printf "atlas $(ATLAS_NAME): %d points, estimated %.0f core-seconds (%.0f s on %d cores)\n", \
+	    n, c, c / $(ATLAS_CORES), $(ATLAS_CORES) }'
 	@touch $(ATLAS_DIR)/started.stamp
 	+@todo=$$($(atlas_make) -n atlas-points ATLAS_COUNT=1 | grep -c ' data/certified.sh atlas-point '); \
 	echo "atlas $(ATLAS_NAME): $$todo points to compute"; \
 	$(atlas_make) -k atlas-points ATLAS_TODO=$$todo; status=$$?; \
 	$(atlas_make) atlas-tables ATLAS_TABLES_ONLY=1 || status=1; \
 	n=$$(grep -c '^ATLAS_POINTS += ' $(ATLAS_DIR)/points.mk); \
-	failed=$$(cat $(ATLAS_DIR)/*.dat 2>/dev/null | awk '$$2 == "result" && $$3 == "missing" { k += $$5 } END { print k + 0 }'); \
+	failed=0; for f in $(ATLAS_DIR)/*.dat; do \
+	    failed=$$((failed + $$($(BIN)/datum $$f '#missing' 2>/dev/null || echo 0))); done; \
 	new=$$(find $(ATLAS_DIR)/points -name '*.dat' -newer $(ATLAS_DIR)/started.stamp | wc -l); \
 	echo "atlas $(ATLAS_NAME): $$n points: $$new computed, $$failed failed, $$((n - new - failed)) skipped as up to date; report $(ATLAS_REPORT).html"; \
 	exit $$status

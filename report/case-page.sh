@@ -44,9 +44,11 @@ echo "Of the beam with the mass at rest at s_e ([data/$c-frequencies.dat](../../
 echo
 echo "| n | FEM | exact | Galerkin |"
 echo "|---|---|---|---|"
-for n in $(awk '!/^#/ && $1 ~ /^[0-9]+$/ { print $1 }' "data/$c-frequencies.dat"); do
-    printf '| %s | %.6f | %.6f | %.6f |\n' "$n" "$(value "data/$c-frequencies.dat" fem "$n")" \
-        "$(value "data/$c-frequencies.dat" exact "$n")" "$(value "data/$c-frequencies.dat" galerkin "$n")"
+n=0
+while [ "$n" -lt "$(value "data/$c-frequencies.dat" @frequencies)" ]; do
+    n=$((n + 1))
+    printf '| %s | %.6f | %.6f | %.6f |\n' "$n" "$(value "data/$c-frequencies.dat" fem "n=$n")" \
+        "$(value "data/$c-frequencies.dat" exact "n=$n")" "$(value "data/$c-frequencies.dat" galerkin "n=$n")"
 done
 echo
 echo "## Results"
