@@ -42,9 +42,15 @@ done
 echo
 "$DATUM" -t "report/text/continuum-second-$(value "$F" @continuum_second).md" facts="$F"
 echo
+# the caption once, under the first case's figure; the others as it
+first=$1
 for c; do
     echo "[![Continuum, $c](../figures/continuum/$c.png)](../figures/continuum/$c.png)"
     echo
-    echo "*The continuum study of $c*, $("$DATUM" -t report/text/continuum-caption.md case="$c")"
+    if [ "$c" = "$first" ]; then
+        echo "*The continuum study of $c*, $("$DATUM" -t report/text/continuum-caption.md case="$c")"
+    else
+        echo "*The continuum study of $c*, drawn as that of $first above."
+    fi
     echo
 done

@@ -6,20 +6,25 @@
  * For each case of `study_cases` and model of `study_models`:
  *
  *   fits     the published sigma (tests/published.tsv) lies within its
- *            printed tolerance plus the limit's error of the limit of
- *            the matched sigma (eqs. 39-40): yes or no; "no limit" where
- *            sigma's extrapolation is not in its asymptotic range, "none
- *            published", and "another detuning" for a case whose paper
- *            run is eq. (9): the N-mode runs keep its omega, twice the
- *            one-mode omega_1, so their sigma is not the paper's.
+ *            printed tolerance plus the estimate's error of the estimate
+ *            of the matched sigma (eqs. 39-40), its limit or, where its
+ *            extrapolation is not in its asymptotic range, its last value
+ *            with the larger of its last two changes: yes or no (": not
+ *            a limit" after the last value); "none published"; and
+ *            "another detuning" for a case whose paper run is eq. (9):
+ *            the N-mode runs keep its omega, twice the one-mode omega_1,
+ *            so their sigma is not the paper's.  Beside it, how many
+ *            printed tolerances the estimate lies from the published
+ *            sigma.
  *   near     the beat period at the paper's mode count against the
  *            limit, as bin/continuum-limit decides it (within, not
  *            within, undecided, no limit), or "one-mode run" there.
  *   agrees   (a case of `static_cases`) the static correction's estimate
  *            meets the modes' limit of the beat period within the sum of
  *            the two errors: yes or no, or "no limit" where the modes
- *            have none; the sum in percent of the limit beside it, how
- *            tight the check was.
+ *            have none; the two estimates' distance and the sum of their
+ *            errors in percent of the limit beside it, how tight the
+ *            check was.
  *
  * and the texts the report gives for them: each table cell that depends
  * on a decision, each case's verdict against the limits, and the summary
@@ -121,11 +126,15 @@ static void add(struct list *l, const char *text)
     snprintf(l->item[l->n++], TEXT_LEN, "%s", text);
 }
 
-/* "-0.00081 for NAME": a model's sigma. */
-static void add_sigma(struct list *l, double sigma, const char *name)
+/* "-0.00081 for NAME": a model's sigma; with error > 0, "-0.00081 +- 1e-05
+ * for NAME". */
+static void add_sigma(struct list *l, double sigma, double error, const char *name)
 {
     char item[TEXT_LEN];
-    snprintf(item, sizeof item, "%.5f for %s", sigma, name);
+    if (error > 0)
+        snprintf(item, sizeof item, "%.5f +- %.1g for %s", sigma, error, name);
+    else
+        snprintf(item, sizeof item, "%.5f for %s", sigma, name);
     add(l, item);
 }
 
@@ -175,7 +184,8 @@ static int listed(const char *list, const char *c)
 static void verdict(const char *c, const struct list *limits, const struct list *unsettled,
                     const struct list *unsettled_sigma, const struct list *fits,
                     const struct list *near, const struct list *far, const struct list *open, int has_pub,
-                    int one_mode, double pub, double near_margin, long paper)
+                    int one_mode, double pub, double near_margin, long paper, const char *nearest,
+                    double nearest_tolerances)
 {
     char text[4 * TEXT_LEN] = "", part[2 * TEXT_LEN];
 #define SAY(...)                                                                 \
@@ -188,21 +198,20 @@ static void verdict(const char *c, const struct list *limits, const struct list 
     if (limits->n)
         SAY("As N grows, the matched sigma tends to %s.", joined(limits));
     if (unsettled->n)
-        SAY("For %s the matched sigma has not settled by the largest N: its differences in N do not shrink "
-            "steadily, so there is no limit. At the largest N it is %s.", joined(unsettled), joined(unsettled_sigma));
+        SAY("For %s the matched sigma's differences in N do not shrink steadily, so no limit is extrapolated; "
+            "at the largest N it is %s, with the larger of its last two changes.", joined(unsettled),
+            joined(unsettled_sigma));
     if (one_mode)
         SAY("The published sigma is not compared: the N-mode runs keep the omega of the paper's one-mode run, "
             "so the sigma they match is another detuning.");
     else if (!has_pub)
         SAY("The paper publishes no sigma for this case.");
-    else if (!limits->n)
-        SAY("No limit can be compared with the published sigma, %g.", pub);
     else if (fits->n)
-        SAY("The published sigma, %g, fits the limit of %s: it lies within its printed tolerance plus the "
-            "limit's error.", pub, joined(fits));
+        SAY("The published sigma, %g, fits the estimate of %s: it lies within its printed tolerance plus the "
+            "estimate's error.", pub, joined(fits));
     else
-        SAY("The published sigma, %g, fits none of these limits: none lies within its printed tolerance plus "
-            "the limit's error.", pub);
+        SAY("The published sigma, %g, fits none of these estimates: the nearest, %s, lies %.*f printed "
+            "tolerances from it.", pub, nearest, nearest_tolerances < 10 ? 1 : 0, nearest_tolerances);
     struct list groups[3] = {*near, *far, *open};
     static const char *const how[] = {"within %g%% of its limit", "more than %g%% from its limit",
                                       "undecided against %g%%, the limit's error spanning the margin,"};
@@ -246,21 +255,28 @@ int main(int argc, char **argv)
     long checked = 0, agree = 0, disagree = 0, agree_cases = 0;
     double margin_all = 0; /* the margin and paper's count, which the tables share */
     long paper_all = 0;
-    struct list within = {0}, against = {0};
+    struct list agreeing = {0}, against = {0};
+    char first_one_mode[NAME_LEN] = "";
     for (char *c = strtok_r(cases, " ", &save); c; c = strtok_r(NULL, " ", &save)) {
         int one_mode = strcmp(lookup(path_of("", c, NULL, "-numerical"), "@model", NULL), "nm1") == 0;
         double pub = 0, tol = 0;
         int has_pub = published_find(published, path_of("", c, NULL, "-match"), "#sigma", &pub, &tol);
         words(c, NULL, "one_mode", one_mode ? "yes" : "no");
-        /* which text restates the case's verdict: report/text/continuum-verdict-KIND.md */
-        words(c, NULL, "verdict_kind", one_mode ? "one-mode" : "limits");
+        /* which text restates the case's verdict: report/text/continuum-verdict-KIND.md, the
+         * reason a one-mode case's is not restated given once, at the first */
+        words(c, NULL, "verdict_kind", !one_mode ? "limits" : *first_one_mode ? "one-mode-again" : "one-mode");
+        if (one_mode && !*first_one_mode)
+            snprintf(first_one_mode, sizeof first_one_mode, "%s", c);
+        if (one_mode)
+            words(c, NULL, "one_mode_first", first_one_mode);
         char published_text[NAME_LEN] = "none";
         if (has_pub)
             snprintf(published_text, sizeof published_text, "%g%s", pub, one_mode ? ": another detuning" : "");
         words(c, NULL, "published", published_text);
         struct list limits = {0}, unsettled = {0}, unsettled_sigma = {0}, fits = {0}, near = {0}, far = {0}, open = {0};
         long paper = 0;
-        double margin = 0;
+        double margin = 0, nearest_tolerances = 0;
+        char nearest[TEXT_LEN] = "";
         int agrees_here = 0, disagrees_here = 0;
         for (int k = 0; k < nmodel; k++) {
             const char *m = model[k], *t = path_of("continuum/", c, m, "");
@@ -290,19 +306,28 @@ int main(int argc, char **argv)
             words(c, m, "near_cell", cell);
             column_list(c, m, "modes", t, "N", "%.0f");
             column_list(c, m, "taus", t, "tau", "%.6g");
-            const char *fit = one_mode            ? "another detuning"
-                              : !has_pub          ? "none published"
-                              : !sigma_in_range   ? "no limit"
-                              : published_within(sl, pub, tol + se) ? "yes"
-                                                                    : "no";
+            /* against the estimate, a limit or the last value, with its error */
+            int within = has_pub && published_within(sl, pub, tol + se);
+            const char *fit = one_mode   ? "another detuning"
+                              : !has_pub ? "none published"
+                              : within   ? (sigma_in_range ? "yes" : "yes: not a limit")
+                                         : (sigma_in_range ? "no" : "no: not a limit");
             words(c, m, "fits", fit);
             const char *name = model_name(m);
             if (sigma_in_range)
-                add_sigma(&limits, sl, name);
+                add_sigma(&limits, sl, 0, name);
             else
-                add(&unsettled, name), add_sigma(&unsettled_sigma, sl, name);
-            if (strcmp(fit, "yes") == 0)
+                add(&unsettled, name), add_sigma(&unsettled_sigma, sl, se, name);
+            if (within && !one_mode)
                 add(&fits, name);
+            if (has_pub && !one_mode) {
+                double away = fabs(sl - pub) / tol;
+                number(c, m, "tolerances", away);
+                if (k == 0 || away < nearest_tolerances) {
+                    nearest_tolerances = away;
+                    snprintf(nearest, sizeof nearest, "%.5f for %s", sl, name);
+                }
+            }
             struct list *group = strcmp(near_word, "within") == 0       ? &near
                                  : strcmp(near_word, "not within") == 0 ? &far
                                  : strcmp(near_word, "undecided") == 0  ? &open
@@ -330,8 +355,9 @@ int main(int argc, char **argv)
             if (ok) {
                 agree++, agrees_here = 1;
                 char item[TEXT_LEN];
-                snprintf(item, sizeof item, "%s %s within %.2g%%", c, m, width);
-                add(&within, item);
+                snprintf(item, sizeof item, "%s %s: %.2g%% apart, within the errors' %.2g%%", c, m,
+                         100 * fabs(ts - tm) / fabs(tm), width);
+                add(&agreeing, item);
             } else
                 disagree++, disagrees_here = 1;
         }
@@ -339,7 +365,7 @@ int main(int argc, char **argv)
             add(&against, c);
         agree_cases += agrees_here;
         verdict(c, &limits, &unsettled, &unsettled_sigma, &fits, &near, &far, &open, has_pub, one_mode, pub, margin,
-                paper);
+                paper, nearest, nearest_tolerances);
     }
     out_result(o, "continuum_near_percent", 100 * margin_all);
     out_result(o, "continuum_paper_modes", paper_all);
@@ -347,7 +373,7 @@ int main(int argc, char **argv)
     out_result(o, "continuum_agree", agree);
     out_result(o, "continuum_disagree", disagree);
     out_result(o, "continuum_agree_cases", agree_cases);
-    out_comment(o, "continuum_agreeing: %s", within.n ? joined(&within) : "none");
+    out_comment(o, "continuum_agreeing: %s", agreeing.n ? joined(&agreeing) : "none");
     out_comment(o, "continuum_disagreeing: %s", against.n ? joined(&against) : "none");
     out_comment(o, "continuum_second: %s", !disagree && agree_cases >= 2 ? "passes" : "unchecked");
     out_close(o);

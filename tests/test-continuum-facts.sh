@@ -42,7 +42,9 @@ for m in nm lagrangian arclength; do
     table one-$m '200 + 30 / n^2' '-0.005'
     table free-$m '100 + 0.03 / n^2' '-0.003 - 0.0001 / n^2'
 done
-"$B/continuum-facts" -q -o facts.dat study_cases='beam one free' static_cases=beam
+cp data/one-numerical.dat data/again-numerical.dat
+for m in nm lagrangian arclength; do cp data/continuum/one-$m.dat data/continuum/again-$m.dat; done
+"$B/continuum-facts" -q -o facts.dat study_cases='beam one free again' static_cases=beam
 f() { "$B/datum" facts.dat "$1"; }
 check() { # WHAT KEY EXPECTED
     got=$(f "$2")
@@ -50,10 +52,13 @@ check() { # WHAT KEY EXPECTED
 }
 check "sigma's limit at the published value" @beam_nm_fits yes
 check "sigma's limit 20 tolerances off" @beam_lagrangian_fits no
-check "sigma changes sign" @beam_arclength_fits "no limit"
+check "sigma changes sign: its last value, -0.00106 +- 0.00019, against -0.0010 +- 0.00005" @beam_arclength_fits "yes: not a limit"
 check "a case of eq. (9)" @one_nm_fits "another detuning"
 check "a case of eq. (9)" @one_one_mode yes
 check "a case of eq. (9), its mode count" @one_nm_near "one-mode run"
+check "the first case of eq. (9) gives the reason" @one_verdict_kind one-mode
+check "a second case of eq. (9) refers to it" @again_verdict_kind one-mode-again
+check "a second case of eq. (9) refers to the first" @again_one_mode_first one
 check "no published sigma" @free_nm_fits "none published"
 check "30/16 = 1.9% from the limit" @beam_nm_near "not within"
 check "0.03/16 = 0.0019% from the limit" @free_nm_near within
@@ -70,7 +75,7 @@ check "the case that disagrees" @continuum_disagreeing beam
 check "a disagreement" @continuum_second unchecked
 v=$(f @beam_verdict)
 case $v in
-*"tends to -0.00100 for eqs. 3-4 as printed and -0.00200 for the Lagrangian completion."*"For the arclength completion the matched sigma has not settled"*"fits the limit of eqs. 3-4 as printed:"*"more than 1% from its limit for eqs. 3-4 as printed and the Lagrangian completion."*)
+*"tends to -0.00100 for eqs. 3-4 as printed and -0.00200 for the Lagrangian completion."*"For the arclength completion the matched sigma's differences in N do not shrink steadily"*"it is -0.00106 +- 0.0004 for the arclength completion"*"fits the estimate of eqs. 3-4 as printed and the arclength completion:"*"more than 1% from its limit for eqs. 3-4 as printed and the Lagrangian completion."*)
     pass "the case's verdict names each limit, the unsettled model, the fit and the distance: $v" ;;
 *) fail "the case's verdict: $v" ;;
 esac
@@ -106,7 +111,7 @@ static_rows=$(grep -c '^| beam | [a-z]* + static |' section.md)
     pass "the section: a row for each of the 9 tables and the 3 corrected ones, each cell from the facts" ||
     fail "the section: exit $rc, $rows rows and $static_rows corrected: $(cat err) $(grep '^| beam | lagrangian' section.md)"
 CONTINUUM_FACTS=facts.dat BIN=$B sh report/continuum-verdict.sh one > verdict.md 2> err &&
-    grep -q 'omega = 1.100000, twice the one-mode omega_1 = 0.500000' verdict.md &&
+    grep -q 'omega\$ = 1.100000, twice the one-mode \$\\omega_1\$ = 0.500000' verdict.md &&
     CONTINUUM_FACTS=facts.dat BIN=$B sh report/continuum-verdict.sh beam | grep -q '^\*\*Against the continuum limit\*\* (`make continuum`), case `beam`: with N up to 16: As N grows' &&
     pass "the verdicts: a case of eq. (9) its own text, the others the facts' sentences" || fail "the verdicts: $(cat err verdict.md)"
 rm report
@@ -121,7 +126,7 @@ check "six pairs, all agreeing" '#continuum_agree' 6
 check "on two cases" '#continuum_agree_cases' 2
 check "no disagreement on two cases" @continuum_second passes
 case $(f @continuum_agreeing) in
-"beam nm within "*"%, "*" and free arclength within "*%) pass "each agreement with its width: $(f @continuum_agreeing)" ;;
+"beam nm: 0% apart, within the errors' "*"%, "*" and free arclength: 0% apart, within the errors' "*%) pass "each agreement with its width: $(f @continuum_agreeing)" ;;
 *) fail "the agreements: $(f @continuum_agreeing)" ;;
 esac
 rm data/continuum/free-nm.dat
