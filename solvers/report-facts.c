@@ -74,6 +74,7 @@
  * percent (settings_file).  Output: "# result NAME = NUMBER" and "# NAME:
  * TEXT" lines, for bin/datum (#NAME and @NAME).
  */
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -737,7 +738,8 @@ static void published_counts(void)
     const struct lookup_file *f = lookup_file(published_table);
     int fc = lookup_column(f, "file"), cc = lookup_column(f, "column"), rc = lookup_column(f, "row"),
         kc = lookup_column(f, "kind"), ic = lookup_column(f, "id"), cl = lookup_column(f, "class"),
-        dc = lookup_column(f, "documented");
+        dc = lookup_column(f, "documented"), pc = lookup_column(f, "printed");
+    long linear_corrected = 0;
     static const char *const classes[] = {"linear", "dynamic", "solver"};
     long class_rows[3] = {0}, class_agree[3] = {0};
     static const char *const kinds[] = {"slip", "solver", "model"};
@@ -764,6 +766,8 @@ static void published_counts(void)
         for (int k = 0; k < 3; k++)
             if (strcmp(f->rows[r][cl], classes[k]) == 0)
                 class_rows[k]++, class_agree[k] += same;
+        /* a value whose printing was garbled, read as the reading notes say */
+        linear_corrected += same && *f->rows[r][pc] && strcmp(f->rows[r][cl], "linear") == 0;
         sigmas += sigma;
         sigmas_agree += sigma && same;
         if (sigma && !same) { /* "Figures 4-5": the figures of the match's case */
@@ -793,6 +797,7 @@ static void published_counts(void)
         number(prefix, "rows", class_rows[k]);
         number(prefix, "agree", class_agree[k]);
     }
+    out_result(o, "published_linear_corrected", linear_corrected);
     out_result(o, "sigmas", sigmas);
     out_result(o, "sigmas_agree", sigmas_agree);
     out_result(o, "sigmas_differ", sigmas - sigmas_agree);
@@ -813,30 +818,51 @@ static void readings(const char *matches)
             seen |= strcmp(case_name[j], c) == 0;
         if (seen || !published_sigma(c, &pub, &tol))
             continue;
-        char fitting[TEXT_LEN] = "", prefix[TEXT_LEN], name[TEXT_LEN];
+        char fitting[TEXT_LEN] = "", fitting_largest[TEXT_LEN] = "", prefix[TEXT_LEN], name[TEXT_LEN];
+        long largest = 0; /* the readings' largest mode count, MODEL-N */
         const char *run = case_file(c, "numerical");
         const char *model = lookup(run, "@model", NULL);
         if (strcmp(model, "nm") == 0)
-            snprintf(name, sizeof name, "nm-%s, the figures' run", lookup(run, "@modes", NULL));
+            snprintf(name, sizeof name, "`nm-%s`, the figures' run", lookup(run, "@modes", NULL));
         else
-            snprintf(name, sizeof name, "%s, the figures' run", model);
+            snprintf(name, sizeof name, "`%s`, the figures' run", model);
         int fits = published_within(lookup_number(case_file(c, "match"), "#sigma", NULL), pub, tol);
         if (fits)
             append(fitting, "; ", name);
         words(c, "fits", fits ? "yes" : "no");
         if (snprintf(prefix, sizeof prefix, "data/%s-reading-", c) >= (int)sizeof prefix)
             die_input("case name '%s' too long", c);
+        /* the case's readings, data/CASE-reading-R-match.dat, and their mode
+         * counts (R = MODEL-N; 0 for a reading of no N) */
+        enum { READINGS_MAX = 256 };
+        char *reading[READINGS_MAX];
+        long modes[READINGS_MAX];
+        int nr = 0;
         char *list = xstrdup(matches ? matches : ""), *save;
         for (char *m = strtok_r(list, " ", &save); m; m = strtok_r(NULL, " ", &save)) {
             size_t np = strlen(prefix), nm = strlen(m), ns = strlen("-match.dat");
             if (strncmp(m, prefix, np) != 0 || nm <= np + ns || strcmp(m + nm - ns, "-match.dat") != 0)
                 continue;
+            if (nr == READINGS_MAX)
+                die_input("more than %d readings of case %s", READINGS_MAX, c);
+            const char *dash = m + nm - ns;
+            while (dash > m + np && dash[-1] != '-')
+                dash--;
+            modes[nr] = dash > m + np ? atol(dash) : 0;
+            largest = modes[nr] > largest ? modes[nr] : largest;
+            reading[nr++] = m;
+        }
+        for (int i = 0; i < nr; i++) {
+            const char *m = reading[i];
+            size_t np = strlen(prefix), nm = strlen(m), ns = strlen("-match.dat");
             fits = published_within(lookup_number(m, "#sigma", NULL), pub, tol);
             snprintf(name, sizeof name, "%.*s", (int)(nm - ns - strlen("data/")), m + strlen("data/"));
             words(name, "fits", fits ? "yes" : "no");
             if (fits) {
-                snprintf(name, sizeof name, "%.*s", (int)(nm - ns - np), m + np);
+                snprintf(name, sizeof name, "`%.*s`", (int)(nm - ns - np), m + np);
                 append(fitting, "; ", name);
+                if (modes[i] == largest)
+                    append(fitting_largest, "; ", name);
             }
         }
         free(list);
@@ -847,6 +873,8 @@ static void readings(const char *matches)
         if (fits)
             append(fitting, "; ", "the natural detuning");
         words(c, "fitting", *fitting ? fitting : "none of them");
+        number(c, "largest_modes", largest);
+        words(c, "fitting_largest", *fitting_largest ? fitting_largest : "none of them");
     }
 }
 
@@ -979,6 +1007,7 @@ static void claims_decide(const char *claims)
             append(f->headline, "; ", more);
         }
         words(f->name, "outcome", word);
+        f->headline[0] = (char)toupper((unsigned char)f->headline[0]); /* it opens a sentence */
         words(f->name, "headline", f->headline);
     }
     static const char *const names[] = {"reproduced", "differ", "unchecked"};

@@ -120,9 +120,9 @@ world() { # DIR GOOD
     sweep "$1/data/pm1-se-beam.dat" se "$2"
     sweep "$1/data/pm1-se-mass.dat" se "$2"
     for c in $(echo "$cases" | tr ' ' '\n' | sed 's/.*=//' | sort -u); do case_files "$1/data" "$c" "$2"; done
-    { printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\n'
+    { printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\tprinted\n'
       for c in $(echo "$cases" | tr ' ' '\n' | sed 's/.*=//' | sort -u); do
-          printf '%s\t-0.0008\t0.00005\tdata/%s-match.dat\t#sigma\t-\tmodel\tdynamic\t4\t\n' "$c" "$c"; done
+          printf '%s\t-0.0008\t0.00005\tdata/%s-match.dat\t#sigma\t-\tmodel\tdynamic\t4\t\t\n' "$c" "$c"; done
     } > "$1/tests/published.tsv"
 }
 BIN=$(cd "$BIN" && pwd)
@@ -169,7 +169,7 @@ done
 mkdir -p "$dir/edge/data" "$dir/edge/tests"
 case_files "$dir/edge/data" edge 1
 printf 'figures\tclaim\tsubject\trule\tinput\nfig90\tsigma\tsigma\tsigma\tCASE\n' > "$dir/edge/claims.tsv"
-printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\nx\t-0.0008\t0.00005\tdata/edge-match.dat\t#sigma\t-\tmodel\tdynamic\t4\t\n' > "$dir/edge/tests/published.tsv"
+printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\tprinted\nx\t-0.0008\t0.00005\tdata/edge-match.dat\t#sigma\t-\tmodel\tdynamic\t4\t\t\n' > "$dir/edge/tests/published.tsv"
 for s in -0.00084 -0.00086; do
     sed -i "s/^# result sigma = .*/# result sigma = $s/" "$dir/edge/data/edge-match.dat"
     (cd "$dir/edge" && "$BIN/report-facts" -q -o facts.dat claims=claims.tsv cases=fig90=edge) &&
@@ -185,7 +185,7 @@ done > "$dir/edge.out"
 mkdir -p "$dir/amp/data" "$dir/amp/tests"
 case_files "$dir/amp/data" x 1
 printf '# envelope\nt s_min s_max tip_min tip_max\n1 0.45 0.55 -0.1 0.1\n2 0.49 0.51 -0.01 0.01\n' > "$dir/amp/data/x-numerical-envelope.dat"
-printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\n' > "$dir/amp/tests/published.tsv"
+printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\tprinted\n' > "$dir/amp/tests/published.tsv"
 for want in "reproduced 0.04 0.09" "differs 0.02 0.1" "differs 0.05 0.0001" "differs 0.08 0.1"; do
     set -- $want
     printf '# envelope\nt s1_min s1_max tip_min tip_max\n1 -%s %s -%s %s\n' "$2" "$2" "$3" "$3" > "$dir/amp/data/x-perturbation-envelope.dat"
