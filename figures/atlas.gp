@@ -24,7 +24,7 @@ ok(c) = column("computed") == 1 && column("measured") == 1
 set multiplot layout 3, 1 title "Atlas: ".family." (lines PM1, markers numerical)"
 set lmargin 13
 set xlabel xlabel
-set key outside right top font ",8"
+set key outside right top
 set logscale y
 set ylabel "{/Symbol t}_b"
 set label 1 "(a)" at graph -0.12, graph 1.06
@@ -35,7 +35,7 @@ plot for [i = 1:N] curves using xvar:(pick("m", real(word(masses, i)), "tau_b"))
          with points pt (4 + 2 * (j - 1)) ps 0.9 lc rgb ramp(i, N) \
          title (i == 1 ? word(models, j) : "")
 unset logscale y
-set ylabel "(tau_{NM} - tau_{PM1}) / tau_{PM1}  [%]"
+set ylabel "({/Symbol t}_{NM} - {/Symbol t}_{PM1}) / {/Symbol t}_{PM1}  [%]"
 set label 1 "(b)"
 set yrange [*:*]
 plot near with lines dt 2 lc rgb "#7a7a7a" title sprintf("±%g%%", near), -near with lines dt 2 lc rgb "#7a7a7a", \

@@ -11,7 +11,7 @@ eval stack(2, "Figure 12. Beat period against s_e, beam-started ({/Symbol s} = -
 set ylabel "{/Symbol t}_b (log scale)"; set logscale y
 set ytics add (20, 50, 200, 500, 2000, 5000, 20000, 50000)
 set key right top
-eval letter(1); set xrange [0.01:0.3]
+eval letter(1); set xlabel "s_e"; set xrange [0.01:0.3]
 plot for [i = 1:N] file using "se":(pick("m", real(word(masses, i)), "tau_b")) \
      @curve lc rgb ramp(i, N) title "m = ".word(masses, i)
 unset key

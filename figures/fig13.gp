@@ -10,7 +10,7 @@ eval stack(2, "Figure 13. Beat period against s_e, mass-started ({/Symbol s} = -
 # (b) is on the same scale, so that the two compare; ticks at 1, 2 and 5
 set ylabel tau_label; set logscale y; set yrange [* : tau_ceiling]
 set ytics add (20, 50, 200, 500, 2000, 5000, 20000, 50000)
-eval letter(1); set xrange [0.1:0.5]
+eval letter(1); set xlabel "s_e"; set xrange [0.1:0.5]
 plot for [i = 1:N] file using "se":(pick("m", real(word(masses, i)), "tau_b")) \
      @curve lc rgb ramp(i, N)
 # the key in the empty top of (b), on the same scale and colours

@@ -79,7 +79,7 @@ do for [k = 1 : rows] {
     set lmargin at screen (left + column_width + middle) / width; set rmargin at screen 1 - right / width
     set logscale y; set ylabel "|{/Symbol s} - published| / tol."; set format y "10^{%T}"
     set yrange [0.1 : *]
-    set label 1 sprintf("(%s) fits below 1", substr("abcdefgh", 2 * k, 2 * k))
+    set label 1 sprintf("(%s) in printed tolerances: below 1 fits", substr("abcdefgh", 2 * k, 2 * k))
     set object 1 rect from graph 0, graph 0 to graph 1, first 1 fc rgb "#fbd9b0" fs solid noborder behind
     plot 1 with lines lc rgb "#e07b00" lw 2 notitle, \
          max(abs(natural - p) / tol, 1e-2) with lines ls 5 notitle, \
