@@ -1,7 +1,8 @@
 # One family of the numerical atlas (make atlas): (a) PM1's beat period
 # (lines, the family's curves file) and the numerical models' (markers, the
-# family's table), (b) their relative difference, (c) where PM1 holds for
-# the first model: |tau - tau_PM1| / tau_PM1 in the atlas's near band, its
+# family's table), (b) their relative difference (points only: a line
+# across the coarse grid would draw values never computed), (c) where
+# PM1 holds for the first model: |tau - tau_PM1| / tau_PM1 in the atlas's near band, its
 # far band, beyond, no beat within the run, or not computed.  Make passes
 # table, curves and facts (data/atlas/NAME/facts/FAMILY.dat).
 width = 16; height = 21
@@ -32,8 +33,8 @@ plot for [i = 1:N] curves using xvar:(pick("m", real(word(masses, i)), "tau_b"))
          with lines lw 1.2 lc rgb ramp(i, N) title "PM1 m = ".word(masses, i), \
      for [j = 1:M] for [i = 1:N] table \
          using xvar:(column("model") == j && ok(0) ? pick("m", real(word(masses, i)), "tau") : NaN) \
-         with points pt (4 + 2 * (j - 1)) ps 0.9 lc rgb ramp(i, N) \
-         title (i == 1 ? word(models, j) : "")
+         with points pt (4 + 2 * (j - 1)) ps 0.9 lc rgb ramp(i, N) notitle, \
+     for [j = 1:M] NaN with points pt (4 + 2 * (j - 1)) ps 0.9 lc rgb "#000000" title word(models, j)." (colour: m)"
 unset logscale y
 set ylabel "({/Symbol t}_{NM} - {/Symbol t}_{PM1}) / {/Symbol t}_{PM1}  [%]"
 set label 1 "(b)"
@@ -41,7 +42,7 @@ set yrange [*:*]
 plot near with lines dt 2 lc rgb "#7a7a7a" title sprintf("±%g%%", near), -near with lines dt 2 lc rgb "#7a7a7a", \
      for [j = 1:M] for [i = 1:N] table \
          using xvar:(column("model") == j ? pick("m", real(word(masses, i)), "tau_relative") * 100 : NaN) \
-         with linespoints pt (4 + 2 * (j - 1)) ps 0.9 lc rgb ramp(i, N) \
+         with points pt (4 + 2 * (j - 1)) ps 1.2 lc rgb ramp(i, N) \
          title (j == 1 ? "m = ".word(masses, i) : "")
 set label 1 "(c)"
 set ylabel "m"
@@ -50,7 +51,7 @@ set offsets 0, 0, graph 0.1, graph 0.1
 category(c) = column("computed") != 1 ? 4 : column("measured") != 1 ? 3 : \
     abs(column("tau_relative")) < near / 100 ? 0 : abs(column("tau_relative")) < far / 100 ? 1 : 2
 first_model(v) = column("model") == 1 ? v : NaN
-set title "|{/Symbol t}_{NM} - {/Symbol t}_{PM1}| / {/Symbol t}_{PM1} for ".word(models, 1) font ",9"
+set title "|{/Symbol t}_{NM} - {/Symbol t}_{PM1}| / {/Symbol t}_{PM1} for ".word(models, 1)
 plot table using xvar:(first_model(category(0) == 0 ? column("m") : NaN)) with points pt 5 ps 1.6 lc rgb "#2a8a3e" title sprintf("< %g%%", near), \
      table using xvar:(first_model(category(0) == 1 ? column("m") : NaN)) with points pt 5 ps 1.6 lc rgb "#e0a020" title sprintf("%g-%g%%", near, far), \
      table using xvar:(first_model(category(0) == 2 ? column("m") : NaN)) with points pt 5 ps 1.6 lc rgb "#b8321a" title sprintf("> %g%%", far), \

@@ -42,7 +42,7 @@ done
 echo
 "$DATUM" -t "report/text/continuum-second-$(value "$F" @continuum_second).md" facts="$F"
 echo
-# the caption once, under the first case's figure; the others as it
+# the caption once, under the first case's figure
 first=$1
 for c; do
     echo "[![Continuum, $c](../figures/continuum/$c.png)](../figures/continuum/$c.png)"
@@ -50,7 +50,7 @@ for c; do
     if [ "$c" = "$first" ]; then
         echo "*The continuum study of $c*, $("$DATUM" -t report/text/continuum-caption.md case="$c")"
     else
-        echo "*The continuum study of $c*, drawn as that of $first above."
+        echo "*The continuum study of $c.*"
     fi
     echo
 done

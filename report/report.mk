@@ -42,7 +42,7 @@ data/report-facts.dat: report/claims.tsv tests/published.tsv $(BIN)/report-facts
 PUBLISHED_CASES = $(foreach c,$(CASES),$(if $(call case_fact,$c,published),$c))
 READINGS_FIGURE_INPUTS = figures/readings.gp figures/style.gp tests/published.tsv bin/datum data/report-facts.dat \
     $(filter $(foreach c,$(PUBLISHED_CASES),data/$c-%),$(READING_DATA)) \
-    $(foreach c,$(PUBLISHED_CASES),data/$c-match.dat data/$c-numerical.dat)
+    $(foreach c,$(PUBLISHED_CASES),data/$c-match.dat data/$c-numerical.dat data/$c-case.dat)
 figures/readings.png figures/readings.pdf: figures/readings.%: $(READINGS_FIGURE_INPUTS) $(call setting,READINGS)
 	$(call step,PLOT,sh figures/plot.sh $* $@ $< cases='$(PUBLISHED_CASES)' readings='$(READINGS)')
 readings: figures/readings.png figures/readings.pdf
