@@ -38,7 +38,9 @@
  *                     omega_1 in the case's spectrogram window: the ratio
  *                     of its greatest to its least power over the run, at
  *                     least 10, a decade (it fades and returns with the
- *                     beats); our finer window's ratio beside it.
+ *                     beats); our finer window's ratio beside it, and
+ *                     the case's window's span in time and in beat
+ *                     periods at the run's output step.
  *                     fading_mass_fine, fading_tip_fine decide it in our
  *                     finer window, for a figure whose window the paper
  *                     does not give.
@@ -403,6 +405,12 @@ static struct outcome rule_fading(const char *p, const char *c, int how)
     number(p, "segment", lookup_number(paper, "@segment", NULL));
     double case_ratio = line_spread(paper, line);
     number(p, "case_ratio", case_ratio);
+    /* the case's window in time and in beat periods, at the run's output
+     * step: a window spanning much of a beat averages its rise and fall */
+    double span = lookup_number(paper, "@segments", NULL) * lookup_number(paper, "@segment", NULL) *
+                  lookup_number(case_file(c, "numerical"), "@dt_out", NULL);
+    number(p, "window_time", span);
+    number(p, "window_beats", span / lookup_number(case_file(c, "match"), "#tau_measured", NULL));
     return (struct outcome){fine_decides ? fine_ratio : case_ratio, 10, 1, 1};
 }
 
