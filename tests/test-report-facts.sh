@@ -84,7 +84,7 @@ EOT
     printf '# perturb-elliptic (made up)\n# result tau_b = %s\n# result p1min = 0.01\n# result p1max = 0.03\n' \
         "$( [ "$good" = 1 ] && echo 100.01 || echo 150)" > "$d/$c-published-summary.dat"
     printf '# perturb-elliptic (made up)\n# result tau_b = 100\n# result p1min = 0.01\n# result p1max = 0.03\n' > "$d/$c-matched-summary.dat"
-    printf '# galerkin-integrate (made up)\n# model = nm1  (made up)\n# omega = 2.0008  (made up)\n# se = 0.5  (made up)\n# vt0 = 0.00001  (made up)\nt s tip\n0 0.5 0.00001\n' > "$d/$c-numerical.dat"
+    printf '# galerkin-integrate (made up)\n# model = nm1  (made up)\n# omega = 2.0008  (made up)\n# se = 0.5  (made up)\n# vt0 = 0.00001  (made up)\n# dt_out = 0.02  (made up)\nt s tip\n0 0.5 0.00001\n' > "$d/$c-numerical.dat"
     tip=$( [ "$good" = 1 ] && echo 0.01 || echo 0.0001)
     printf '# envelope (made up)\nt s_min s_max tip_min tip_max\n0 0.47 0.53 -%s %s\n1 0.48 0.52 -0.00001 0.00001\n' "$tip" "$tip" > "$d/$c-numerical-envelope.dat"
     pm1=$( [ "$good" = 1 ] && echo "$tip" || echo 0.0000001)
@@ -131,6 +131,12 @@ for w in good bad; do
     (cd "$dir/$w" && "$BIN/report-facts" -q -o facts.dat claims="$claims" cases="$cases") 2> "$dir/$w.err" ||
         fail "report-facts in the $w world: $(cat "$dir/$w.err")"
 done
+# The case's window in time and in beats: 16 x 256 points at an output
+# step of 0.02 span 81.92 time units, 0.8192 of the beat period 100.
+w=$("$BIN/datum" "$dir/good/facts.dat" '#fig02_fading_window_time' 2>&1) b=$("$BIN/datum" "$dir/good/facts.dat" '#fig02_fading_window_beats' 2>&1)
+awk -v w="$w" -v b="$b" 'BEGIN { exit !(w - 81.92 < 1e-12 && 81.92 - w < 1e-12 && b - 0.8192 < 1e-15 && 0.8192 - b < 1e-15) }' &&
+    pass "the case's window spans 16 x 256 x 0.02 = 81.92 time units, 0.8192 beats of 100" ||
+    fail "the window's span: $w time units, $b beats"
 # Each checked claim, and each figure with one, in each world.
 expect() { [ "$1" = good ] && echo reproduced || echo differs; }
 awk -F '\t' 'NR > 1 && $4 != "unchecked" { split($1, f, " "); print f[1] "_" $2 }' "$claims" > "$dir/checked"
