@@ -117,6 +117,8 @@ int main(int argc, char **argv)
     double near = lookup_number(settings, "#atlas_close", NULL), far = lookup_number(settings, "#atlas_far", NULL);
     char x[64], name[64], family_file[1024];
     snprintf(x, sizeof x, "%s", lookup(in, "@sweep", NULL));
+    /* the swept variable as the findings write it, in maths */
+    const char *xname = strcmp(x, "se") == 0 ? "$s_e$" : strcmp(x, "sigma") == 0 ? "$\\sigma$" : x;
     snprintf(family_file, sizeof family_file, "%s", lookup(in, "@family_file", NULL));
     struct params *fp = params_read(family_use, 2, family_file, 0, NULL);
     double p10 = par_real(fp, "p10"), p20 = par_real(fp, "p20");
@@ -175,7 +177,7 @@ int main(int argc, char **argv)
         if (fabs(fabs(r[i]) - near) < moved || fabs(fabs(r[i]) - far) < moved) {
             if (*crossing)
                 append(crossing, "; ");
-            append(crossing, "m = %.3g, %s = %.3g", m[i], x, xs[i]);
+            append(crossing, "m = %.3g, %s = %.3g", m[i], xname, xs[i]);
         }
     }
 
@@ -226,8 +228,8 @@ int main(int argc, char **argv)
         while (to + 1 < k && M[to + 1] == M[from])
             to++;
         char a[TEXT_LEN], b[TEXT_LEN];
-        runs(a, x, X, R, ok, from, to, near);
-        runs(b, x, X, R, ok, from, to, far);
+        runs(a, xname, X, R, ok, from, to, near);
+        runs(b, xname, X, R, ok, from, to, far);
         *text = 0;
         append(text, "m = %.3g: within %s %s; within %s %s", M[from], pct(near), a, pct(far), b);
         long worst = -1, without = 0;
@@ -238,7 +240,7 @@ int main(int argc, char **argv)
         }
         if (worst >= 0)
             append(text, ". Largest difference %+.1f%%, %s's period %s, at %s = %.3g", 100 * R[worst], name,
-                   R[worst] > 0 ? "longer" : "shorter", x, X[worst]);
+                   R[worst] > 0 ? "longer" : "shorter", xname, X[worst]);
         if (without)
             append(text, "; %ld point%s without a beat", without, without > 1 ? "s" : "");
         append(text, ".");

@@ -196,21 +196,21 @@ static void verdict(const char *c, const struct list *limits, const struct list 
         strcat(text, *text ? " " : ""), strcat(text, part);                      \
     } while (0)
     if (limits->n)
-        SAY("As N grows, the matched sigma tends to %s.", joined(limits));
+        SAY("As N grows, the matched $\\sigma$ tends to %s.", joined(limits));
     if (unsettled->n)
-        SAY("For %s the matched sigma's differences in N do not shrink steadily, so no limit is extrapolated; "
+        SAY("For %s the matched $\\sigma$'s differences in N do not shrink steadily, so no limit is extrapolated; "
             "at the largest N it is %s, with the larger of its last two changes.", joined(unsettled),
             joined(unsettled_sigma));
     if (one_mode)
-        SAY("The published sigma is not compared: the N-mode runs keep the omega of the paper's one-mode run, "
-            "so the sigma they match is another detuning.");
+        SAY("The published $\\sigma$ is not compared: the N-mode runs keep the $\\omega$ of the paper's one-mode run, "
+            "so the $\\sigma$ they match is another detuning.");
     else if (!has_pub)
-        SAY("The paper publishes no sigma for this case.");
+        SAY("The paper publishes no $\\sigma$ for this case.");
     else if (fits->n)
-        SAY("The published sigma, %g, fits the estimate of %s: it lies within its printed tolerance plus the "
+        SAY("The published $\\sigma$, %g, fits the estimate of %s: it lies within its printed tolerance plus the "
             "estimate's error.", pub, joined(fits));
     else
-        SAY("The published sigma, %g, fits none of these estimates: the nearest, %s, lies %.*f printed "
+        SAY("The published $\\sigma$, %g, fits none of these estimates: the nearest, %s, lies %.*f printed "
             "tolerances from it.", pub, nearest, nearest_tolerances < 10 ? 1 : 0, nearest_tolerances);
     struct list groups[3] = {*near, *far, *open};
     static const char *const how[] = {"within %g%% of its limit", "more than %g%% from its limit",

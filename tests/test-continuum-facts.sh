@@ -75,12 +75,12 @@ check "the case that disagrees" @continuum_disagreeing beam
 check "a disagreement" @continuum_second unchecked
 v=$(f @beam_verdict)
 case $v in
-*"tends to -0.00100 for eqs. 3-4 as printed and -0.00200 for the Lagrangian completion."*"For the arclength completion the matched sigma's differences in N do not shrink steadily"*"it is -0.00106 +- 0.0004 for the arclength completion"*"fits the estimate of eqs. 3-4 as printed and the arclength completion:"*"more than 1% from its limit for eqs. 3-4 as printed and the Lagrangian completion."*)
+*"tends to -0.00100 for eqs. 3-4 as printed and -0.00200 for the Lagrangian completion."*"For the arclength completion the matched \$\\sigma\$'s differences in N do not shrink steadily"*"it is -0.00106 +- 0.0004 for the arclength completion"*"fits the estimate of eqs. 3-4 as printed and the arclength completion:"*"more than 1% from its limit for eqs. 3-4 as printed and the Lagrangian completion."*)
     pass "the case's verdict names each limit, the unsettled model, the fit and the distance: $v" ;;
 *) fail "the case's verdict: $v" ;;
 esac
 case $(f @free_verdict) in
-*"publishes no sigma"*"within 1% of its limit for eqs. 3-4 as printed, the Lagrangian completion and the arclength completion."*)
+*"publishes no \$\\sigma\$"*"within 1% of its limit for eqs. 3-4 as printed, the Lagrangian completion and the arclength completion."*)
     pass "a case with no published sigma says so" ;;
 *) fail "no published sigma: $(f @free_verdict)" ;;
 esac
