@@ -33,12 +33,17 @@ for j in 4 1; do
         fail "make -j$j deps GOAL: status $rc, installed: $(cat "$dir/installed" 2>/dev/null): $(tail -n 3 "$dir/log")"
         continue
     fi
-    # A step started at its output's time less the time it logged.
+    # A step started at its output's time less the time it logged.  The
+    # logged time runs on past the output's rename (to step.sh's clock
+    # reading), so that estimate is early by that much: a few
+    # milliseconds, more on a loaded machine (it once failed here so).
+    # A step that did not wait for the install would start the fake
+    # install's 3 s early; half a second of slack still catches it.
     early=
     for f in figures/fig01.png report/table1.md; do
         took=$(awk -v f="$f" '$2 == f { t = $3 } END { print t + 0 }' "$dir/tree/build/steps.log")
         awk -v a="$(cat "$dir/installed")" -v b="$(stat -c %.9Y "$dir/tree/$f")" -v t="$took" \
-            'BEGIN { exit !(b - t > a) }' || early="$early $f"
+            'BEGIN { exit !(b - t > a - 0.5) }' || early="$early $f"
     done
     [ -z "$early" ] && pass "make -j$j deps GOAL: the goals' steps ran after the install" ||
         fail "make -j$j deps GOAL: made before the install had finished:$early"
