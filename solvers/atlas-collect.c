@@ -95,8 +95,8 @@ int main(int argc, char **argv)
     out_begin(o, "atlas-collect", p);
     out_comment(o, "family %s (%s): sweep over %s", f->name, f->file,
                 f->over_se ? "se" : "sigma");
-    out_comment(o, "sweep: %s", f->over_se ? "se" : "sigma");
-    out_comment(o, "family_file: %s", f->file);
+    out_text(o, "sweep", f->over_se ? "se" : "sigma");
+    out_text(o, "family_file", f->file);
     for (int j = 0; j < a.nmodel; j++)
         out_comment(o, "model %d: %s", j + 1, a.model[j].name);
     out_comment(o, "computed = 0: no point file (not run, or its run "

@@ -24,6 +24,7 @@
  *       could carry them across a band's edge.
  */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -56,13 +57,10 @@ static void finding(const char *text)
     if (++nfinding > FINDINGS_MAX)
         die_input("more than %d findings", FINDINGS_MAX);
     snprintf(key, sizeof key, "finding_%d", nfinding);
-    if (strstr(text, " ("))
-        die_runtime("fact %s would be cut at its ' (': %s", key, text);
-    out_comment(o, "%s: %s", key, text);
+    out_text(o, key, text);
 }
 
 static void append(char *to, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-#include <stdarg.h>
 static void append(char *to, const char *fmt, ...)
 {
     size_t n = strlen(to);
@@ -193,25 +191,25 @@ int main(int argc, char **argv)
     out_result(o, "certified", certified);
     out_result(o, "near_percent", 100 * near);
     out_result(o, "far_percent", 100 * far);
-    out_comment(o, "model: %s", name);
+    out_text(o, "model", name);
     /* the masses and models, blank-separated, for the family's figure */
     char list[TEXT_LEN] = "";
     for (long j = 0; j < k; j++)
         if (j == 0 || M[j] != M[j - 1])
             append(list, "%s%.15g", *list ? " " : "", M[j]);
-    out_comment(o, "masses: %s", list);
+    out_text(o, "masses", list);
     *list = 0;
     for (const char *w = lookup(in, "@models", NULL); *w; w += strspn(w, ", ")) {
         size_t len = strcspn(w, ", ");
         append(list, "%s%.*s", *list ? " " : "", (int)len, w);
         w += len;
     }
-    out_comment(o, "models: %s", list);
-    out_comment(o, "sweep: %s", x);
-    out_comment(o, "family_file: %s", family_file);
+    out_text(o, "models", list);
+    out_text(o, "sweep", x);
+    out_text(o, "family_file", family_file);
     out_result(o, "p10", p10);
     out_result(o, "p20", p20);
-    out_comment(o, "start: %s", p20 > p10 ? "beam" : "mass");
+    out_text(o, "start", p20 > p10 ? "beam" : "mass");
 
     char text[TEXT_LEN] = "";
     append(text, "Of %ld points of %s with a measured beat, PM1's beat period is within %s of %s's at %ld, "

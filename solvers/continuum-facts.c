@@ -84,15 +84,12 @@ static const char *path_of(const char *kind, const char *c, const char *m, const
     return p;
 }
 
-/* "# CASE_MODEL_NAME: TEXT", which datum reads up to a " (": a text
- * holding one is refused, not cut. */
+/* "# CASE_MODEL_NAME: TEXT" (CASE_NAME without a model). */
 static void words(const char *c, const char *m, const char *name, const char *text)
 {
     char key[3 * NAME_LEN];
     snprintf(key, sizeof key, "%s%s%s_%s", c, m ? "_" : "", m ? m : "", name);
-    if (strstr(text, " ("))
-        die_runtime("fact %s would be cut at its ' (': %s", key, text);
-    out_comment(o, "%s: %s", key, text);
+    out_text(o, key, text);
 }
 
 static void number(const char *c, const char *m, const char *name, double x)
@@ -212,16 +209,16 @@ static void verdict(const char *c, const struct list *limits, const struct list 
     else
         SAY("The published $\\sigma$, %g, fits none of these estimates: the nearest, %s, lies %.*f printed "
             "tolerances from it.", pub, nearest, nearest_tolerances < 10 ? 1 : 0, nearest_tolerances);
-    struct list groups[3] = {*near, *far, *open};
+    const struct list *groups[3] = {near, far, open};
     static const char *const how[] = {"within %g%% of its limit", "more than %g%% from its limit",
                                       "undecided against %g%%, the limit's error spanning the margin,"};
     char clauses[3][TEXT_LEN];
     int nclause = 0;
     for (int g = 0; g < 3; g++)
-        if (groups[g].n) {
+        if (groups[g]->n) {
             char h[NAME_LEN];
             snprintf(h, sizeof h, how[g], 100 * near_margin);
-            snprintf(clauses[nclause++], TEXT_LEN, "%s for %s", h, joined(&groups[g]));
+            snprintf(clauses[nclause++], TEXT_LEN, "%s for %s", h, joined(groups[g]));
         }
     if (nclause) {
         char all[TEXT_LEN];
@@ -373,9 +370,9 @@ int main(int argc, char **argv)
     out_result(o, "continuum_agree", agree);
     out_result(o, "continuum_disagree", disagree);
     out_result(o, "continuum_agree_cases", agree_cases);
-    out_comment(o, "continuum_agreeing: %s", agreeing.n ? joined(&agreeing) : "none");
-    out_comment(o, "continuum_disagreeing: %s", against.n ? joined(&against) : "none");
-    out_comment(o, "continuum_second: %s", !disagree && agree_cases >= 2 ? "passes" : "unchecked");
+    out_text(o, "continuum_agreeing", agreeing.n ? joined(&agreeing) : "none");
+    out_text(o, "continuum_disagreeing", against.n ? joined(&against) : "none");
+    out_text(o, "continuum_second", !disagree && agree_cases >= 2 ? "passes" : "unchecked");
     out_close(o);
     free(cases), free(models);
     params_free(p);

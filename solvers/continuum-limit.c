@@ -168,7 +168,7 @@ int main(int argc, char **argv)
     out_result(o, "paper_relative", relative);
     out_result(o, "paper_relative_error", relative_error);
     out_result(o, "near", near);
-    out_comment(o, "paper_near: %s", paper_near);
+    out_text(o, "paper_near", paper_near);
     out_result(o, "certified", all_certified);
     out_columns(o, "N tau sigma change certified");
     for (int i = 0; i < n; i++)

@@ -110,7 +110,7 @@ static void summary(struct out *o, const struct pm1 *s)
         {"p1min", s->p1min},  {"p2max", s->p2max},
         {"p2min", s->p2min},
     };
-    out_comment(o, "solution: %s", kinds[s->kind]);
+    out_text(o, "solution", kinds[s->kind]);
     out_comment(o, "initial value: xi0 = %s", s->starts_at_xi3
                                                    ? "xi3 (energy starts in the beam)"
                                                    : "xi2 (energy starts in the mass)");

@@ -123,13 +123,10 @@ static void number(const char *prefix, const char *name, double x)
     out_result(o, fact_name(prefix, name), x);
 }
 
-/* A text fact, "# NAME: TEXT", which datum reads up to a " (" (where a
- * note would begin): a text holding one is refused, not cut. */
+/* A text fact, "# PREFIX_NAME: TEXT". */
 static void words(const char *prefix, const char *name, const char *text)
 {
-    if (strstr(text, " ("))
-        die_runtime("fact %s would be cut at its ' (': %s", fact_name(prefix, name), text);
-    out_comment(o, "%s: %s", fact_name(prefix, name), text);
+    out_text(o, fact_name(prefix, name), text);
 }
 
 /* ---- the measures ---- */
@@ -809,7 +806,7 @@ static void published_counts(void)
     out_result(o, "sigmas", sigmas);
     out_result(o, "sigmas_agree", sigmas_agree);
     out_result(o, "sigmas_differ", sigmas - sigmas_agree);
-    out_comment(o, "sigmas_differing: %s", *differing ? differing : "none");
+    out_text(o, "sigmas_differing", *differing ? differing : "none");
 }
 
 /* The readings of each case with a published sigma: READING_fits, yes or
@@ -1025,7 +1022,7 @@ static void claims_decide(const char *claims)
         number("claims", names[k], counts[k]);
         number("figures", names[k], figures[k]);
     }
-    out_comment(o, "differing: %s", *differing ? differing : "none");
+    out_text(o, "differing", *differing ? differing : "none");
 }
 
 int main(int argc, char **argv)

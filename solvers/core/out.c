@@ -106,6 +106,13 @@ void out_result(struct out *o, const char *name, double value)
     fprintf(o->fp, "# result %s = %.17g\n", name, value);
 }
 
+void out_text(struct out *o, const char *name, const char *text)
+{
+    if (strstr(text, " ("))
+        die_runtime("text %s would be cut at its ' (': %s", name, text);
+    fprintf(o->fp, "# %s: %s\n", name, text);
+}
+
 void out_columns(struct out *o, const char *names)
 {
     fprintf(o->fp, "%s\n", names);

@@ -24,6 +24,10 @@ void out_comment(struct out *o, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 /* `# result name = value`: a computed scalar a reader can pick up. */
 void out_result(struct out *o, const char *name, double value);
+/* `# name: text`: a computed text (a verdict, a list), which lookup.h's
+ * @name reads up to a " (", where a note would begin: a text holding one
+ * stops the program instead of being cut. */
+void out_text(struct out *o, const char *name, const char *text);
 /* The column line, names separated by blanks. */
 void out_columns(struct out *o, const char *names);
 /* A row; a NaN or infinity stops the program instead of being written. */
