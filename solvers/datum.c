@@ -75,8 +75,6 @@ static char *token(void)
         strtod(pos, &end);
         n = end > pos ? (size_t)(end - pos) : 1;
     }
-    else if (strchr("<>=!", *pos) && pos[0] && pos[1] == '=')
-        n = 2;
     else
         n = *pos != '\0';
     if (n >= sizeof tok)
@@ -124,12 +122,10 @@ static struct value text(const char *s)
     return v;
 }
 
-/* FILE:KEY or FILE:COLUMN:ROW, split in place. */
+/* FILE:KEY or FILE:COLUMN:ROW (it holds a ':'), split in place. */
 static const char *reference(char *ref, const char **key, const char **row)
 {
     char *colon = strchr(ref, ':');
-    if (!colon)
-        die_input("%s'%s' is neither a function nor FILE:KEY", where, ref);
     *colon = '\0';
     *key = colon + 1;
     char *second = strchr(colon + 1, ':');
