@@ -17,12 +17,11 @@ set datafile nocolumnheaders
 native(c) = (datum("data/".c."-numerical.dat", "@model") eq "nm" ? "nm-".datum("data/".c."-numerical.dat", "@modes") : datum("data/".c."-numerical.dat", "@model"))
 match(c, r) = (r eq native(c) ? "data/".c."-match.dat" : "data/".c."-reading-".r."-match.dat")
 model(r) = (strstrt(r, "-") ? r[1:strstrt(r, "-") - 1] : r)
-# "Figures 2-3": the paper's figures that draw the case (its case file)
+# "Figures 2-3" from the paper's figures that draw a case, "fig02 fig03"
+# (its case file's @figures)
 figure_number(f) = int(real(f[4:]))
-figures_of(c) = (words(datum("data/".c."-case.dat", "@figures")) > 1 ? \
-    sprintf("Figures %d-%d", figure_number(word(datum("data/".c."-case.dat", "@figures"), 1)), \
-        figure_number(word(datum("data/".c."-case.dat", "@figures"), words(datum("data/".c."-case.dat", "@figures"))))) : \
-    sprintf("Figure %d", figure_number(datum("data/".c."-case.dat", "@figures"))))
+figures_named(l) = (words(l) > 1 ? sprintf("Figures %d-%d", figure_number(word(l, 1)), figure_number(word(l, words(l)))) \
+    : sprintf("Figure %d", figure_number(l)))
 modes(r) = (strstrt(r, "-") ? real(r[strstrt(r, "-") + 1:]) : 1)
 # the models, in the order the readings first name them
 models = ""
@@ -78,7 +77,7 @@ do for [k = 1 : rows] {
     set lmargin at screen left / width; set rmargin at screen (left + column_width) / width
     set tmargin at screen y1; set bmargin at screen y0
     unset logscale y; set ylabel "{/Symbol s}"; set format y "%g"
-    set label 1 sprintf("(%s) %s", substr("abcdefgh", 2 * k - 1, 2 * k - 1), figures_of(c)) at graph 0, 1 left offset 0, character 0.6 front
+    set label 1 sprintf("(%s) %s", substr("abcdefgh", 2 * k - 1, 2 * k - 1), figures_named(datum("data/".c."-case.dat", "@figures"))) at graph 0, 1 left offset 0, character 0.6 front
     plot p with lines lc rgb "#e07b00" lw 2, natural with lines ls 5, \
          for [m = 1 : words(models)] $points index (m - 1) using 1:2:3:4 with yerrorlines ls style(m) pt point(m)
     # right: the distance from the published sigma, in printed tolerances
