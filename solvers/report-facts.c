@@ -87,7 +87,9 @@
 #include "core/err.h"
 #include "core/lookup.h"
 #include "core/out.h"
+#include "core/perturb.h"
 #include "core/published.h"
+#include "core/roots.h"
 
 static const struct par_use use[] = {
     {"claims", "report/claims.tsv"},
@@ -303,6 +305,88 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
     return (struct outcome){fabs(ours - pub), tol, 0, 1}; /* published_within(), as outcome_word decides it */
 }
 
+/* PM1 exchanges energy as the run does when its largest mass and tip
+ * amplitudes are each within this fraction of the run's. */
+#define SAME_EXCHANGE 0.5
+
+/* The detunings at which PM1 exchanges as the run does, scanned on a
+ * uniform grid of |sigma| < omega_1 / 2 (pm1_solve's range): whether one
+ * of them has the run's beat period, that is whether period matching could
+ * have found an orbit like the run's (the root nearest the matched sigma). */
+enum { EXCHANGE_GRID = 20000 };
+struct like_run {
+    struct pm1_coef coef;
+    double p10, p20, mass, tip, tau;
+};
+
+static double like_run_tau(const struct like_run *r, double sigma)
+{
+    struct pm1 s;
+    if (pm1_solve(&r->coef, sigma, r->p10, r->p20, &s) || !isfinite(s.tau_b))
+        return NAN;
+    double mass = s.p1max, tip = s.p2max * fabs(r->coef.phi1_tip);
+    if (fmax(fabs(mass / r->mass - 1), fabs(tip / r->tip - 1)) > SAME_EXCHANGE)
+        return NAN;
+    return s.tau_b;
+}
+
+static double like_run_minus(double sigma, void *r)
+{
+    const struct like_run *run = r;
+    struct pm1 s;
+    pm1_solve(&run->coef, sigma, run->p10, run->p20, &s);
+    return s.tau_b - run->tau;
+}
+
+static void exchange_period(const char *p, const char *c, double mass_run, double tip_run)
+{
+    const char *numerical = case_file(c, "numerical"), *m = case_file(c, "match");
+    struct like_run r = {.mass = mass_run, .tip = tip_run, .tau = lookup_number(m, "#tau_measured", NULL)};
+    double matched = lookup_number(m, "#sigma", NULL);
+    double se = lookup_number(numerical, "@se", NULL);
+    pm1_coefficients(lookup_number(numerical, "@m", NULL), se, &r.coef);
+    r.p10 = lookup_number(numerical, "@s0", NULL) - se;
+    r.p20 = lookup_number(numerical, "@vt0", NULL) / 2;
+    double top = 0.5 * r.coef.omega1 * (1 - 1e-9), step = 2 * top / EXCHANGE_GRID;
+    double shortest = INFINITY, at = NAN, longest = 0, root = NAN, prev = NAN;
+    for (int j = 0; j <= EXCHANGE_GRID; j++) {
+        double sigma = -top + j * step, tau = like_run_tau(&r, sigma);
+        if (tau < shortest)
+            shortest = tau, at = sigma;
+        longest = fmax(longest, tau);
+        if (isfinite(tau) && isfinite(prev) && (tau > r.tau) != (prev > r.tau)) {
+            double x = bisect_root(like_run_minus, &r, sigma - step, sigma);
+            if (isnan(root) || fabs(x - matched) < fabs(root - matched))
+                root = x;
+        }
+        prev = tau;
+    }
+    char rule[128], text[TEXT_LEN], brief[TEXT_LEN];
+    snprintf(rule, sizeof rule, "with its largest mass and tip amplitudes within a fraction %g of the run's", SAME_EXCHANGE);
+    if (isnan(at))
+    {
+        snprintf(text, sizeof text, "At no detuning does PM1 exchange energy as the run does, %s", rule);
+        snprintf(brief, sizeof brief, "at no detuning does PM1 exchange energy as the run does");
+    }
+    else if (isnan(root) && shortest > r.tau) {
+        number(p, "like_run_shortest", shortest);
+        number(p, "like_run_shortest_sigma", at);
+        snprintf(text, sizeof text, "Where PM1 exchanges energy as the run does, %s, its beat period is never shorter than %.4g, at $\\sigma$ = %+.3g, %.2g%% above the run's %.5g: no detuning gives both the run's period and its exchange", rule, shortest, at, 100 * (shortest / r.tau - 1), r.tau);
+        snprintf(brief, sizeof brief, "no detuning gives PM1 both the run's beat period and its exchange: where it exchanges so, its period is %.2g%% longer at least", 100 * (shortest / r.tau - 1));
+    } else if (isnan(root)) {
+        number(p, "like_run_longest", longest);
+        snprintf(text, sizeof text, "Where PM1 exchanges energy as the run does, %s, its beat period is never longer than %.4g, %.2g%% below the run's %.5g: no detuning gives both the run's period and its exchange", rule, longest, 100 * (1 - longest / r.tau), r.tau);
+        snprintf(brief, sizeof brief, "no detuning gives PM1 both the run's beat period and its exchange: where it exchanges so, its period is %.2g%% shorter at least", 100 * (1 - longest / r.tau));
+    } else {
+        number(p, "like_run_sigma", root);
+        int same = root >= lookup_number(m, "#sigma_low", NULL) && root <= lookup_number(m, "#sigma_high", NULL);
+        snprintf(text, sizeof text, "PM1 exchanges energy as the run does, %s, and has the run's beat period at $\\sigma$ = %.6f, %s", rule, root, same ? "the matched $\\sigma$ itself" : "not the matched $\\sigma$");
+        snprintf(brief, sizeof brief, "PM1 has both the run's beat period and its exchange at $\\sigma$ = %.6f", root);
+    }
+    words(p, "like_run", text);
+    words(p, "like_run_brief", brief);
+}
+
 static struct outcome rule_exchange(const char *p, const char *c, int unused)
 {
     (void)unused; /* the table of rules gives every rule an argument */
@@ -318,8 +402,9 @@ static struct outcome rule_exchange(const char *p, const char *c, int unused)
     number(p, "mass_pm1", mass_pm1);
     number(p, "tip_run", tip_run);
     number(p, "tip_pm1", tip_pm1);
+    exchange_period(p, c, mass_run, tip_run);
     double worst = fmax(fabs(mass_pm1 / mass_run - 1), fabs(tip_pm1 / tip_run - 1));
-    return (struct outcome){worst, 0.5, 0, 1};
+    return (struct outcome){worst, SAME_EXCHANGE, 0, 1};
 }
 
 static struct outcome rule_tip_grows(const char *p, const char *c, int unused)

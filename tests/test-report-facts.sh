@@ -84,7 +84,7 @@ EOT
     printf '# perturb-elliptic (made up)\n# result tau_b = %s\n# result p1min = 0.01\n# result p1max = 0.03\n' \
         "$( [ "$good" = 1 ] && echo 100.01 || echo 150)" > "$d/$c-published-summary.dat"
     printf '# perturb-elliptic (made up)\n# result tau_b = 100\n# result p1min = 0.01\n# result p1max = 0.03\n' > "$d/$c-matched-summary.dat"
-    printf '# galerkin-integrate (made up)\n# model = nm1  (made up)\n# omega = 2.0008  (made up)\n# se = 0.5  (made up)\n# vt0 = 0.00001  (made up)\n# dt_out = 0.02  (made up)\nt s tip\n0 0.5 0.00001\n' > "$d/$c-numerical.dat"
+    printf '# galerkin-integrate (made up)\n# model = nm1  (made up)\n# omega = 2.0008  (made up)\n# m = 1  (made up)\n# se = 0.5  (made up)\n# s0 = 0.53  (made up)\n# vt0 = 0.00001  (made up)\n# dt_out = 0.02  (made up)\nt s tip\n0 0.5 0.00001\n' > "$d/$c-numerical.dat"
     tip=$( [ "$good" = 1 ] && echo 0.01 || echo 0.0001)
     printf '# envelope (made up)\nt s_min s_max tip_min tip_max\n0 0.47 0.53 -%s %s\n1 0.48 0.52 -0.00001 0.00001\n' "$tip" "$tip" > "$d/$c-numerical-envelope.dat"
     pm1=$( [ "$good" = 1 ] && echo "$tip" || echo 0.0000001)
@@ -200,6 +200,46 @@ for want in "reproduced 0.04 0.09" "differs 0.02 0.1" "differs 0.05 0.0001" "dif
     [ "$got" = "$1" ] && pass "report-facts: the exchange with a mass amplitude $2 and a tip amplitude $3 against 0.05 and 0.1 $got" ||
         fail "report-facts: the exchange with $2, $3 against 0.05, 0.1: $got, want $1"
 done
+
+# Whether some detuning gives PM1 both the run's beat period and its
+# exchange, on Figures 16-17's parameters (m = 1, s_e = 0.9, the energy in
+# the mass), checked against perturb-elliptic's own tau_b.  A run that
+# exchanges fully (mass 0.05, tip 0.1) at a period of 373.47: PM1's
+# exchanging orbits beat no faster than about 387, so none; the shortest
+# is PM1's tau_b at its sigma, to rounding, and a minimum (longer 0.002
+# either side).  At a period of 400 one is found, whose tau_b is 400 to the
+# bisection's 1e-9, and it is not the made-up match at -0.1008.  A run that
+# keeps its energy in the mass (tip 1e-5) at 373.47: the orbit PM1 has at
+# the match, which is found as the matched sigma itself.
+mkdir -p "$dir/like/data" "$dir/like/tests"
+case_files "$dir/like/data" x 1
+printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\tprinted\n' > "$dir/like/tests/published.tsv"
+printf '# galerkin-integrate (made up)\n# m = 1  (made up)\n# se = 0.9  (made up)\n# s0 = 0.95  (made up)\n# vt0 = 0.00001  (made up)\n# omega = 3.5  (made up)\nt s tip\n0 0.95 0.00001\n' > "$dir/like/data/x-numerical.dat"
+like() { # TAU TIP: the facts of a run with that period and largest tip
+    printf '# sigma-match (made up)\n# result sigma = -0.10075929\n# result sigma_low = -0.1007634\n# result sigma_high = -0.1007552\n# result tau_measured = %s\n# result dtau_dsigma = 1e5\n# result tau_allowed = 0.04\n# result omega1_onemode = 1.7635424\nbeat t_start t_end period\n1 0 %s %s\n' "$1" "$1" "$1" > "$dir/like/data/x-match.dat"
+    printf '# envelope\nt s_min s_max tip_min tip_max\n1 0.85 0.95 -%s %s\n' "$2" "$2" > "$dir/like/data/x-numerical-envelope.dat"
+    (cd "$dir/like" && "$BIN/report-facts" -q -o facts.dat claims="$OLDPWD/report/case-claims.tsv" cases=case=x count_published=no)
+}
+tau_at() { "$BIN/perturb-elliptic" -q -o "$dir/like/s.dat" run=summary m=1 se=0.9 s0=0.95 vt0=0.00001 sigma="$1" && "$BIN/datum" "$dir/like/s.dat" "#tau_b"; }
+lf() { "$BIN/datum" "$dir/like/facts.dat" "$1"; }
+like 373.47 0.1
+at=$(lf '#case_exchange_like_run_shortest_sigma') short=$(lf '#case_exchange_like_run_shortest')
+lo=$(tau_at "$(awk -v s="$at" 'BEGIN { printf "%.17g", s - 0.002 }')") hi=$(tau_at "$(awk -v s="$at" 'BEGIN { printf "%.17g", s + 0.002 }')")
+lf @case_exchange_like_run | grep -q 'no detuning gives both' &&
+    awk -v a="$short" -v b="$(tau_at "$at")" -v lo="$lo" -v hi="$hi" 'BEGIN { d = a - b; if (d < 0) d = -d
+        exit !(d <= 1e-12 * b && lo > a && hi > a && a > 373.47) }' &&
+    pass "report-facts: no exchanging PM1 orbit beats at 373.47: the shortest, $short at sigma $at, is tau_b there and a minimum ($lo, $hi either side)" ||
+    fail "report-facts: exchange at 373.47: '$(lf @case_exchange_like_run)', shortest $short at $at (tau_b there $(tau_at "$at"), either side $lo, $hi)"
+like 400 0.1
+root=$(lf '#case_exchange_like_run_sigma')
+lf @case_exchange_like_run | grep -q 'not the matched' &&
+    awk -v t="$(tau_at "$root")" 'BEGIN { d = t - 400; if (d < 0) d = -d; exit !(d <= 1e-9 * 400) }' &&
+    pass "report-facts: an exchanging PM1 orbit beats at 400: sigma $root, tau_b there $(tau_at "$root")" ||
+    fail "report-facts: exchange at 400: '$(lf @case_exchange_like_run)', sigma $root, tau_b there $(tau_at "$root")"
+like 373.47 0.00001
+lf @case_exchange_like_run | grep -q 'the matched $\\sigma$ itself' &&
+    pass "report-facts: a run that keeps its energy in the mass is matched by PM1's orbit at the matched sigma $(lf '#case_exchange_like_run_sigma')" ||
+    fail "report-facts: a run without exchange: '$(lf @case_exchange_like_run)'"
 
 # Bad claim tables: each refused with its file and line, no output left.
 cd "$dir/good"
