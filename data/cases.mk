@@ -12,6 +12,15 @@ data/table3-%.dat: params/table3-%.par $(BIN)/fem-frequencies
 data/pm1-%.dat: params/pm1-%.par $(BIN)/perturb-elliptic
 	$(call step,PM1,$(BIN)/perturb-elliptic -q -o $@ $<)
 
+# A sigma sweep carried out to |sigma| = 1.4, just inside omega_1 / 2 for
+# the heaviest mass at s_e = 0.5, the edge of the perturbation analysis:
+# the paper prints no sigma range, so whether the roots meet (Figures 6-7)
+# is judged over all of it, in steps of 0.001.  The masses and initial
+# values are the figure's sweep's.
+WIDE_SWEEP = sweep_min=-1.4 sweep_max=1.4 sweep_points=2801
+data/pm1-%-wide.dat: params/pm1-%.par $(BIN)/perturb-elliptic
+	$(call step,PM1,$(BIN)/perturb-elliptic -q -o $@ $< $(WIDE_SWEEP))
+
 # The registry, and what make reads of it (data/registry.awk): one
 # process as the Makefile is read.  CASE, where given, is a registry
 # case's name or a file anywhere (a path, or NAME.par).

@@ -35,19 +35,26 @@
  *                     13, stands above its neighbours' (the largest value
  *                     within 0.3 omega_1 of each multiple), above 1.
  *   fading_mass, fading_tip  the mass's line at omega or the tip's at
- *                     omega_1 in the case's spectrogram window: the ratio
+ *                     omega_1 in our finer spectrogram window: the ratio
  *                     of its greatest to its least power over the run, at
  *                     least 10, a decade (it fades and returns with the
- *                     beats); our finer window's ratio beside it, and
- *                     the case's window's span in time and in beat
- *                     periods at the run's output step.
- *                     fading_mass_fine, fading_tip_fine decide it in our
- *                     finer window, for a figure whose window the paper
- *                     does not give.
+ *                     beats).  Decided there for every figure: the paper
+ *                     gives its windows in samples and not its output
+ *                     step, so their span in time is unknown where they
+ *                     are printed (Figures 2-5), and lost with Table 4
+ *                     (Figures 14-17).  The case's window's ratio beside
+ *                     it, with its span in time and in beat periods at
+ *                     the run's output step.
  *   coupling_widens   the sigma range where xi3 - xi2 > 1/2 (eq. 33's
  *                     roots: strong coupling) widens at every step of m.
  *   roots_meet        xi3 - xi2 at the sweep's ends, at most 0.01 (one
- *                     hundredth of the roots' range): they come together.
+ *                     hundredth of the roots' range): they come together;
+ *                     beside it, the steps at which they move apart going
+ *                     out from exact tuning and where they first come
+ *                     within 0.01.  The paper prints no sigma range, so
+ *                     Figures 6-7 are judged on sweeps out to nearly
+ *                     omega_1 / 2, the edge of the analysis
+ *                     (data/pm1-sigma-*-wide.dat, data/cases.mk).
  *   p2min_falls       p2min's least value over p20, at most 0.1.
  *   p1max_falls_with_mass  the (s_e, next heavier m) pairs where p1max
  *                     does not fall: none.
@@ -470,47 +477,51 @@ static double line_spread(const char *path, double line)
 
 /* The beats in a spectrogram: the mass's line at omega (arg 0) or the
  * tip's at omega_1 (arg 1) rises and falls over the run by a factor of at
- * least 10 in the case's window, the one its figure draws (the paper's,
- * where it prints one); our finer window's factor beside it
- * (data/CASE-spectrogram-PART-fine.dat), which says whether the beats are
- * in the signal where the case's window averages them out. */
-static struct outcome rule_fading(const char *p, const char *c, int how)
+ * least 10 in our finer window (data/CASE-spectrogram-PART-fine.dat); the
+ * case's window's factor beside it, the one its figure draws first. */
+static struct outcome rule_fading(const char *p, const char *c, int tip)
 {
-    int tip = how & 1, fine_decides = how & 2;
     double omega = lookup_number(case_file(c, "numerical"), "@omega", NULL), line = tip ? omega / 2 : omega;
     const char *fine = case_file(c, tip ? "spectrogram-tip-fine" : "spectrogram-mass-fine");
-    const char *paper = case_file(c, tip ? "spectrogram-tip" : "spectrogram-mass");
+    const char *window = case_file(c, tip ? "spectrogram-tip" : "spectrogram-mass");
+    double dt = lookup_number(case_file(c, "numerical"), "@dt_out", NULL);
+    double tau = lookup_number(case_file(c, "match"), "#tau_measured", NULL);
     double fine_ratio = line_spread(fine, line);
-    number(p, "fine_ratio", fine_ratio);
     number(p, "fine_segments", lookup_number(fine, "@segments", NULL));
-    number(p, "segments", lookup_number(paper, "@segments", NULL));
-    number(p, "segment", lookup_number(paper, "@segment", NULL));
-    double case_ratio = line_spread(paper, line);
-    number(p, "case_ratio", case_ratio);
-    /* the case's window in time and in beat periods, at the run's output
-     * step: a window spanning much of a beat averages its rise and fall */
-    double span = lookup_number(paper, "@segments", NULL) * lookup_number(paper, "@segment", NULL) *
-                  lookup_number(case_file(c, "numerical"), "@dt_out", NULL);
+    number(p, "segments", lookup_number(window, "@segments", NULL));
+    number(p, "segment", lookup_number(window, "@segment", NULL));
+    number(p, "case_ratio", line_spread(window, line));
+    /* each window in time and in beat periods, at the run's output step:
+     * a window spanning much of a beat averages its rise and fall */
+    double span = lookup_number(window, "@segments", NULL) * lookup_number(window, "@segment", NULL) * dt;
+    double fine_span = lookup_number(fine, "@segments", NULL) * lookup_number(fine, "@segment", NULL) * dt;
     number(p, "window_time", span);
-    number(p, "window_beats", span / lookup_number(case_file(c, "match"), "#tau_measured", NULL));
-    return (struct outcome){fine_decides ? fine_ratio : case_ratio, 10, 1, 1};
+    number(p, "window_beats", span / tau);
+    number(p, "fine_window_beats", fine_span / tau);
+    return (struct outcome){fine_ratio, 10, 1, 1};
 }
 
 /* The width of the sigma range where xi3 - xi2 > 1/2, per mass; the gaps at
- * the sweep's two ends over all masses. */
+ * the sweep's two ends over all masses (the roots meet when the largest is
+ * at most ROOTS_MEET); and, walking out from the sigma nearest zero on
+ * each side of each mass, the steps at which the gap grows, and the
+ * largest |sigma| at which it first comes within ROOTS_MEET (NaN where on
+ * some side it never does). */
+#define ROOTS_MEET 0.01
 static struct outcome rule_coupling(const char *p, const char *path, int widens)
 {
     struct sweep s = sweep_blocks(path);
     long n;
     double *x = sweep_numbers(path, "sigma", &n), *x2 = sweep_numbers(path, "xi2", &n),
-           *x3 = sweep_numbers(path, "xi3", &n);
+           *x3 = sweep_numbers(path, "xi3", &n), *w1 = sweep_numbers(path, "omega1", &n);
     double xmin = INFINITY, xmax = -INFINITY;
     for (long i = 0; i < n; i++)
         xmin = fmin(xmin, x[i]), xmax = fmax(xmax, x[i]);
-    double gap_lo = INFINITY, gap_hi = 0, first = 0, last = 0;
-    long narrowing = 0;
+    double gap_lo = INFINITY, gap_hi = 0, first = 0, last = 0, meet = 0, meet_w1 = NAN;
+    long narrowing = 0, apart = 0;
     for (long b = 0; b < s.nblock; b++) {
         double lo = NAN, hi = NAN;
+        long centre = s.start[b];
         for (long i = s.start[b]; i < s.start[b + 1]; i++) {
             double g = x3[i] - x2[i];
             if (g > 0.5) {
@@ -520,6 +531,22 @@ static struct outcome rule_coupling(const char *p, const char *path, int widens)
             }
             if (x[i] == xmin || x[i] == xmax)
                 gap_lo = fmin(gap_lo, g), gap_hi = fmax(gap_hi, g);
+            if (fabs(x[i]) < fabs(x[centre]))
+                centre = i;
+        }
+        for (int dir = -1; dir <= 1; dir += 2) {
+            double met = NAN;
+            for (long i = centre; i >= s.start[b] && i < s.start[b + 1]; i += dir) {
+                double g = x3[i] - x2[i];
+                if (i != centre && g > x3[i - dir] - x2[i - dir])
+                    apart++;
+                if (isnan(met) && g <= ROOTS_MEET)
+                    met = fabs(x[i]);
+            }
+            if (isnan(met) || isnan(meet))
+                meet = NAN;
+            else if (met > meet)
+                meet = met, meet_w1 = w1[centre];
         }
         double width = isnan(lo) ? 0 : hi - lo;
         if (b == 0)
@@ -528,17 +555,24 @@ static struct outcome rule_coupling(const char *p, const char *path, int widens)
             narrowing++;
         last = width;
     }
-    free(x), free(x2), free(x3), free(s.start);
+    free(x), free(x2), free(x3), free(w1), free(s.start);
+    number(p, "gap_least", gap_lo);
+    number(p, "gap_most", gap_hi);
+    number(p, "sweep_end", xmax);
     if (widens) {
         number(p, "width_first", first);
         number(p, "width_last", last);
         number(p, "steps", s.nblock - 1);
         return (struct outcome){narrowing, 0, 0, 1};
     }
-    number(p, "gap_least", gap_lo);
-    number(p, "sweep_end", xmax);
-    return (struct outcome){gap_hi, 0.01, 0, 1};
+    if (!isnan(meet)) {
+        number(p, "meet_sigma", meet);
+        number(p, "meet_omega1_percent", 100 * meet / meet_w1);
+    }
+    number(p, "apart_steps", apart);
+    return (struct outcome){gap_hi, ROOTS_MEET, 0, 1};
 }
+
 
 static struct outcome rule_p2min_falls(const char *p, const char *path, int unused)
 {
@@ -700,8 +734,6 @@ static const struct rule {
     {"even_lines", rule_lines, 0, 1},
     {"fading_mass", rule_fading, 0, 1},
     {"fading_tip", rule_fading, 1, 1},
-    {"fading_mass_fine", rule_fading, 2, 1},
-    {"fading_tip_fine", rule_fading, 3, 1},
     {"odd_lines", rule_lines, 1, 1},
     {"coupling_widens", rule_coupling, 1, 0},
     {"roots_meet", rule_coupling, 0, 0},
@@ -1020,7 +1052,7 @@ static void claims_decide(const char *claims)
     if (t->nrow > CLAIMS_MAX)
         die_input("%s: more than %d claims", claims, CLAIMS_MAX);
     long counts[3] = {0}; /* reproduced, differs, not checked */
-    char differing[TEXT_LEN] = "";
+    char differing[TEXT_LEN] = "", others[TEXT_LEN] = "";
     for (long r = 0; r < t->nrow; r++) {
         char **row = t->rows[r], block[NAME_LEN], prefix[2 * NAME_LEN];
         snprintf(lookup_where, sizeof lookup_where, "%s:%ld: ", claims, r + 2);
@@ -1052,6 +1084,14 @@ static void claims_decide(const char *claims)
         }
         int k = !res.checked ? 2 : word[0] == 'd';
         counts[k]++;
+        /* the differing claims besides sigma and the exchange at it, which
+         * the abstract explains case by case */
+        if (k == 1 && strcmp(row[rule_col], "sigma") != 0 && strcmp(row[rule_col], "exchange") != 0) {
+            char where[NAME_LEN], claim[TEXT_LEN];
+            figure_numbers(row[figures_col], where, sizeof where);
+            snprintf(claim, sizeof claim, "%s in %s", row[subject_col], where);
+            append(others, "; ", claim);
+        }
         char text[TEXT_LEN];
         snprintf(text, sizeof text, "%s %s", row[subject_col], word);
         char copy[TEXT_LEN];
@@ -1108,6 +1148,9 @@ static void claims_decide(const char *claims)
         number("figures", names[k], figures[k]);
     }
     out_text(o, "differing", *differing ? differing : "none");
+    char sentence[TEXT_LEN + 64];
+    snprintf(sentence, sizeof sentence, *others ? "The other claims that differ: %s." : "No other claim differs.%s", others);
+    out_text(o, "differing_others", sentence);
 }
 
 int main(int argc, char **argv)

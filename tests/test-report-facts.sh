@@ -31,7 +31,7 @@ sweep() {
         print "# p10 = 0.03  (made up)"
         print "# p20 = 0.05  (made up)"
         if (kind ~ /^sigma/) {
-            print "m sigma xi2 xi3 tau_b"
+            print "m sigma omega1 xi2 xi3 tau_b"
             for (b = 1; b <= 2; b++) for (i = -4; i <= 4; i++) {
                 x = i / 40; half = good ? b : 3 - b
                 gap = (i >= -half && i <= half) ? 0.9 : (i == -4 || i == 4 ? (good ? 0 : 0.9) : 0.2)
@@ -39,7 +39,7 @@ sweep() {
                 # together (bad)
                 peak = good ? 1 + b : 5 - b
                 tau = (kind == "sigma-beam" && good) ? 100 - i * i : 100 - (i * i - peak * peak) ^ 2
-                printf "%g %.17g %g %.17g %.17g\n", b / 10, x, 0.05, 0.05 + gap, tau
+                printf "%g %.17g 2 %g %.17g %.17g\n", b / 10, x, 0.05, 0.05 + gap, tau
             }
         } else {
             print "m se p1max p1min p2min tau_b"
@@ -117,6 +117,8 @@ world() { # DIR GOOD
     mkdir -p "$1/data" "$1/tests"
     sweep "$1/data/pm1-sigma-beam.dat" sigma-beam "$2"
     sweep "$1/data/pm1-sigma-mass.dat" sigma-mass "$2"
+    sweep "$1/data/pm1-sigma-beam-wide.dat" sigma-beam "$2"
+    sweep "$1/data/pm1-sigma-mass-wide.dat" sigma-mass "$2"
     sweep "$1/data/pm1-se-beam.dat" se "$2"
     sweep "$1/data/pm1-se-mass.dat" se "$2"
     for c in $(echo "$cases" | tr ' ' '\n' | sed 's/.*=//' | sort -u); do case_files "$1/data" "$c" "$2"; done
@@ -184,6 +186,14 @@ done > "$dir/edge.out"
 [ "$(paste -sd ' ' "$dir/edge.out")" = "-0.00084 reproduced -0.00086 differs" ] &&
     pass "report-facts: sigma within its tolerance agrees, beyond it differs" ||
     fail "report-facts: either side of the tolerance: $(paste -sd ' ' "$dir/edge.out")"
+
+# Going out from exact tuning, the good world's roots come together at
+# every step and meet at the sweep's ends, |sigma| = 0.1; the bad world's
+# part again at the last step, on each side of each of the two masses.
+meet() { "$BIN/datum" "$dir/$1/facts.dat" "#fig06_meet_$2" 2>/dev/null || echo none; }
+[ "$(meet good apart_steps)" = 0 ] && awk -v m="$(meet good meet_sigma)" 'BEGIN { exit !(m == 0.1) }' && [ "$(meet bad apart_steps)" = 4 ] && [ "$(meet bad meet_sigma)" = none ] &&
+    pass "report-facts: the roots come together at every step and meet at 0.1 (good), part at 4 steps and never meet (bad)" ||
+    fail "report-facts: the roots' steps apart $(meet good apart_steps), $(meet bad apart_steps); where they meet $(meet good meet_sigma), $(meet bad meet_sigma)"
 
 # The energy exchange at the matched sigma, which a case's page warns on:
 # PM1 within half of the run's largest mass (0.05) and tip (0.1)
