@@ -18,19 +18,14 @@ git diff --quiet HEAD -- 2>/dev/null || commit="$commit (with uncommitted change
 programs=$(for f in data/*.dat; do head -n 1 "$f"; done | sed -n 's/^# \([^ ]*\) \(sources:[0-9a-f]*\)$/`\1` \2/p' |
     sort -u | paste -sd ',' | sed 's/,/, /g')
 body() { tail -n +2 "$1" | sed 's/^## /### /'; }  # a table file without its title
-us=$(printf '\037') # a field separator that, unlike a tab, keeps empty fields
-rows() { tail -n +2 "$1" | tr '\t' "$us"; }
+# rows TABLE: its row numbers; cell TABLE COLUMN ROW: a cell, by name.
+rows() { seq 1 "$(($(wc -l < "$1") - 1))"; }
+cell() { value "$1" "$2" "$3"; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # first_figure_of CASE: the first figure that draws it.
 first_figure_of() { for fc in $FIGURE_CASES; do [ "${fc#*=}" != "$1" ] || echo "${fc%%=*}"; done | head -n 1; }
 figure_number() { echo "$1" | sed 's/fig0*//'; }
-kind_words() {
-    case $1 in
-    slip) echo "a slip of the paper";; solver) echo "a property of the solver";;
-    model) echo "a disagreement of the model";; *) echo "$1";;
-    esac
-}
 
 # The abstract first: pandoc sets it under the title, before the contents.
 echo "---"
@@ -53,7 +48,8 @@ echo
 fill report/text/glance.md
 echo
 echo "::: gallery"
-rows report/figures.tsv | while IFS=$us read -r fig inputs caption; do
+for r in $(rows report/figures.tsv); do
+    fig=$(cell report/figures.tsv figure "$r")
     n=$(figure_number "$fig")
     echo "::: card"
     echo "[![Figure $n](../figures/$fig.png)](#figure-$n)"
@@ -94,7 +90,9 @@ for c in $CASES; do echo "[$c](cases/$c.html)"; done | paste -sd ',' | sed 's/,/
 # case-claims.md), listed under the first where its template's marker
 # asks for them, and pointed to from the second's.
 previous_case=
-rows report/figures.tsv | while IFS=$us read -r fig inputs caption; do
+for r in $(rows report/figures.tsv); do
+    fig=$(cell report/figures.tsv figure "$r")
+    inputs=$(cell report/figures.tsv data "$r") caption=$(cell report/figures.tsv caption "$r")
     n=$(figure_number "$fig")
     case=$(case_of_figure "$fig")
     echo
@@ -148,13 +146,15 @@ done
 
 echo
 echo "## Discrepancies"
-for k in slip solver model; do
+for k in $(value "$F" @kinds); do
+    [ "$(value "$F" "#published_differ_$k")" -gt 0 ] || continue
     echo
-    echo "### Differences that are $(kind_words $k)"
-    rows tests/published.tsv | while IFS=$us read -r id source quantity published digits tol status file column row reason kind printed documented class; do
-        [ "$kind" = "$k" ] || continue
-        printf '%s\n' "$reason" > "$work/reason.md"
-        printf '%s\n' "$quantity" > "$work/quantity.md"
+    echo "### Differences that are $(value "$F" "@kind_$k")"
+    for r in $(rows tests/published.tsv); do
+        [ "$(cell tests/published.tsv kind "$r")" = "$k" ] || continue
+        id=$(cell tests/published.tsv id "$r") source=$(cell tests/published.tsv source "$r")
+        cell tests/published.tsv reason "$r" > "$work/reason.md"
+        cell tests/published.tsv quantity "$r" > "$work/quantity.md"
         quantity=$(fill "$work/quantity.md")
         reason=$(fill "$work/reason.md")
         echo

@@ -279,39 +279,6 @@ static double natural_detuning(const char *c)
            2 * lookup_number(case_file(c, "match"), "#omega1_onemode", NULL);
 }
 
-static struct outcome rule_sigma(const char *p, const char *c, int unused)
-{
-    (void)unused; /* the table of rules gives every rule an argument */
-    const char *m = case_file(c, "match");
-    double ours = lookup_number(m, "#sigma", NULL), pub, tol;
-    number(p, "ours", ours);
-    double natural = natural_detuning(c);
-    number(p, "natural", natural);
-    long n;
-    double *period = lookup_numbers(m, "period", &n), lo = INFINITY, hi = -INFINITY;
-    for (long i = 0; i < n; i++)
-        lo = fmin(lo, period[i]), hi = fmax(hi, period[i]);
-    free(period);
-    number(p, "beats_spread", hi - lo);
-    if (fabs(natural) > 1e-3 * fabs(ours))
-        number(p, "natural_percent", 100 * fabs(ours / natural - 1));
-    if (!published_sigma(c, &pub, &tol))
-        return (struct outcome){0};
-    number(p, "published", pub);
-    number(p, "ratio", ours / pub);
-    /* what the published sigma means for the beat period: PM1's tau_b
-     * there against the run's, the same test as sigma's, seen as periods */
-    double tau = lookup_number(m, "#tau_measured", NULL);
-    double tau_pub = lookup_number(case_file(c, "published-summary"), "#tau_b", NULL);
-    double allowed = fabs(lookup_number(m, "#dtau_dsigma", NULL)) * tol + lookup_number(m, "#tau_allowed", NULL);
-    number(p, "tau_published", tau_pub);
-    number(p, "tau_measured", tau);
-    number(p, "period_percent", 100 * (tau_pub / tau - 1));
-    number(p, "period_allowed_percent", 100 * allowed / tau);
-    words(p, "published_vs_natural", published_within(natural, pub, tol) ? "equals" : "differs from");
-    return (struct outcome){fabs(ours - pub), tol, 0, 1}; /* published_within(), as outcome_word decides it */
-}
-
 /* PM1 exchanges energy as the run does when its largest mass and tip
  * amplitudes are each within this fraction of the run's. */
 #define SAME_EXCHANGE 0.5
@@ -325,6 +292,17 @@ struct like_run {
     struct pm1_coef coef;
     double p10, p20, mass, tip, tau;
 };
+
+/* PM1 of a case: its coefficients and initial amplitudes (eq. 19) from
+ * the run's parameters. */
+static void case_pm1(const char *c, struct like_run *r)
+{
+    const char *numerical = case_file(c, "numerical");
+    double se = lookup_number(numerical, "@se", NULL);
+    pm1_coefficients(lookup_number(numerical, "@m", NULL), se, &r->coef);
+    r->p10 = lookup_number(numerical, "@s0", NULL) - se;
+    r->p20 = lookup_number(numerical, "@vt0", NULL) / 2;
+}
 
 static double like_run_tau(const struct like_run *r, double sigma)
 {
@@ -345,15 +323,55 @@ static double like_run_minus(double sigma, void *r)
     return s.tau_b - run->tau;
 }
 
+static struct outcome rule_sigma(const char *p, const char *c, int unused)
+{
+    (void)unused; /* the table of rules gives every rule an argument */
+    const char *m = case_file(c, "match");
+    double ours = lookup_number(m, "#sigma", NULL), pub, tol;
+    number(p, "ours", ours);
+    double natural = natural_detuning(c);
+    number(p, "natural", natural);
+    long n;
+    double *period = lookup_numbers(m, "period", &n), lo = INFINITY, hi = -INFINITY;
+    for (long i = 0; i < n; i++)
+        lo = fmin(lo, period[i]), hi = fmax(hi, period[i]);
+    free(period);
+    number(p, "beats_spread", hi - lo);
+    if (fabs(natural) > 1e-3 * fabs(ours))
+        number(p, "natural_percent", 100 * fabs(ours / natural - 1));
+    /* PM1 at the run's own detuning: what the match has to move */
+    struct like_run r;
+    case_pm1(c, &r);
+    struct pm1 at_natural;
+    const char *why = pm1_solve(&r.coef, natural, r.p10, r.p20, &at_natural);
+    if (why)
+        die_input("%sPM1 at the natural detuning %g: %s", lookup_where, natural, why);
+    double tau_run = lookup_number(m, "#tau_measured", NULL);
+    number(p, "natural_tau", at_natural.tau_b);
+    number(p, "natural_period_percent", 100 * (at_natural.tau_b / tau_run - 1));
+    if (!published_sigma(c, &pub, &tol))
+        return (struct outcome){0};
+    number(p, "published", pub);
+    number(p, "ratio", ours / pub);
+    /* what the published sigma means for the beat period: PM1's tau_b
+     * there against the run's, the same test as sigma's, seen as periods */
+    double tau = lookup_number(m, "#tau_measured", NULL);
+    double tau_pub = lookup_number(case_file(c, "published-summary"), "#tau_b", NULL);
+    double allowed = fabs(lookup_number(m, "#dtau_dsigma", NULL)) * tol + lookup_number(m, "#tau_allowed", NULL);
+    number(p, "tau_published", tau_pub);
+    number(p, "tau_measured", tau);
+    number(p, "period_percent", 100 * (tau_pub / tau - 1));
+    number(p, "period_allowed_percent", 100 * allowed / tau);
+    words(p, "published_vs_natural", published_within(natural, pub, tol) ? "equals" : "differs from");
+    return (struct outcome){fabs(ours - pub), tol, 0, 1}; /* published_within(), as outcome_word decides it */
+}
+
 static void exchange_period(const char *p, const char *c, double mass_run, double tip_run)
 {
-    const char *numerical = case_file(c, "numerical"), *m = case_file(c, "match");
+    const char *m = case_file(c, "match");
     struct like_run r = {.mass = mass_run, .tip = tip_run, .tau = lookup_number(m, "#tau_measured", NULL)};
     double matched = lookup_number(m, "#sigma", NULL);
-    double se = lookup_number(numerical, "@se", NULL);
-    pm1_coefficients(lookup_number(numerical, "@m", NULL), se, &r.coef);
-    r.p10 = lookup_number(numerical, "@s0", NULL) - se;
-    r.p20 = lookup_number(numerical, "@vt0", NULL) / 2;
+    case_pm1(c, &r);
     double top = 0.5 * r.coef.omega1 * (1 - 1e-9), step = 2 * top / EXCHANGE_GRID;
     double shortest = INFINITY, at = NAN, longest = 0, root = NAN, prev = NAN;
     for (int j = 0; j <= EXCHANGE_GRID; j++) {
@@ -855,6 +873,17 @@ static const char *documented(double difference, const char *doc)
     return fabs(difference - d) <= half ? "documented" : "undocumented";
 }
 
+/* The kinds' names, "slip solver ...": the list the report and
+ * tests/check-published.sh go through. */
+static const char *kind_names(void)
+{
+    static char names[TEXT_LEN] = "";
+    if (!*names)
+        for (int k = 0; k < PUBLISHED_KINDS; k++)
+            append(names, " ", published_kinds[k].name);
+    return names;
+}
+
 static void published_counts(void)
 {
     const struct lookup_file *f = lookup_file(published_table);
@@ -864,8 +893,7 @@ static void published_counts(void)
     long linear_corrected = 0;
     static const char *const classes[] = {"linear", "dynamic", "solver"};
     long class_rows[3] = {0}, class_agree[3] = {0};
-    static const char *const kinds[] = {"slip", "solver", "model"};
-    long agree = 0, sigmas = 0, sigmas_agree = 0, by_kind[3] = {0};
+    long agree = 0, sigmas = 0, sigmas_agree = 0, by_kind[PUBLISHED_KINDS] = {0};
     char differing[TEXT_LEN] = "";
     for (long r = 0; r < f->nrow; r++) {
         char row[32];
@@ -905,14 +933,23 @@ static void published_counts(void)
                 append(differing, ", ", numbers + strcspn(numbers, " ") + 1);
             }
         }
-        for (int k = 0; k < 3; k++)
-            by_kind[k] += !same && strcmp(f->rows[r][kc], kinds[k]) == 0;
+        int kind = -1;
+        for (int k = 0; k < PUBLISHED_KINDS; k++)
+            if (strcmp(f->rows[r][kc], published_kinds[k].name) == 0)
+                kind = k;
+        if (kind < 0 && strcmp(f->rows[r][kc], "reproduced") != 0)
+            die_input("%s:%ld: kind '%s' is none of reproduced, %s", published_table, r + 2, f->rows[r][kc], kind_names());
+        if (kind >= 0)
+            by_kind[kind] += !same;
     }
     out_result(o, "published_rows", f->nrow);
     out_result(o, "published_agree", agree);
     out_result(o, "published_differ", f->nrow - agree);
-    for (int k = 0; k < 3; k++)
-        number("published_differ", kinds[k], by_kind[k]);
+    for (int k = 0; k < PUBLISHED_KINDS; k++) {
+        number("published_differ", published_kinds[k].name, by_kind[k]);
+        words("kind", published_kinds[k].name, published_kinds[k].words);
+    }
+    out_text(o, "kinds", kind_names());
     for (int k = 0; k < 3; k++) {
         char prefix[NAME_LEN];
         snprintf(prefix, sizeof prefix, "published_%s", classes[k]);

@@ -3,11 +3,11 @@
 # precision printed in the paper.  A "reproduced" row must agree within its
 # tolerance.  A "differs" row must differ by the difference it documents
 # (its `documented` column, ours minus published, at the digits written
-# there: within half a unit of its last digit), of a kind that says why (a
-# slip of the paper, a property of the solver, a disagreement of the
-# model), with a reason whose {{ }} values bin/datum can fill: if it now
-# agrees, or differs by another amount, its reason is stale and the row
-# must be revisited.  Whether a row agrees, and whether its difference is
+# there: within half a unit of its last digit), of a kind that says why
+# (the kinds and their words are solvers/core/published.c's), with a
+# reason whose {{ }} values bin/datum can fill: if it now agrees, or
+# differs by another amount, its reason is stale and the row must be
+# revisited.  Whether a row agrees, and whether its difference is
 # the documented one, is decided by bin/report-facts (claims=none: the
 # published rows alone), the rule the report states; this script compares
 # those decisions with the row's status.  Prints one PASS/FAIL line a row.
@@ -30,8 +30,7 @@ if [ $mode = table ]; then
     # the status beside the id, so that a narrow screen shows both
     echo "| id | status | published | ours | difference | tolerance | source | quantity |"
     echo "|---|---|---|---|---|---|---|---|"
-    words() { case $1 in slip) echo "differs: a slip of the paper";; solver) echo "differs: a property of the solver";;
-              model) echo "differs: a disagreement of the model";; *) echo "$1";; esac; }
+    words() { [ "$1" = reproduced ] && echo "$1" || echo "differs: $(fact "@kind_$1")"; }
 fi
 r=0 rows=$(fact '#published_rows')
 while [ "$r" -lt "$rows" ]; do
@@ -46,8 +45,9 @@ while [ "$r" -lt "$rows" ]; do
         continue
     fi
     case "$status:$kind" in
-    reproduced:reproduced|differs:slip|differs:solver|differs:model) ;;
-    *) echo "FAIL $id: status '$status' with kind '$kind' (a difference is a slip, solver or model)";;
+    reproduced:reproduced) ;;
+    differs:*) case " $(fact @kinds) " in *" $kind "*) ;; *) echo "FAIL $id: kind '$kind' is none of $(fact @kinds)";; esac;;
+    *) echo "FAIL $id: status '$status' with kind '$kind' (a difference is one of $(fact @kinds))";;
     esac
     if [ "$status" = differs ]; then
         cell reason > "$reason"

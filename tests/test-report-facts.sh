@@ -172,6 +172,13 @@ done
     pass "report-facts: published values counted as agreeing in the good world and as differing, by kind, in the bad" ||
     fail "report-facts: the published counts are wrong"
 
+# A difference of a kind the core does not list is refused, with its row.
+mkdir -p "$dir/kind/data"
+printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\tprinted\nx\t1\t0.5\tdata/k.dat\t#v\t-\tmistake\tlinear\t1\t\t\n' > "$dir/kind/published.tsv"
+printf '# made up\n# result v = 3\n' > "$dir/kind/data/k.dat"
+(cd "$dir/kind" && refuses "report-facts refuses a row whose kind is not listed" "published.tsv:2: kind 'mistake' is none of reproduced, slip solver model method unexplained" \
+    report-facts -q -o "$dir/kind/out" claims=none published=published.tsv)
+
 # Either side of a threshold: sigma 0.8 of the tolerance from the
 # published agrees, 1.2 of it differs.
 mkdir -p "$dir/edge/data" "$dir/edge/tests"

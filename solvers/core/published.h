@@ -10,4 +10,11 @@
 int published_find(const char *table, const char *file, const char *column, double *value, double *tolerance);
 /* Whether x agrees with a published value: within its printed tolerance. */
 int published_within(double x, double value, double tolerance);
+/* The kinds of difference a differing row gives (its `kind`; a row that
+ * agrees gives "reproduced"), in the order the report lists them, each
+ * with the words the report says it in. */
+enum { PUBLISHED_KINDS = 5 };
+extern const struct published_kind {
+    const char *name, *words;
+} published_kinds[PUBLISHED_KINDS];
 #endif
