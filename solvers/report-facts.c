@@ -859,6 +859,19 @@ static const char *case_of(const char *figure)
  * published, as written there): within half a unit of its last digit, in
  * its mantissa's decimals and its exponent; "none" where it documents
  * none. */
+/* "Figures 2-3": the figures that draw case c, or "" for none. */
+static void case_figures(const char *c, char *out, size_t n)
+{
+    char block[TEXT_LEN] = "";
+    for (int i = 0; i < ncase; i++)
+        if (strcmp(case_name[i], c) == 0)
+            append(block, " ", case_figure[i]);
+    if (*block)
+        figure_numbers(block, out, n);
+    else
+        *out = 0;
+}
+
 static const char *documented(double difference, const char *doc)
 {
     if (!*doc)
@@ -967,8 +980,81 @@ static void published_counts(void)
  * no, for the case's run (CASE_fits), each reading (data/CASE-reading-R-
  * match.dat: CASE-reading-R_fits) and the natural detuning
  * (CASE_natural_fits), and CASE_fitting, the list of those that fit. */
+/* Which cases each reading fits, across the cases: a reading (the run's
+ * model, MODEL-N, or the natural detuning) and the cases it fits, one bit
+ * each. */
+enum { KEYS_MAX = 256, FIT_CASES_MAX = 63 /* the bits of fit_cases, less one */ };
+static char fit_key[KEYS_MAX][NAME_LEN];
+static unsigned long fit_cases[KEYS_MAX];
+static int nkeys;
+
+static void fits_across(const char *key, int case_bit, int fits)
+{
+    int k = 0;
+    while (k < nkeys && strcmp(fit_key[k], key) != 0)
+        k++;
+    if (k == nkeys) {
+        if (nkeys == KEYS_MAX || strlen(key) >= NAME_LEN)
+            die_input("more than %d readings, or a name too long", KEYS_MAX);
+        snprintf(fit_key[nkeys++], NAME_LEN, "%s", key);
+    }
+    if (fits)
+        fit_cases[k] |= 1ul << case_bit;
+}
+
+/* "No one reading fits the published sigma of every case: `a`, `b` fit
+ * Figures 2-3; the natural detuning Figures 16-17", or the readings that
+ * fit them all. */
+static void readings_across(const char *const cases_seen[], int ncases)
+{
+    char all[TEXT_LEN] = "", groups[TEXT_LEN] = "";
+    unsigned long every = ncases ? (1ul << ncases) - 1 : 0, done = 0;
+    for (int k = 0; k < nkeys; k++)
+        if (fit_cases[k] == every && every)
+            append(all, ", ", fit_key[k]);
+    for (int k = 0; k < nkeys && !*all; k++) {
+        unsigned long mask = fit_cases[k];
+        if (!mask || (done & mask) == mask)
+            continue;
+        char names[TEXT_LEN] = "", figures[TEXT_LEN] = "";
+        for (int j = k; j < nkeys; j++)
+            if (fit_cases[j] == mask)
+                append(names, ", ", fit_key[j]);
+        for (int c = 0; c < ncases; c++)
+            if (mask & (1ul << c)) {
+                char numbers[2 * NAME_LEN];
+                case_figures(cases_seen[c], numbers, sizeof numbers);
+                append(figures, " and ", numbers);
+            }
+        char group[2 * TEXT_LEN];
+        snprintf(group, sizeof group, "%s %s %s", names, strchr(names, ',') ? "fit" : "fits", figures);
+        append(groups, "; ", group);
+        done |= mask;
+    }
+    char unfitted[TEXT_LEN] = "";
+    for (int c = 0; c < ncases && !*all; c++)
+        if (!(done & (1ul << c))) {
+            char numbers[2 * NAME_LEN];
+            case_figures(cases_seen[c], numbers, sizeof numbers);
+            append(unfitted, " and ", numbers);
+        }
+    if (*unfitted) {
+        char none[2 * TEXT_LEN];
+        snprintf(none, sizeof none, "none fits %s", unfitted);
+        append(groups, "; ", none);
+    }
+    char text[3 * TEXT_LEN];
+    if (*all)
+        snprintf(text, sizeof text, "%s %s the published $\\sigma$ of every case.", all, strchr(all, ',') ? "fit" : "fits");
+    else
+        snprintf(text, sizeof text, "No one reading fits the published $\\sigma$ of every case: %s.", *groups ? groups : "none fits any");
+    out_text(o, "readings_across", text);
+}
+
 static void readings(const char *matches)
 {
+    const char *published_case[CASES_MAX];
+    int npublished = 0;
     for (int k = 0; k < ncase; k++) {
         const char *c = case_name[k];
         double pub, tol;
@@ -981,13 +1067,19 @@ static void readings(const char *matches)
         long largest = 0; /* the readings' largest mode count, MODEL-N */
         const char *run = case_file(c, "numerical");
         const char *model = lookup(run, "@model", NULL);
+        char key[NAME_LEN];
         if (strcmp(model, "nm") == 0)
-            snprintf(name, sizeof name, "`nm-%s`, the figures' run", lookup(run, "@modes", NULL));
+            snprintf(key, sizeof key, "`nm-%s`", lookup(run, "@modes", NULL));
         else
-            snprintf(name, sizeof name, "`%s`, the figures' run", model);
+            snprintf(key, sizeof key, "`%s`", model);
+        snprintf(name, sizeof name, "%s, the figures' run", key);
         int fits = published_within(lookup_number(case_file(c, "match"), "#sigma", NULL), pub, tol);
         if (fits)
             append(fitting, "; ", name);
+        if (npublished == FIT_CASES_MAX)
+            die_input("more than %d cases with a published sigma", FIT_CASES_MAX);
+        published_case[npublished] = c;
+        fits_across(key, npublished, fits);
         words(c, "fits", fits ? "yes" : "no");
         if (snprintf(prefix, sizeof prefix, "data/%s-reading-", c) >= (int)sizeof prefix)
             die_input("case name '%s' too long", c);
@@ -1017,8 +1109,9 @@ static void readings(const char *matches)
             fits = published_within(lookup_number(m, "#sigma", NULL), pub, tol);
             snprintf(name, sizeof name, "%.*s", (int)(nm - ns - strlen("data/")), m + strlen("data/"));
             words(name, "fits", fits ? "yes" : "no");
+            snprintf(name, sizeof name, "`%.*s`", (int)(nm - ns - np), m + np);
+            fits_across(name, npublished, fits);
             if (fits) {
-                snprintf(name, sizeof name, "`%.*s`", (int)(nm - ns - np), m + np);
                 append(fitting, "; ", name);
                 if (modes[i] == largest)
                     append(fitting_largest, "; ", name);
@@ -1028,6 +1121,7 @@ static void readings(const char *matches)
         double natural = natural_detuning(c);
         number(c, "natural", natural);
         fits = published_within(natural, pub, tol);
+        fits_across("the natural detuning", npublished++, fits);
         words(c, "natural_fits", fits ? "yes" : "no");
         if (fits)
             append(fitting, "; ", "the natural detuning");
@@ -1035,6 +1129,7 @@ static void readings(const char *matches)
         number(c, "largest_modes", largest);
         words(c, "fitting_largest", *fitting_largest ? fitting_largest : "none of them");
     }
+    readings_across(published_case, npublished);
 }
 
 /* Table 3: |FEM - exact| of each frequency of each file (STEM_gap_N, the

@@ -172,6 +172,36 @@ done
     pass "report-facts: published values counted as agreeing in the good world and as differing, by kind, in the bad" ||
     fail "report-facts: the published counts are wrong"
 
+# The candidate readings: which fit each case's published sigma, and
+# whether one fits every case.  Case a (Figures 90-91, published -0.0008):
+# its run, nm1, and the reading lagrangian-4 fit, arclength-4 does not, nor
+# its natural detuning 0.  Case b (Figures 92-93, published -0.0097): only
+# its natural detuning, omega - 2 omega_1 = -0.0097, fits.  Then b's
+# lagrangian-4 moved onto its published value: that reading fits both.
+mkdir -p "$dir/read/data"
+readings_world() { # B_LAGRANGIAN: case b's lagrangian-4 sigma
+    cd "$dir/read" || return
+    printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\tprinted\na\t-0.0008\t0.00005\tdata/a-match.dat\t#sigma\t-\tmodel\tdynamic\t4\t\t\nb\t-0.0097\t0.00005\tdata/b-match.dat\t#sigma\t-\tmodel\tdynamic\t4\t\t\n' > published.tsv
+    m() { printf '# sigma-match (made up)\n# result sigma = %s\n# result omega1_onemode = 1\nbeat period\n1 100\n' "$2" > "data/$1-match.dat"; }
+    m a -0.0008; m a-reading-lagrangian-4 -0.0008; m a-reading-arclength-4 -0.01
+    m b -0.1; m b-reading-lagrangian-4 "$1"; m b-reading-arclength-4 -0.1
+    printf '# galerkin-integrate (made up)\n# model = nm1  (made up)\n# omega = 2  (made up)\nt s tip\n0 0 0\n' > data/a-numerical.dat
+    printf '# galerkin-integrate (made up)\n# model = nm  (made up)\n# modes = 4  (made up)\n# omega = 1.9903  (made up)\nt s tip\n0 0 0\n' > data/b-numerical.dat
+    "$BIN/report-facts" -q -o facts.dat claims=none count_published=no published=published.tsv cases='fig90=a fig91=a fig92=b fig93=b' \
+        reading_matches="$(ls data/*-reading-*-match.dat | paste -sd ' ')"
+    cd "$OLDPWD" || return
+}
+rd() { "$BIN/datum" "$dir/read/facts.dat" "$1"; }
+readings_world -0.1
+[ "$(rd @a_fitting)" = "\`nm1\`, the figures' run; \`lagrangian-4\`" ] && [ "$(rd @b_fitting)" = "the natural detuning" ] &&
+    [ "$(rd @readings_across)" = "No one reading fits the published \$\\sigma\$ of every case: \`nm1\`, \`lagrangian-4\` fit Figures 90-91; the natural detuning fits Figures 92-93." ] &&
+    pass "report-facts: the readings that fit each case, and none that fits both" ||
+    fail "report-facts: readings: a '$(rd @a_fitting)', b '$(rd @b_fitting)', across '$(rd @readings_across)'"
+readings_world -0.00972
+[ "$(rd @readings_across)" = "\`lagrangian-4\` fits the published \$\\sigma\$ of every case." ] &&
+    pass "report-facts: a reading that fits every case is named" ||
+    fail "report-facts: readings across, one fitting both: '$(rd @readings_across)'"
+
 # A difference of a kind the core does not list is refused, with its row.
 mkdir -p "$dir/kind/data"
 printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\tprinted\nx\t1\t0.5\tdata/k.dat\t#v\t-\tmistake\tlinear\t1\t\t\n' > "$dir/kind/published.tsv"
