@@ -92,7 +92,7 @@ if [ "$(value "$m" '#beyond_separatrix')" = 1 ]; then
     echo
     printf '**Warning: the match lies beyond a separatrix** (`sigma-match`'"'"'s verdict): at sigma = %.6g, between 0 and the matched sigma,\n' \
         "$(value "$m" '#separatrix_sigma')"
-    echo "the perturbation solution's beat period is infinite (m1 = 0 in eq. 39): the matched orbit lies past that orbit," \
+    echo "the perturbation solution's beat period is infinite: the matched orbit lies past that orbit," \
          "on the far side from zero detuning, $(printf '%.2g' "$(value "$m" '#separatrix_percent')")% of" \
          "the way to the match. Its beat period is still the one the run has; what changes past the separatrix is the kind" \
          "of exchange, which the figures show."

@@ -108,10 +108,36 @@ static double complement(double sigma)
  * small all along the branch: about 2e-8 for a start in the mass with
  * p20 = 5e-6, with no zero.) */
 #define SEPARATRIX_DROP 1e-6
+/* With the energy in the mass, the separatrix may lie where the root xi1
+ * rises through xi2 ~ 0 within a sliver of sigma far narrower than the
+ * grid: there m1 is near 1 at the grid points either side (no minimum),
+ * but tau_b's prefactor, 1 / sqrt(xi3 - xi1), diverges.  A maximum of
+ * tau_b that refining takes above this many times its neighbours is that
+ * pole; a smooth maximum stays near them. */
+#define POLE_RISE 10
+
+static double minus_tau_b(double sigma)
+{
+    return -tau_b(sigma);
+}
+
+/* The minimum of f between a and b by golden section. */
+static double golden_min(double (*f)(double), double a, double b)
+{
+    double g = (sqrt(5) - 1) / 2;
+    for (int k = 0; k < 200 && fabs(b - a) > 1e-15 * fabs(a); k++) {
+        double x1 = b - g * (b - a), x2 = a + g * (b - a);
+        if (f(x1) < f(x2))
+            b = x2;
+        else
+            a = x1;
+    }
+    return (a + b) / 2;
+}
 
 /* The separatrix nearest sigma = 0 between 0 and sigma_m on its branch,
- * or NAN: each local minimum of m1 on the scan's geometric grid, in
- * order from zero, refined by golden section. */
+ * or NAN: each local minimum of m1 and maximum of tau_b on the scan's
+ * geometric grid, in order from zero, refined by golden section. */
 static double separatrix_before(double sigma_m)
 {
     double sign = sigma_m < 0 ? -1 : 1, top = fabs(sigma_m);
@@ -121,19 +147,17 @@ static double separatrix_before(double sigma_m)
     for (int j = 1; j < GRID; j++) {
         double before = complement(AT(j - 1)), here = complement(AT(j)),
                after = complement(AT(j + 1));
-        if (!(here <= before && here <= after))
-            continue;
-        double a = AT(j - 1), b = AT(j + 1), g = (sqrt(5) - 1) / 2;
-        for (int k = 0; k < 200 && fabs(b - a) > 1e-15 * fabs(a); k++) {
-            double x1 = b - g * (b - a), x2 = a + g * (b - a);
-            if (complement(x1) < complement(x2))
-                b = x2;
-            else
-                a = x1;
+        if (here <= before && here <= after) {
+            double x = golden_min(complement, AT(j - 1), AT(j + 1));
+            if (complement(x) < SEPARATRIX_DROP * fmax(before, after))
+                return x;
         }
-        double x = (a + b) / 2;
-        if (complement(x) < SEPARATRIX_DROP * fmax(before, after))
-            return x;
+        before = tau_b(AT(j - 1)), here = tau_b(AT(j)), after = tau_b(AT(j + 1));
+        if (here >= before && here >= after) {
+            double x = golden_min(minus_tau_b, AT(j - 1), AT(j + 1));
+            if (tau_b(x) > POLE_RISE * fmax(before, after))
+                return x;
+        }
     }
 #undef AT
     return NAN;

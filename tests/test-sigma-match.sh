@@ -132,3 +132,23 @@ least=$("$BIN/perturb-elliptic" -q "$NM1_MASS" run=sweep sweep=sigma m_list="$("
     echo "$least" | awk '{ exit !($1 > 1e-3 * $2) }' &&
     echo "PASS sigma-match: mass-started, no separatrix before the match (m1 on the way from $least)" ||
     echo "FAIL sigma-match: mass-started: beyond_separatrix $(r2 "$dir/mm.dat" beyond_separatrix), m1 least and most $least"
+# The other kind of separatrix, with the energy in the mass (Figures
+# 16-17's parameters): the root xi1 rises through xi2 ~ 0 within a sliver
+# of sigma far narrower than the grid, so m1 shows no minimum there, but
+# tau_b has a pole.  On a closed-form history at sigma = -0.1008 the match
+# is reported beyond it, the separatrix lies between zero and the match,
+# and perturb-elliptic's tau_b there is more than a hundred times the
+# match's (the detector asks for ten times its grid neighbours).
+F16="m=1 se=0.9 s0=0.95 vt0=0.00001"
+"$BIN/perturb-elliptic" -q -o "$dir/h16.dat" $F16 run=history sigma=-0.1008 t_end=3000 dt_out=0.05 &&
+    "$BIN/sigma-match" -q -o "$dir/m16.dat" $F16 in="$dir/h16.dat"
+sep=$(r2 "$dir/m16.dat" separatrix_sigma 2>/dev/null)
+tau_sep=$("$BIN/perturb-elliptic" -q $F16 run=summary sigma="$sep" 2>/dev/null | awk '$2 == "result" && $3 == "tau_b" { print $5 }')
+if [ "$(r2 "$dir/m16.dat" beyond_separatrix)" = 1 ] &&
+    awk -v s="$sep" -v m="$(r2 "$dir/m16.dat" sigma)" -v t="$tau_sep" -v tm="$(r2 "$dir/m16.dat" tau_measured)" \
+        'BEGIN { exit !(s * m > 0 && s * s < m * m && t > 100 * tm) }'; then
+    echo "PASS sigma-match: mass-started at m = 1, s_e = 0.9: the match lies beyond the pole of tau_b at sigma = $sep (tau_b there $tau_sep)"
+else
+    echo "FAIL sigma-match: mass-started at s_e = 0.9: beyond_separatrix $(r2 "$dir/m16.dat" beyond_separatrix), separatrix '$sep', tau_b there '$tau_sep'"
+fi
+
