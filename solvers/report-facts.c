@@ -45,6 +45,15 @@
  *                     (Figures 14-17).  The case's window's ratio beside
  *                     it, with its span in time and in beat periods at
  *                     the run's output step.
+ *   fading_tip3       as fading_tip, the tip's line at three times omega_1.
+ *   steady_tip11      the tip's line at eleven times omega_1 in our finer
+ *                     window: its greatest over its least power, at most
+ *                     10 (it does not beat).
+ *   even_lines_rise, odd_lines_rise  the mass's even (up to the beam's
+ *                     second frequency) or the tip's odd lines (second and
+ *                     third): near each, the strongest line of the parity
+ *                     within two multiples stands above the lines of its
+ *                     parity either side; the weakest ratio, above 1.
  *   coupling_widens   the sigma range where xi3 - xi2 > 1/2 (eq. 33's
  *                     roots: strong coupling) widens at every step of m.
  *   roots_meet        xi3 - xi2 at the sweep's ends, at most 0.01 (one
@@ -58,6 +67,9 @@
  *   p2min_falls       p2min's least value over p20, at most 0.1.
  *   p1max_falls_with_mass  the (s_e, next heavier m) pairs where p1max
  *                     does not fall: none.
+ *   p1max_rises       p1max at the sweep's last s_e over its first, the
+ *                     least over masses, above 10: it rises towards the
+ *                     free end.
  *   p1min_drops       the masses whose p1min never falls below p10 / 2.
  *   single_peak       the steps of tau_b (eq. 40) that rise away from its
  *                     greatest value: none.
@@ -470,6 +482,54 @@ static struct outcome rule_lines(const char *p, const char *c, int parity)
     return (struct outcome){margin, 1, 1, 1};
 }
 
+/* The lines of one parity peaking at the beam's higher frequencies: for
+ * each frequency omega_n of the case's beam (data/CASE-frequencies.dat,
+ * the FEM's), n = 2 up to `modes`, the strongest line of the parity within
+ * two multiples of omega_n / omega_1 stands above the lines of that
+ * parity either side of it; the weakest such ratio, above 1.  (The lines
+ * rise towards omega_n and fall past it.) */
+static struct outcome rule_lines_rise(const char *p, const char *c, int parity)
+{
+    enum { K = 64 };
+    int modes = parity ? 3 : 2;
+    const char *psd = case_file(c, parity ? "psd-tip" : "psd-mass");
+    double w1 = lookup_number(case_file(c, "numerical"), "@omega", NULL) / 2;
+    long n, k;
+    double *w = lookup_numbers(psd, "omega", &n), *s = lookup_numbers(psd, "psd", &k);
+    double line[K + 3] = {0}, top = 0;
+    for (long i = 0; i < n; i++) {
+        double r = w[i] / w1;
+        long j = lround(r);
+        top = fmax(top, w[i]);
+        if (j >= 1 && j <= K + 2 && fabs(r - j) < 0.3)
+            line[j] = fmax(line[j], s[i]);
+    }
+    free(w), free(s);
+    double weakest = INFINITY;
+    for (int m = 2; m <= modes; m++) {
+        char row[16];
+        snprintf(row, sizeof row, "%d", m);
+        double kn = lookup_number(case_file(c, "frequencies"), "fem", row) / w1;
+        if (kn + 2 > K || kn * w1 > top)
+            die_input("%s%s: the beam's frequency %d lies past the spectrum's lines", lookup_where, psd, m);
+        int best = 0;
+        for (int j = (int)ceil(kn - 2); j <= (int)floor(kn + 2); j++)
+            if (j >= 3 && j % 2 == parity && (!best || line[j] > line[best]))
+                best = j;
+        double ratio = line[best] / fmax(line[best - 2], line[best + 2]);
+        char name[NAME_LEN];
+        snprintf(name, sizeof name, "mode%d_multiple", m);
+        number(p, name, best);
+        snprintf(name, sizeof name, "mode%d_ratio", m);
+        number(p, name, ratio);
+        snprintf(name, sizeof name, "mode%d_at", m);
+        number(p, name, kn);
+        weakest = fmin(weakest, ratio);
+    }
+    number(p, "modes", modes);
+    return (struct outcome){weakest, 1, 1, 1};
+}
+
 /* The spread over time of a spectrogram's power at one line: the ratio of
  * its greatest to its least value over the windows, at the bin nearest
  * the line. */
@@ -497,9 +557,10 @@ static double line_spread(const char *path, double line)
  * tip's at omega_1 (arg 1) rises and falls over the run by a factor of at
  * least 10 in our finer window (data/CASE-spectrogram-PART-fine.dat); the
  * case's window's factor beside it, the one its figure draws first. */
-static struct outcome rule_fading(const char *p, const char *c, int tip)
+static struct outcome rule_fading(const char *p, const char *c, int multiple)
 {
-    double omega = lookup_number(case_file(c, "numerical"), "@omega", NULL), line = tip ? omega / 2 : omega;
+    int tip = multiple % 2; /* the mass's lines are the even multiples, the tip's the odd */
+    double line = multiple * lookup_number(case_file(c, "numerical"), "@omega", NULL) / 2;
     const char *fine = case_file(c, tip ? "spectrogram-tip-fine" : "spectrogram-mass-fine");
     const char *window = case_file(c, tip ? "spectrogram-tip" : "spectrogram-mass");
     double dt = lookup_number(case_file(c, "numerical"), "@dt_out", NULL);
@@ -517,6 +578,16 @@ static struct outcome rule_fading(const char *p, const char *c, int tip)
     number(p, "window_beats", span / tau);
     number(p, "fine_window_beats", fine_span / tau);
     return (struct outcome){fine_ratio, 10, 1, 1};
+}
+
+/* A tip line that does not beat: its spread over time in our finer
+ * window, the tip's at `multiple` omega_1, at most 10 (less than the
+ * decade by which a beating line rises and falls). */
+static struct outcome rule_steady(const char *p, const char *c, int multiple)
+{
+    double line = multiple * lookup_number(case_file(c, "numerical"), "@omega", NULL) / 2;
+    number(p, "multiple", multiple);
+    return (struct outcome){line_spread(case_file(c, "spectrogram-tip-fine"), line), 10, 0, 1};
 }
 
 /* The width of the sigma range where xi3 - xi2 > 1/2, per mass; the gaps at
@@ -626,6 +697,21 @@ static struct outcome rule_p1max_falls_with_mass(const char *p, const char *path
     number(p, "pairs", pairs);
     number(p, "falling", pairs - rising);
     return (struct outcome){rising, 0, 0, 1};
+}
+
+/* The least over masses of p1max at the sweep's last s_e over its first:
+ * how much p1max rises from the clamp towards the free end. */
+static struct outcome rule_p1max_rises(const char *p, const char *path, int unused)
+{
+    (void)unused; /* the table of rules gives every rule an argument */
+    struct sweep s = sweep_blocks(path);
+    long n;
+    double *a = sweep_numbers(path, "p1max", &n), least = INFINITY;
+    for (long b = 0; b < s.nblock; b++)
+        least = fmin(least, a[s.start[b + 1] - 1] / a[s.start[b]]);
+    number(p, "masses", s.nblock);
+    free(a), free(s.start);
+    return (struct outcome){least, 10, 1, 1};
 }
 
 static struct outcome rule_p1min_drops(const char *p, const char *path, int unused)
@@ -750,13 +836,18 @@ static const struct rule {
     {"exchange", rule_exchange, 0, 1},
     {"tip_grows", rule_tip_grows, 0, 1},
     {"even_lines", rule_lines, 0, 1},
-    {"fading_mass", rule_fading, 0, 1},
+    {"fading_mass", rule_fading, 2, 1},
     {"fading_tip", rule_fading, 1, 1},
+    {"fading_tip3", rule_fading, 3, 1},
+    {"steady_tip11", rule_steady, 11, 1},
+    {"even_lines_rise", rule_lines_rise, 0, 1},
+    {"odd_lines_rise", rule_lines_rise, 1, 1},
     {"odd_lines", rule_lines, 1, 1},
     {"coupling_widens", rule_coupling, 1, 0},
     {"roots_meet", rule_coupling, 0, 0},
     {"p2min_falls", rule_p2min_falls, 0, 0},
     {"p1max_falls_with_mass", rule_p1max_falls_with_mass, 0, 0},
+    {"p1max_rises", rule_p1max_rises, 0, 0},
     {"p1min_drops", rule_p1min_drops, 0, 0},
     {"single_peak", rule_single_peak, 0, 0},
     {"peaks_separate", rule_peaks_separate, 0, 0},
@@ -1185,6 +1276,7 @@ static void claims_decide(const char *claims)
         die_input("%s: more than %d claims", claims, CLAIMS_MAX);
     long counts[3] = {0}; /* reproduced, differs, not checked */
     char differing[TEXT_LEN] = "", others[TEXT_LEN] = "";
+    int nothers = 0, others_cut = 0; /* a list too long for a sentence is counted instead */
     for (long r = 0; r < t->nrow; r++) {
         char **row = t->rows[r], block[NAME_LEN], prefix[2 * NAME_LEN];
         snprintf(lookup_where, sizeof lookup_where, "%s:%ld: ", claims, r + 2);
@@ -1222,7 +1314,11 @@ static void claims_decide(const char *claims)
             char where[NAME_LEN], claim[TEXT_LEN];
             figure_numbers(row[figures_col], where, sizeof where);
             snprintf(claim, sizeof claim, "%s in %s", row[subject_col], where);
-            append(others, "; ", claim);
+            nothers++;
+            if (strlen(others) + strlen(claim) + 2 < TEXT_LEN)
+                append(others, "; ", claim);
+            else
+                others_cut = 1;
         }
         char text[TEXT_LEN];
         snprintf(text, sizeof text, "%s %s", row[subject_col], word);
@@ -1281,7 +1377,10 @@ static void claims_decide(const char *claims)
     }
     out_text(o, "differing", *differing ? differing : "none");
     char sentence[TEXT_LEN + 64];
-    snprintf(sentence, sizeof sentence, *others ? "The other claims that differ: %s." : "No other claim differs.%s", others);
+    if (others_cut)
+        snprintf(sentence, sizeof sentence, "%d other claims differ, each under its figure.", nothers);
+    else
+        snprintf(sentence, sizeof sentence, *others ? "The other claims that differ: %s." : "No other claim differs.%s", others);
     out_text(o, "differing_others", sentence);
 }
 

@@ -46,7 +46,7 @@ sweep() {
             for (b = 1; b <= 2; b++) for (i = 1; i <= 9; i++) {
                 se = i / 10
                 p2 = 0.05 * (good ? 1 - 0.99 * (i - 1) / 8 : 1 - 0.5 * (i - 1) / 8)
-                p1max = (good ? 0.1 / b : 0.1 * b) * i
+                p1max = good ? 0.1 / b * i * i : 0.1 * b * i
                 p1min = 0.03 * (good ? 1 - (i - 1) / 8 : 1)
                 top = good ? b : 2
                 # up to the peak, then down; the bad one up again from s_e = 0.8
@@ -98,10 +98,12 @@ EOT
                 print "# stft (made up)"; print "# segment = 256  (made up)"
                 printf "# segments = %d  (made up)\n", fine ? 1 : 16; print "t omega f psd"
                 line = part == "tip" ? 1.0004 : 2.0008
-                for (k = 0; k < 8; k++) for (j = 0; j <= 40; j++) { w = j / 10
-                    near = (w - line) ^ 2 < 0.0025
+                for (k = 0; k < 8; k++) for (j = 0; j <= 120; j++) { w = j / 10
+                    near = (w - line) ^ 2 < 0.0025 || (part == "tip" && (w - 3.0012) ^ 2 < 0.0025)
+                    eleven = part == "tip" && (w - 11.0044) ^ 2 < 0.0025
                     deep = good == 1 ? 0.001 : 0.5
-                    printf "%g %g %g %g\n", 10 * k, w, w / 6.283, near ? (k % 2 ? deep : 1) : 0.0001 } }' \
+                    # the tip line at 11 omega_1 stays (good) or beats (bad)
+                    printf "%g %g %g %g\n", 10 * k, w, w / 6.283, near ? (k % 2 ? deep : 1) : eleven ? (good == 1 || k % 2 ? 0.5 : 0.0005) : 0.0001 } }' \
                 > "$d/$c-spectrogram-$part$kind.dat"
         done
     done
@@ -109,8 +111,11 @@ EOT
         awk -v part="$part" -v good="$good" 'BEGIN { print "# stft (made up)"; print "omega psd"
             for (i = 1; i <= 300; i++) { w = i / 20; k = int(w / 1.0004 + 0.5); near = ((w / 1.0004 - k) ^ 2 < 0.0004)
                 strong = (((k % 2) == (part == "tip")) == (good == 1))
-                printf "%.17g %.17g\n", w, ((near && k >= 1) ? (strong ? 1 : 0.001) : 0.000001) } }' > "$d/$c-psd-$part.dat"
+                # the strong lines peak near the beam frequencies 5.1 and 9.2 omega_1
+                bump = 1 + exp(-(k - 5.1) ^ 2) + exp(-(k - 9.2) ^ 2)
+                printf "%.17g %.17g\n", w, ((near && k >= 1) ? (strong ? bump : 0.001) : 0.000001) } }' > "$d/$c-psd-$part.dat"
     done
+    printf '# fem-frequencies (made up)\nn fem\n1 1.0004\n2 %s\n3 %s\n' 5.10204 9.20368 > "$d/$c-frequencies.dat"
 }
 
 world() { # DIR GOOD
