@@ -360,7 +360,7 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
         die_input("%sPM1 at the natural detuning %g: %s", lookup_where, natural, why);
     double tau_run = lookup_number(m, "#tau_measured", NULL);
     number(p, "natural_tau", at_natural.tau_b);
-    number(p, "natural_period_percent", 100 * (at_natural.tau_b / tau_run - 1));
+    number(p, "natural_period_percent", 100 * (tau_run / at_natural.tau_b - 1));
     if (!published_sigma(c, &pub, &tol))
         return (struct outcome){0};
     number(p, "published", pub);
@@ -372,8 +372,12 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
     double allowed = fabs(lookup_number(m, "#dtau_dsigma", NULL)) * tol + lookup_number(m, "#tau_allowed", NULL);
     number(p, "tau_published", tau_pub);
     number(p, "tau_measured", tau);
-    number(p, "period_percent", 100 * (tau_pub / tau - 1));
-    number(p, "period_allowed_percent", 100 * allowed / tau);
+    /* the run's period relative to PM1's, (run - PM1) / PM1, as the atlas
+     * gives it, and in words */
+    number(p, "period_percent", 100 * (tau / tau_pub - 1));
+    number(p, "period_size_percent", 100 * fabs(tau / tau_pub - 1));
+    words(p, "period_direction", tau < tau_pub ? "shorter" : "longer");
+    number(p, "period_allowed_percent", 100 * allowed / tau_pub);
     words(p, "published_vs_natural", published_within(natural, pub, tol) ? "equals" : "differs from");
     return (struct outcome){fabs(ours - pub), tol, 0, 1}; /* published_within(), as outcome_word decides it */
 }
