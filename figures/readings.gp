@@ -11,6 +11,9 @@
 #   readings  the readings (READINGS: MODEL or MODEL-N)
 width = 16; height = 4.5 + 4.5 * words(cases)
 load "figures/style.gp"
+# the natural detuning darker and wider-dashed than style.gp's, and drawn
+# after the published line: in Figures 16-17 the two coincide
+set style line 5 lc rgb "#202020" lw 1.5 dt (6, 6)
 # the points are an inline block without a line of column names
 set datafile nocolumnheaders
 # the match of a reading: the case's own where the case's run is that model
@@ -46,7 +49,7 @@ set tmargin at screen 1 - 1.2 / height; set bmargin at screen 1 - (top - 0.4) / 
 unset border; unset xtics; unset ytics
 set key center center horizontal maxrows 1 samplen 2 width 1
 unset logscale x; set xrange [0 : 1]; set yrange [0 : 1]
-plot 2 with lines lc rgb "#e07b00" lw 2 title "published", 2 with lines ls 5 title "natural detuning", \
+plot 2 with lines lc rgb "#e07b00" lw 3 title "published", 2 with lines ls 5 title "natural detuning", \
      for [m = 1 : words(models)] 2 with linespoints ls style(m) pt point(m) title word(models, m)
 unset key; set border; set ytics; set yrange [*:*]
 set logscale x 2; set xrange [0.8 : 11]; set xtics ("1" 1, "2" 2, "4" 4, "8" 8)
@@ -78,7 +81,7 @@ do for [k = 1 : rows] {
     set tmargin at screen y1; set bmargin at screen y0
     unset logscale y; set ylabel "{/Symbol s}"; set format y "%g"
     set label 1 sprintf("(%s) %s", substr("abcdefgh", 2 * k - 1, 2 * k - 1), figures_named(datum("data/".c."-case.dat", "@figures"))) at graph 0, 1 left offset 0, character 0.6 front
-    plot p with lines lc rgb "#e07b00" lw 2, natural with lines ls 5, \
+    plot p with lines lc rgb "#e07b00" lw 3, natural with lines ls 5, \
          for [m = 1 : words(models)] $points index (m - 1) using 1:2:3:4 with yerrorlines ls style(m) pt point(m)
     # right: the distance from the published sigma, in printed tolerances
     set lmargin at screen (left + column_width + middle) / width; set rmargin at screen 1 - right / width

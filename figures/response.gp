@@ -86,7 +86,9 @@ label = 0
 # (a) The perturbation solution at our matched sigma and at the published
 # one, as the outlines of their bands, over the numerical band (grey): the
 # one that fits the numerical beats is the one that lies on its edge.
-# The matched one is drawn last: where the two coincide it is the one seen.  One
+# The matched one is drawn last and wider: where the two coincide it is
+# the one seen, and where it stays flat on the band's edge (Figure 16)
+# it still shows.  One
 # symmetric range for all three, with room above and below.
 stats band(pert, pband, 0) using 2:3 name "PA" nooutput
 if (paper) { stats band(pub, pband, 0) using 2:3 name "PB" nooutput } else { PB_min_x = 0; PB_max_y = 0 }
@@ -104,12 +106,12 @@ if (paper) {
 plot band(num, nband, offset) using 1:2:3 with filledcurves fc rgb "#c4c4c4" fs solid noborder title "numerical", \
      band(pub, pband, 0) using 1:3 with lines ls 3 title "published {/Symbol s} = ".published, \
      band(pub, pband, 0) using 1:2 with lines ls 3, \
-     band(pert, pband, 0) using 1:3 with lines ls 2 title sprintf("matched {/Symbol s} = %.4g", sigma), \
-     band(pert, pband, 0) using 1:2 with lines ls 2
+     band(pert, pband, 0) using 1:3 with lines ls 2 lw 2.5 title sprintf("matched {/Symbol s} = %.4g", sigma), \
+     band(pert, pband, 0) using 1:2 with lines ls 2 lw 2.5
 } else {
 plot band(num, nband, offset) using 1:2:3 with filledcurves fc rgb "#c4c4c4" fs solid noborder title "numerical", \
-     band(pert, pband, 0) using 1:3 with lines ls 2 title sprintf("matched {/Symbol s} = %.4g", sigma), \
-     band(pert, pband, 0) using 1:2 with lines ls 2
+     band(pert, pband, 0) using 1:3 with lines ls 2 lw 2.5 title sprintf("matched {/Symbol s} = %.4g", sigma), \
+     band(pert, pband, 0) using 1:2 with lines ls 2 lw 2.5
 }
 unset key
 cursor = cursor + unit + gap

@@ -48,7 +48,7 @@
  *   fading_tip3       as fading_tip, the tip's line at three times omega_1.
  *   steady_tip11      the tip's line at eleven times omega_1 in our finer
  *                     window: its greatest over its least power, at most
- *                     10 (it does not beat).
+ *                     2 (it does not beat).
  *   even_lines_rise, odd_lines_rise  the mass's even (up to the beam's
  *                     second frequency) or the tip's odd lines (second and
  *                     third): near each, the strongest line of the parity
@@ -70,6 +70,14 @@
  *   p1max_rises       p1max at the sweep's last s_e over its first, the
  *                     least over masses, above 10: it rises towards the
  *                     free end.
+ *   keeps             |p1max - p10| and |p2min - p20| on the figure's
+ *                     scale (over the largest p1max, p2max), at most 0.01.
+ *   exchange_follows_gap  the steps at which 1 - p2min/p2max and xi3 - xi2
+ *                     move apart: none.
+ *   peak_at_closest   |sigma of tau_b's peak - sigma of the least xi2 -
+ *                     xi1|, at most one step of the sweep.
+ *   least_between     between tau_b's two peaks, its value at exact tuning
+ *                     over its least, less one, at most 0.01.
  *   p1min_drops       the masses whose p1min never falls below p10 / 2.
  *   single_peak       the steps of tau_b (eq. 40) that rise away from its
  *                     greatest value: none.
@@ -361,8 +369,20 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
     double tau_run = lookup_number(m, "#tau_measured", NULL);
     number(p, "natural_tau", at_natural.tau_b);
     number(p, "natural_period_percent", 100 * (tau_run / at_natural.tau_b - 1));
-    if (!published_sigma(c, &pub, &tol))
+    char natural_text[TEXT_LEN];
+    snprintf(natural_text, sizeof natural_text,
+             "At the run's own detuning, $\\omega - 2\\omega_1$ = %.6f, PM1 beats with $\\tau_b$ = %.5g, the run relative to it %+.2g%%",
+             natural, at_natural.tau_b, 100 * (tau_run / at_natural.tau_b - 1));
+    if (!published_sigma(c, &pub, &tol)) {
+        words(p, "natural_sentence", natural_text);
         return (struct outcome){0};
+    }
+    /* where the published sigma is the natural detuning, the sentence
+     * above would repeat the published one's */
+    if (published_within(natural, pub, tol))
+        snprintf(natural_text, sizeof natural_text,
+                 "The published $\\sigma$ is the run's own detuning, $\\omega - 2\\omega_1$ = %.6f, at its printed precision", natural);
+    words(p, "natural_sentence", natural_text);
     number(p, "published", pub);
     number(p, "ratio", ours / pub);
     /* what the published sigma means for the beat period: PM1's tau_b
@@ -412,11 +432,11 @@ static void exchange_period(const char *p, const char *c, double mass_run, doubl
     else if (isnan(root) && shortest > r.tau) {
         number(p, "like_run_shortest", shortest);
         number(p, "like_run_shortest_sigma", at);
-        snprintf(text, sizeof text, "Where PM1 exchanges energy as the run does, %s, its beat period is never shorter than %.4g, at $\\sigma$ = %+.3g, %.2g%% above the run's %.5g: no detuning gives both the run's period and its exchange", rule, shortest, at, 100 * (shortest / r.tau - 1), r.tau);
+        snprintf(text, sizeof text, "Where PM1 exchanges energy as the run does, %s, on either side of exact tuning, its beat period is never shorter than %.4g, at $\\sigma$ = %+.3g, %.2g%% above the run's %.5g: no detuning gives both the run's period and its exchange", rule, shortest, at, 100 * (shortest / r.tau - 1), r.tau);
         snprintf(brief, sizeof brief, "no detuning gives PM1 both the run's beat period and its exchange: where it exchanges so, its period is %.2g%% longer at least", 100 * (shortest / r.tau - 1));
     } else if (isnan(root)) {
         number(p, "like_run_longest", longest);
-        snprintf(text, sizeof text, "Where PM1 exchanges energy as the run does, %s, its beat period is never longer than %.4g, %.2g%% below the run's %.5g: no detuning gives both the run's period and its exchange", rule, longest, 100 * (1 - longest / r.tau), r.tau);
+        snprintf(text, sizeof text, "Where PM1 exchanges energy as the run does, %s, on either side of exact tuning, its beat period is never longer than %.4g, %.2g%% below the run's %.5g: no detuning gives both the run's period and its exchange", rule, longest, 100 * (1 - longest / r.tau), r.tau);
         snprintf(brief, sizeof brief, "no detuning gives PM1 both the run's beat period and its exchange: where it exchanges so, its period is %.2g%% shorter at least", 100 * (1 - longest / r.tau));
     } else {
         number(p, "like_run_sigma", root);
@@ -585,13 +605,13 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
 }
 
 /* A tip line that does not beat: its spread over time in our finer
- * window, the tip's at `multiple` omega_1, at most 10 (less than the
+ * window, the tip's at `multiple` omega_1, at most 2 (well short of the
  * decade by which a beating line rises and falls). */
 static struct outcome rule_steady(const char *p, const char *c, int multiple)
 {
     double line = multiple * lookup_number(case_file(c, "numerical"), "@omega", NULL) / 2;
     number(p, "multiple", multiple);
-    return (struct outcome){line_spread(case_file(c, "spectrogram-tip-fine"), line), 10, 0, 1};
+    return (struct outcome){line_spread(case_file(c, "spectrogram-tip-fine"), line), 2, 0, 1};
 }
 
 /* The width of the sigma range where xi3 - xi2 > 1/2, per mass; the gaps at
@@ -789,6 +809,111 @@ static struct outcome rule_peaks_separate(const char *p, const char *path, int u
     return (struct outcome){closing, 0, 0, 1};
 }
 
+/* Between tau_b's two peaks (as peaks_separate finds them), its value at
+ * exact tuning (the sweep's sigma nearest zero) over its least: the
+ * largest over the masses less one, at most 0.01 (it is least near exact
+ * tuning, as the figure shows it); beside it, where the least lies, the
+ * largest |sigma| over half the peaks' distance. */
+static struct outcome rule_least_between(const char *p, const char *path, int unused)
+{
+    (void)unused; /* the table of rules gives every rule an argument */
+    struct sweep s = sweep_blocks(path);
+    long n;
+    double *x = sweep_numbers(path, "sigma", &n), *t = sweep_numbers(path, "tau_b", &n), worst = 0, where = 0;
+    for (long b = 0; b < s.nblock; b++) {
+        long l = -1, r = -1, least = -1, zero = s.start[b];
+        for (long i = s.start[b]; i < s.start[b + 1]; i++) {
+            if (x[i] < 0 && (l < 0 || t[i] > t[l]))
+                l = i;
+            if (x[i] > 0 && (r < 0 || t[i] > t[r]))
+                r = i;
+        }
+        if (l < 0 || r < 0)
+            die_input("%s: the sweep of a mass does not cross sigma = 0", path);
+        for (long i = l; i <= r; i++) {
+            if (least < 0 || t[i] < t[least])
+                least = i;
+            if (fabs(x[i]) < fabs(x[zero]))
+                zero = i;
+        }
+        worst = fmax(worst, t[zero] / t[least] - 1);
+        where = fmax(where, fabs(x[least]) / ((x[r] - x[l]) / 2));
+    }
+    free(x), free(t), free(s.start);
+    number(p, "masses", s.nblock);
+    number(p, "where_percent", 100 * where);
+    return (struct outcome){worst, 0.01, 0, 1};
+}
+
+/* The sigma of tau_b's greatest value against that of the least xi2 -
+ * xi1 (the roots closest), per mass: the largest distance, at most one
+ * step of the sweep. */
+static struct outcome rule_peak_at_closest(const char *p, const char *path, int unused)
+{
+    (void)unused; /* the table of rules gives every rule an argument */
+    struct sweep s = sweep_blocks(path);
+    long n;
+    double *x = sweep_numbers(path, "sigma", &n), *t = sweep_numbers(path, "tau_b", &n),
+           *x1 = sweep_numbers(path, "xi1", &n), *x2 = sweep_numbers(path, "xi2", &n), worst = 0, step = INFINITY;
+    for (long b = 0; b < s.nblock; b++) {
+        long top = s.start[b], close = s.start[b];
+        for (long i = s.start[b]; i < s.start[b + 1]; i++) {
+            if (t[i] > t[top])
+                top = i;
+            if (x2[i] - x1[i] < x2[close] - x1[close])
+                close = i;
+            if (i > s.start[b])
+                step = fmin(step, x[i] - x[i - 1]);
+        }
+        worst = fmax(worst, fabs(x[top] - x[close]));
+    }
+    number(p, "masses", s.nblock);
+    free(x), free(t), free(x1), free(x2), free(s.start);
+    return (struct outcome){worst, step, 0, 1};
+}
+
+/* The energy exchanged, 1 - p2min / p2max, against xi3 - xi2: the steps
+ * of the sweep, within a mass, at which one rises as the other falls;
+ * none (the further apart the roots, the more is exchanged). */
+static struct outcome rule_exchange_follows_gap(const char *p, const char *path, int unused)
+{
+    (void)unused; /* the table of rules gives every rule an argument */
+    struct sweep s = sweep_blocks(path);
+    long n, opposite = 0;
+    double *x2 = sweep_numbers(path, "xi2", &n), *x3 = sweep_numbers(path, "xi3", &n),
+           *lo = sweep_numbers(path, "p2min", &n), *hi = sweep_numbers(path, "p2max", &n);
+    for (long b = 0; b < s.nblock; b++)
+        for (long i = s.start[b] + 1; i < s.start[b + 1]; i++) {
+            double dg = (x3[i] - x2[i]) - (x3[i - 1] - x2[i - 1]);
+            double de = (1 - lo[i] / hi[i]) - (1 - lo[i - 1] / hi[i - 1]);
+            opposite += dg * de < 0;
+        }
+    number(p, "steps", n - s.nblock);
+    free(x2), free(x3), free(lo), free(hi), free(s.start);
+    return (struct outcome){opposite, 0, 0, 1};
+}
+
+/* p1max and p2min against their initial values p10 and p20, on the
+ * figure's scale: the largest |p1max - p10| over the largest p1max and
+ * |p2min - p20| over the largest p2max, at most 0.01; beside it, the
+ * largest change of p2min relative to p20 itself. */
+static struct outcome rule_keeps(const char *p, const char *path, int unused)
+{
+    (void)unused; /* the table of rules gives every rule an argument */
+    long n;
+    double *a = sweep_numbers(path, "p1max", &n), *b = sweep_numbers(path, "p2min", &n),
+           *c = sweep_numbers(path, "p2max", &n);
+    double p10 = lookup_number(path, "@p10", NULL), p20 = lookup_number(path, "@p20", NULL);
+    double top1 = greatest(a, n), top2 = greatest(c, n), worst = 0, own = 0;
+    for (long i = 0; i < n; i++) {
+        worst = fmax(worst, fmax(fabs(a[i] - p10) / top1, fabs(b[i] - p20) / top2));
+        own = fmax(own, fabs(b[i] / p20 - 1));
+    }
+    number(p, "p2min_own_percent", 100 * own);
+    free(a), free(b), free(c);
+    return (struct outcome){worst, 0.01, 0, 1};
+}
+
 /* Per mass: tau_b's greatest value, and after it its least; a least value
  * before the end is a rise. */
 static struct outcome rule_falls_outwards(const char *p, const char *path, int moves)
@@ -852,6 +977,10 @@ static const struct rule {
     {"p2min_falls", rule_p2min_falls, 0, 0},
     {"p1max_falls_with_mass", rule_p1max_falls_with_mass, 0, 0},
     {"p1max_rises", rule_p1max_rises, 0, 0},
+    {"least_between", rule_least_between, 0, 0},
+    {"peak_at_closest", rule_peak_at_closest, 0, 0},
+    {"exchange_follows_gap", rule_exchange_follows_gap, 0, 0},
+    {"keeps", rule_keeps, 0, 0},
     {"p1min_drops", rule_p1min_drops, 0, 0},
     {"single_peak", rule_single_peak, 0, 0},
     {"peaks_separate", rule_peaks_separate, 0, 0},

@@ -30,15 +30,15 @@ published() { # expect(PASS|FAIL) what ROW-ARGS...
         fail "check-published gives $got on $what: $(cat "$dir/out")"
 }
 published PASS "a differing row at its documented difference" \
-    r1 -0.0070 0.00005 differs "$dir/sigma-0.0100.dat" model -3.0e-3
+    r1 -0.0070 0.00005 differs "$dir/sigma-0.0100.dat" unexplained -3.0e-3
 published FAIL "a differing row at another difference (any outside the tolerance once passed)" \
-    r2 -0.0070 0.00005 differs "$dir/sigma-0.0130.dat" model -3.0e-3
+    r2 -0.0070 0.00005 differs "$dir/sigma-0.0130.dat" unexplained -3.0e-3
 published FAIL "a differing row just outside its documented digit" \
-    r3 -0.0070 0.00005 differs "$dir/sigma-0.0101.dat" model -3.0e-3
+    r3 -0.0070 0.00005 differs "$dir/sigma-0.0101.dat" unexplained -3.0e-3
 published FAIL "a differing row with no documented difference" \
-    r4 -0.0070 0.00005 differs "$dir/sigma-0.0100.dat" model ""
+    r4 -0.0070 0.00005 differs "$dir/sigma-0.0100.dat" unexplained ""
 published FAIL "a differing row that now agrees" \
-    r5 -0.0100 0.00005 differs "$dir/sigma-0.0100.dat" model +0.0e-3
+    r5 -0.0100 0.00005 differs "$dir/sigma-0.0100.dat" unexplained +0.0e-3
 published PASS "a reproduced row within its tolerance" \
     r6 -0.0100 0.00005 reproduced "$dir/sigma-0.0100.dat" reproduced ""
 published FAIL "a reproduced row outside its tolerance" \

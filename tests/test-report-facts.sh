@@ -31,29 +31,40 @@ sweep() {
         print "# p10 = 0.03  (made up)"
         print "# p20 = 0.05  (made up)"
         if (kind ~ /^sigma/) {
-            print "m sigma omega1 xi2 xi3 tau_b"
+            print "m sigma omega1 xi1 xi2 xi3 p2min p2max tau_b"
             for (b = 1; b <= 2; b++) for (i = -4; i <= 4; i++) {
                 x = i / 40; half = good ? b : 3 - b
                 gap = (i >= -half && i <= half) ? 0.9 : (i == -4 || i == 4 ? (good ? 0 : 0.9) : 0.2)
                 # one peak (beam, good), two moving apart (mass, good) or
-                # together (bad)
+                # together (bad); between the two, the least at exact
+                # tuning (good) or off it (bad)
                 peak = good ? 1 + b : 5 - b
-                tau = (kind == "sigma-beam" && good) ? 100 - i * i : 100 - (i * i - peak * peak) ^ 2
-                printf "%g %.17g 2 %g %.17g %.17g\n", b / 10, x, 0.05, 0.05 + gap, tau
+                tau = 1000 + ((kind == "sigma-beam" && good) ? 100 - i * i : 100 - (i * i - peak * peak) ^ 2 - (good ? 0 : 50 * (i == 1)))
+                # xi1 closest to xi2 at exact tuning (good) or at the end
+                # (bad); the exchange 1 - p2min/p2max follows xi3 - xi2
+                # (good) or goes against it (bad)
+                x1 = 0.05 - (good ? 0.01 + i * i / 100 : 0.01 + (4 - i) / 100)
+                exchange = good ? gap / 2 : 1 - gap / 2
+                printf "%g %.17g 2 %.17g %g %.17g %.17g 1 %.17g\n", b / 10, x, x1, 0.05, 0.05 + gap, 1 - exchange, tau
             }
         } else {
-            print "m se p1max p1min p2min tau_b"
+            print "m se p1max p1min p2min p2max tau_b"
             for (b = 1; b <= 2; b++) for (i = 1; i <= 9; i++) {
                 se = i / 10
-                p2 = 0.05 * (good ? 1 - 0.99 * (i - 1) / 8 : 1 - 0.5 * (i - 1) / 8)
-                p1max = good ? 0.1 / b * i * i : 0.1 * b * i
+                if (kind == "se-beam") {
+                    p2 = 0.05 * (good ? 1 - 0.99 * (i - 1) / 8 : 1 - 0.5 * (i - 1) / 8)
+                    p1max = good ? 0.1 / b * i * i : 0.1 * b * i
+                } else { # energy in the mass: p1max and p2min keep p10 and p20 (good) or drift by a tenth
+                    p2 = 0.05 * (good ? 1 : 1 - 0.1 * (i - 1) / 8)
+                    p1max = 0.03 * (good ? 1 : 1 + 0.1 * (i - 1) / 8)
+                }
                 p1min = 0.03 * (good ? 1 - (i - 1) / 8 : 1)
                 top = good ? b : 2
                 # up to the peak, then down; the bad one up again from s_e = 0.8
                 if (i <= top) tau = 100 + i
                 else if (good || i < 8) tau = 100 + top - (i - top)
                 else tau = 100 + top - (7 - top) + (i - 7)
-                printf "%g %g %.17g %.17g %.17g %.17g\n", b / 10, se, p1max, p1min, p2, tau
+                printf "%g %g %.17g %.17g %.17g 0.06 %.17g\n", b / 10, se, p1max, p1min, p2, tau
             }
         }
     }' > "$1"
@@ -124,12 +135,12 @@ world() { # DIR GOOD
     sweep "$1/data/pm1-sigma-mass.dat" sigma-mass "$2"
     sweep "$1/data/pm1-sigma-beam-wide.dat" sigma-beam "$2"
     sweep "$1/data/pm1-sigma-mass-wide.dat" sigma-mass "$2"
-    sweep "$1/data/pm1-se-beam.dat" se "$2"
-    sweep "$1/data/pm1-se-mass.dat" se "$2"
+    sweep "$1/data/pm1-se-beam.dat" se-beam "$2"
+    sweep "$1/data/pm1-se-mass.dat" se-mass "$2"
     for c in $(echo "$cases" | tr ' ' '\n' | sed 's/.*=//' | sort -u); do case_files "$1/data" "$c" "$2"; done
     { printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\tprinted\n'
       for c in $(echo "$cases" | tr ' ' '\n' | sed 's/.*=//' | sort -u); do
-          printf '%s\t-0.0008\t0.00005\tdata/%s-match.dat\t#sigma\t-\tmodel\tdynamic\t4\t\t\n' "$c" "$c"; done
+          printf '%s\t-0.0008\t0.00005\tdata/%s-match.dat\t#sigma\t-\tunexplained\tdynamic\t4\t\t\n' "$c" "$c"; done
     } > "$1/tests/published.tsv"
 }
 BIN=$(cd "$BIN" && pwd)
@@ -173,7 +184,7 @@ done
     pass "report-facts: a failing figure's headline says differs, never reproduced" ||
     fail "report-facts: the bad world's headline of $first: $("$BIN/datum" "$dir/bad/facts.dat" "@${first}_headline" 2>&1)"
 [ -f "$dir/good/facts.dat" ] && [ "$("$BIN/datum" "$dir/good/facts.dat" '#published_agree')" = "$("$BIN/datum" "$dir/good/facts.dat" '#published_rows')" ] &&
-    [ "$("$BIN/datum" "$dir/bad/facts.dat" '#published_differ_model')" = "$("$BIN/datum" "$dir/bad/facts.dat" '#published_rows')" ] &&
+    [ "$("$BIN/datum" "$dir/bad/facts.dat" '#published_differ_unexplained')" = "$("$BIN/datum" "$dir/bad/facts.dat" '#published_rows')" ] &&
     pass "report-facts: published values counted as agreeing in the good world and as differing, by kind, in the bad" ||
     fail "report-facts: the published counts are wrong"
 
@@ -186,7 +197,7 @@ done
 mkdir -p "$dir/read/data"
 readings_world() { # B_LAGRANGIAN: case b's lagrangian-4 sigma
     cd "$dir/read" || return
-    printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\tprinted\na\t-0.0008\t0.00005\tdata/a-match.dat\t#sigma\t-\tmodel\tdynamic\t4\t\t\nb\t-0.0097\t0.00005\tdata/b-match.dat\t#sigma\t-\tmodel\tdynamic\t4\t\t\n' > published.tsv
+    printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\tprinted\na\t-0.0008\t0.00005\tdata/a-match.dat\t#sigma\t-\tunexplained\tdynamic\t4\t\t\nb\t-0.0097\t0.00005\tdata/b-match.dat\t#sigma\t-\tunexplained\tdynamic\t4\t\t\n' > published.tsv
     m() { printf '# sigma-match (made up)\n# result sigma = %s\n# result omega1_onemode = 1\nbeat period\n1 100\n' "$2" > "data/$1-match.dat"; }
     m a -0.0008; m a-reading-lagrangian-4 -0.0008; m a-reading-arclength-4 -0.01
     m b -0.1; m b-reading-lagrangian-4 "$1"; m b-reading-arclength-4 -0.1
@@ -211,7 +222,7 @@ readings_world -0.00972
 mkdir -p "$dir/kind/data"
 printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\tprinted\nx\t1\t0.5\tdata/k.dat\t#v\t-\tmistake\tlinear\t1\t\t\n' > "$dir/kind/published.tsv"
 printf '# made up\n# result v = 3\n' > "$dir/kind/data/k.dat"
-(cd "$dir/kind" && refuses "report-facts refuses a row whose kind is not listed" "published.tsv:2: kind 'mistake' is none of reproduced, slip solver model method unexplained" \
+(cd "$dir/kind" && refuses "report-facts refuses a row whose kind is not listed" "published.tsv:2: kind 'mistake' is none of reproduced, slip solver unexplained" \
     report-facts -q -o "$dir/kind/out" claims=none published=published.tsv)
 
 # Either side of a threshold: sigma 0.8 of the tolerance from the
@@ -219,7 +230,7 @@ printf '# made up\n# result v = 3\n' > "$dir/kind/data/k.dat"
 mkdir -p "$dir/edge/data" "$dir/edge/tests"
 case_files "$dir/edge/data" edge 1
 printf 'figures\tclaim\tsubject\trule\tinput\nfig90\tsigma\tsigma\tsigma\tCASE\n' > "$dir/edge/claims.tsv"
-printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\tprinted\nx\t-0.0008\t0.00005\tdata/edge-match.dat\t#sigma\t-\tmodel\tdynamic\t4\t\t\n' > "$dir/edge/tests/published.tsv"
+printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\tprinted\nx\t-0.0008\t0.00005\tdata/edge-match.dat\t#sigma\t-\tunexplained\tdynamic\t4\t\t\n' > "$dir/edge/tests/published.tsv"
 for s in -0.00084 -0.00086; do
     sed -i "s/^# result sigma = .*/# result sigma = $s/" "$dir/edge/data/edge-match.dat"
     (cd "$dir/edge" && "$BIN/report-facts" -q -o facts.dat claims=claims.tsv cases=fig90=edge) &&

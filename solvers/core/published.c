@@ -29,7 +29,5 @@ int published_within(double x, double value, double tolerance)
 const struct published_kind published_kinds[PUBLISHED_KINDS] = {
     {"slip", "a slip of the paper"},
     {"solver", "a property of the solver"},
-    {"model", "a disagreement of the model"},
-    {"method", "a difference of method"},
     {"unexplained", "not explained by what we have run"},
 };

@@ -13,7 +13,7 @@ int published_within(double x, double value, double tolerance);
 /* The kinds of difference a differing row gives (its `kind`; a row that
  * agrees gives "reproduced"), in the order the report lists them, each
  * with the words the report says it in. */
-enum { PUBLISHED_KINDS = 5 };
+enum { PUBLISHED_KINDS = 3 };
 extern const struct published_kind {
     const char *name, *words;
 } published_kinds[PUBLISHED_KINDS];
