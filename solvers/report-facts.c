@@ -778,6 +778,21 @@ static struct outcome rule_single_peak(const char *p, const char *path, int unus
     return (struct outcome){away, 0, 0, 1};
 }
 
+/* A mass's two peaks of tau_b, rows from .. to - 1 of a sigma sweep: its
+ * largest for sigma < 0 (*l) and for sigma > 0 (*r). */
+static void tau_peaks(const char *path, const double *x, const double *t, long from, long to, long *l, long *r)
+{
+    *l = *r = -1;
+    for (long i = from; i < to; i++) {
+        if (x[i] < 0 && (*l < 0 || t[i] > t[*l]))
+            *l = i;
+        if (x[i] > 0 && (*r < 0 || t[i] > t[*r]))
+            *r = i;
+    }
+    if (*l < 0 || *r < 0)
+        die_input("%s: the sweep of a mass does not cross sigma = 0", path);
+}
+
 static struct outcome rule_peaks_separate(const char *p, const char *path, int unused)
 {
     (void)unused; /* the table of rules gives every rule an argument */
@@ -786,15 +801,8 @@ static struct outcome rule_peaks_separate(const char *p, const char *path, int u
     double *x = sweep_numbers(path, "sigma", &n), *t = sweep_numbers(path, "tau_b", &n);
     double first = 0, last = 0;
     for (long b = 0; b < s.nblock; b++) {
-        long l = -1, r = -1;
-        for (long i = s.start[b]; i < s.start[b + 1]; i++) {
-            if (x[i] < 0 && (l < 0 || t[i] > t[l]))
-                l = i;
-            if (x[i] > 0 && (r < 0 || t[i] > t[r]))
-                r = i;
-        }
-        if (l < 0 || r < 0)
-            die_input("%s: the sweep of a mass does not cross sigma = 0", path);
+        long l, r;
+        tau_peaks(path, x, t, s.start[b], s.start[b + 1], &l, &r);
         double sep = x[r] - x[l];
         if (b == 0)
             first = sep;
@@ -821,15 +829,8 @@ static struct outcome rule_least_between(const char *p, const char *path, int un
     long n;
     double *x = sweep_numbers(path, "sigma", &n), *t = sweep_numbers(path, "tau_b", &n), worst = 0, where = 0;
     for (long b = 0; b < s.nblock; b++) {
-        long l = -1, r = -1, least = -1, zero = s.start[b];
-        for (long i = s.start[b]; i < s.start[b + 1]; i++) {
-            if (x[i] < 0 && (l < 0 || t[i] > t[l]))
-                l = i;
-            if (x[i] > 0 && (r < 0 || t[i] > t[r]))
-                r = i;
-        }
-        if (l < 0 || r < 0)
-            die_input("%s: the sweep of a mass does not cross sigma = 0", path);
+        long l, r, least = -1, zero = s.start[b];
+        tau_peaks(path, x, t, s.start[b], s.start[b + 1], &l, &r);
         for (long i = l; i <= r; i++) {
             if (least < 0 || t[i] < t[least])
                 least = i;
