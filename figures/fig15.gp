@@ -1,6 +1,9 @@
 # Figure 15. Tip deflection, 1:2 IR, m = 1, s_e = 0.9, s_0 = 0.90001, v_{t0} = 0.1: perturbation solution, numerical solution, spectrograms
 # (and phases, or the power spectrum), as the caption lists.
-width = 16; height = 27
+width = 16; height = 30
 part = "tip"; phases = 0; spectrum = 1; bands = "10:12 2:4 0:2"; fine = 1
+# the finer window's lines at 11, 3 and 1 omega_1 that the claims measure,
+# and the spectrum out to the beam's third frequency (34.4 omega_1)
+fine_bands = "10:12 2:4 0:2"; spectrum_top = 36
 heading = "Figure 15. Tip deflection, 1:2 IR, m = 1, s_e = 0.9, s_0 = 0.90001, v_{t0} = 0.1"
 load "figures/response.gp"

@@ -38,7 +38,9 @@ max(a, b) = (a > b ? a : b)
 named = "nm1 nm lagrangian arclength"
 style(m) = (strstrt(" ".named." ", " ".word(models, m)." ") ? \
     words(substr(" ".named." ", 1, strstrt(" ".named." ", " ".word(models, m)." "))) + 1 : 5 + m)
-point(m) = (word(models, m) eq "nm1" ? 5 : 7)
+# nm1 an open square, larger than the others' points, which sit on it at N = 1
+point(m) = (word(models, m) eq "nm1" ? 4 : 7)
+size(m) = (word(models, m) eq "nm1" ? 1.8 : 1)
 left = 2.4; right = 0.3; top = 3.2; bottom = 1.3; gap = 1.4; middle = 2.3   # cm
 set multiplot title "Candidate readings: matched {/Symbol s} against the number of modes N"
 set logscale x 2; set xrange [0.8 : 11]; set xtics ("1" 1, "2" 2, "4" 4, "8" 8)
@@ -50,7 +52,7 @@ unset border; unset xtics; unset ytics
 set key center center horizontal maxrows 1 samplen 2 width 1
 unset logscale x; set xrange [0 : 1]; set yrange [0 : 1]
 plot 2 with lines lc rgb "#e07b00" lw 3 title "published", 2 with lines ls 5 title "natural detuning", \
-     for [m = 1 : words(models)] 2 with linespoints ls style(m) pt point(m) title word(models, m)
+     for [m = 1 : words(models)] 2 with linespoints ls style(m) pt point(m) ps size(m) title word(models, m)
 unset key; set border; set ytics; set yrange [*:*]
 set logscale x 2; set xrange [0.8 : 11]; set xtics ("1" 1, "2" 2, "4" 4, "8" 8)
 row_height = (height - top - bottom - (rows - 1) * gap) / rows
@@ -82,7 +84,7 @@ do for [k = 1 : rows] {
     unset logscale y; set ylabel "{/Symbol s}"; set format y "%g"
     set label 1 sprintf("(%s) %s", substr("abcdefgh", 2 * k - 1, 2 * k - 1), figures_named(datum("data/".c."-case.dat", "@figures"))) at graph 0, 1 left offset 0, character 0.6 front
     plot p with lines lc rgb "#e07b00" lw 3, natural with lines ls 5, \
-         for [m = 1 : words(models)] $points index (m - 1) using 1:2:3:4 with yerrorlines ls style(m) pt point(m)
+         for [m = 1 : words(models)] $points index (m - 1) using 1:2:3:4 with yerrorlines ls style(m) pt point(m) ps size(m)
     # right: the distance from the published sigma, in printed tolerances
     set lmargin at screen (left + column_width + middle) / width; set rmargin at screen 1 - right / width
     set logscale y; set ylabel "|{/Symbol s} - published| / tol."; set format y "10^{%T}"
@@ -91,7 +93,7 @@ do for [k = 1 : rows] {
     set object 1 rect from graph 0, graph 0 to graph 1, first 1 fc rgb "#fbd9b0" fs solid noborder behind
     plot 1 with lines lc rgb "#e07b00" lw 2 notitle, \
          max(abs(natural - p) / tol, 1e-2) with lines ls 5 notitle, \
-         for [m = 1 : words(models)] $points index (m - 1) using 1:(max($5, 1e-2)) with linespoints ls style(m) pt point(m) notitle
+         for [m = 1 : words(models)] $points index (m - 1) using 1:(max($5, 1e-2)) with linespoints ls style(m) pt point(m) ps size(m) notitle
     unset object 1; set yrange [*:*]
 }
 unset multiplot

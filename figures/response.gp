@@ -13,6 +13,10 @@
 #   phases   1 to add the phase panel (Figures 2-5)
 #   fine     1 to add, below the spectrogram at the case's window, one at
 #            our finer window (data/CASE-spectrogram-PART-fine.dat)
+#   fine_bands  its panels, as bands (default "0:4"): a line that the
+#            claims measure there is drawn in a band of its own, on its
+#            own colour scale
+#   spectrum_top  the power spectrum's last omega / omega_1 (default 14)
 load "figures/style.gp"
 # Histories are drawn from their envelopes (solvers/envelope.c): the band
 # between the least and greatest sample of each time bin, which is what a
@@ -24,6 +28,9 @@ pub = "data/".case."-published-envelope.dat"
 eq41 = "data/".case."-eq41-envelope.dat"
 spec = "data/".case."-spectrogram-".part.".dat"
 if (!exists("fine")) fine = 0
+if (!exists("fine_bands")) fine_bands = "0:4"
+if (!exists("spectrum_top")) spectrum_top = 14
+fine_panels = fine ? words(fine_bands) : 0
 spec_fine = "data/".case."-spectrogram-".part."-fine.dat"
 psd = "data/".case."-psd-".part.".dat"
 match = "data/".case."-match.dat"
@@ -54,7 +61,7 @@ offset = (part eq "mass" ? se : 0)
 # axes line up, each with its letter (and key) in the gap above it and its
 # tick labels in the gap below; the power spectrum is taller, for its
 # decades.  Lengths in cm.
-rows = 2 + phases + (nb > 0 ? nb : 1) + fine
+rows = 2 + phases + (nb > 0 ? nb : 1) + fine_panels
 top = 1.6; bottom = 1.3; gap = 1.2
 weights = rows + 1.4 * spectrum
 unit = (height - top - bottom - gap * (rows + spectrum - 1)) / weights
@@ -159,12 +166,12 @@ in_band(lo, hi) = (column("omega") / w1 >= lo && column("omega") / w1 <= hi)
 half_bin = result(spec, "resolution_omega") / w1 / 2
 set ylabel "{/Symbol w} / {/Symbol w}_1"; set ytics 0.5
 # the panels: each band of the case's window, then our finer window's
-panels = (nb > 0 ? nb : 1) + fine
+panels = (nb > 0 ? nb : 1) + fine_panels
 # each window's name above its panel's right end
 window(file) = sprintf("window %d × %d points", header(file, "segments"), header(file, "segment"))
 do for [b = 1 : panels] {
     file = b > (nb > 0 ? nb : 1) ? spec_fine : spec
-    range = (nb > 0 && b <= nb) ? word(bands, b) : "0:4"
+    range = file eq spec_fine ? word(fine_bands, b - (nb > 0 ? nb : 1)) : (nb > 0 ? word(bands, b) : "0:4")
     lo = real(substr(range, 1, strstrt(range, ":") - 1))
     hi = real(substr(range, strstrt(range, ":") + 1, strlen(range)))
     set autoscale xy
@@ -188,7 +195,7 @@ if (spectrum) {
     set xlabel "{/Symbol w} / {/Symbol w}_1"; set ylabel "PSD"
     # a tick every four decades
     set logscale y; set format y "10^{%T}"; set ytics 1e4; set mytics 4
-    set xrange [0 : 14]
+    set xrange [0 : spectrum_top]
     plot psd using (column("omega") / w1):"psd" with lines ls 1
 }
 unset multiplot

@@ -53,7 +53,7 @@ stack(n, heading) = sprintf("set multiplot layout %d, 1 margins %.4f, %.4f, %.4f
     1 - stack_top / height, stack_gap / height, heading)
 # "eval letter(k)": the k-th panel's letter above its frame's top-left
 # corner, where it hides no data.
-letter(k) = sprintf("set label 1 \"(%s)\" at graph 0, 1 left offset 0, character 0.6 front", substr("abcdefgh", k, k))
+letter(k) = sprintf("set label 1 \"(%s)\" at graph 0, 1 left offset 0, character 0.6 front", substr("abcdefghijkl", k, k))
 # The curves of a sweep: "plot ... @curve lc rgb ramp(i, N)".  pngcairo
 # snaps a segment that is exactly horizontal in its 1/20-pixel grid to whole
 # pixels (its "hinting"), which drew a notch at each flat maximum or minimum
