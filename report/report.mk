@@ -62,6 +62,11 @@ data/continuum-facts.dat: $(CONTINUUM_DATA) tests/published.tsv $(BIN)/continuum
 # The atlas the report shows: the default one where make atlas has built
 # it, else the quick one, which the report builds (report/atlas-section.sh).
 REPORT_ATLAS = $(if $(wildcard report/atlas.md),report/atlas,report/atlas-quick)
+# Its counts summed over its families, for the abstract: the facts files
+# its own make wrote, found when it has run.
+REPORT_ATLAS_DATA = data/atlas/$(if $(wildcard report/atlas.md),default,quick)
+data/atlas-summary.dat: $(REPORT_ATLAS).md $(BIN)/atlas-facts
+	$(call step,FACTS,$(BIN)/atlas-facts -q -o $@ families="$$(ls $(REPORT_ATLAS_DATA)/facts/*.dat | paste -sd ' ')")
 # The continuum study's models, corrected cases and facts, for its scripts.
 report/report.md: export CASES := $(CASES)
 report/report.md: export READING_DATA := $(READING_DATA)
@@ -73,7 +78,7 @@ report/report.md: report/make-report.sh report/lookup.sh report/figures.tsv repo
                   tests/check-published.sh $(BIN)/datum report/atlas-section.sh report/atlas-findings.sh report/environment.sh \
                   $(wildcard report/text/*.md) $(foreach f,$(FIGURES),report/judgements/$f.md) \
                   report/table1.md report/table2.md report/table3.md report/table4.md data/settings.dat \
-                  data/report-facts.dat \
+                  data/report-facts.dat data/atlas-summary.dat \
                   $(foreach f,$(FIGURES),figures/$f.png figures/$f.pdf) $(READING_DATA) \
                   figures/readings.png figures/readings.pdf \
                   $(foreach c,$(CASES),$(call case_data,$c)) $(REPORT_ATLAS).md $(REPORT_ATLAS).html \

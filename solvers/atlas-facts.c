@@ -22,6 +22,9 @@
  *       (data/certified.sh); and the uncertified points, with how far
  *       their period moved under the certificate and whether that move
  *       could carry them across a band's edge.
+ * With families= (the files written so, blank-separated) instead of in=,
+ * the sums of the counts over the families, and their model, which must
+ * be one.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -36,16 +39,18 @@
 #include "core/out.h"
 
 static const struct par_use use[] = {
-    {"in", PAR_REQUIRED},
+    {"in", PAR_OPTIONAL},
+    {"families", PAR_OPTIONAL},
     {"settings_file", "data/settings.dat"},
 };
 /* what it reads of the family's own parameter file */
 static const struct par_use family_use[] = {{"p10", PAR_REQUIRED}, {"p20", PAR_REQUIRED}};
 
 static const char synopsis[] =
-    "Decides what one family table of the numerical atlas shows: its\n"
+    "Decides what one family table of the numerical atlas shows (in=): its\n"
     "points by band of |tau - tau_PM1| / tau_PM1, those without a beat or\n"
-    "not computed, the certified ones, and the findings in words.";
+    "not computed, the certified ones, and the findings in words; or\n"
+    "(families=, the facts it wrote for each family) the atlas's counts.";
 
 enum { TEXT_LEN = 1024, FINDINGS_MAX = 64 };
 static struct out *o;
@@ -106,11 +111,53 @@ static void runs(char *out, const char *x, const double *xs, const double *r, co
     snprintf(out, TEXT_LEN, *text ? "at %s" : "nowhere", text);
 }
 
+/* The counts summed over the families' facts files, for the report. */
+static void sum(const char *families)
+{
+    static const char *const counts[] = {"points", "near", "middle", "far", "nobeat", "missing", "measured", "certified"};
+    enum { COUNTS = sizeof counts / sizeof counts[0] };
+    double total[COUNTS] = {0};
+    char model[64] = "", *list = xstrdup(families), *save;
+    int nfamilies = 0;
+    for (char *f = strtok_r(list, " ", &save); f; f = strtok_r(NULL, " ", &save), nfamilies++) {
+        for (int k = 0; k < COUNTS; k++) {
+            char key[32];
+            snprintf(key, sizeof key, "#%s", counts[k]);
+            total[k] += lookup_number(f, key, NULL);
+        }
+        const char *m = lookup(f, "@model", NULL);
+        if (*model && strcmp(model, m) != 0)
+            die_input("%s: model '%s', where the other families have '%s'", f, m, model);
+        snprintf(model, sizeof model, "%s", m);
+        if (nfamilies == 0) {
+            out_result(o, "near_percent", lookup_number(f, "#near_percent", NULL));
+            out_result(o, "far_percent", lookup_number(f, "#far_percent", NULL));
+        }
+    }
+    free(list);
+    if (!nfamilies)
+        die_input("families: no facts file given");
+    out_result(o, "families", nfamilies);
+    for (int k = 0; k < COUNTS; k++)
+        out_result(o, counts[k], total[k]);
+    out_text(o, "model", model);
+}
+
 int main(int argc, char **argv)
 {
     struct cli cli = {0};
     cli_parse(argc, argv, synopsis, use, sizeof use / sizeof use[0], &cli);
     struct params *p = cli.par;
+    if (par_has(p, "in") == par_has(p, "families"))
+        par_die(p, "in", "give either in= (a family's table) or families= (their facts files)");
+    if (par_has(p, "families")) {
+        o = out_open(cli.output);
+        out_begin(o, "atlas-facts", p);
+        sum(par_word(p, "families"));
+        out_close(o);
+        params_free(p);
+        return 0;
+    }
     const char *in = par_word(p, "in"), *settings = par_word(p, "settings_file");
     double near = lookup_number(settings, "#atlas_close", NULL), far = lookup_number(settings, "#atlas_far", NULL);
     char x[64], name[64], family_file[1024];
