@@ -1132,7 +1132,7 @@ static void published_counts(void)
     static const char *const classes[] = {"linear", "dynamic", "solver"};
     long class_rows[3] = {0}, class_agree[3] = {0};
     long agree = 0, sigmas = 0, sigmas_agree = 0, by_kind[PUBLISHED_KINDS] = {0};
-    char differing[TEXT_LEN] = "";
+    char differing[TEXT_LEN] = "", agreeing[TEXT_LEN] = "";
     for (long r = 0; r < f->nrow; r++) {
         char row[32];
         snprintf(row, sizeof row, "%ld", r + 1);
@@ -1158,7 +1158,7 @@ static void published_counts(void)
         linear_corrected += same && *f->rows[r][pc] && strcmp(f->rows[r][cl], "linear") == 0;
         sigmas += sigma;
         sigmas_agree += sigma && same;
-        if (sigma && !same) { /* "Figures 4-5": the figures of the match's case */
+        if (sigma) { /* "Figures 4-5": the figures of the match's case */
             char block[TEXT_LEN] = "", numbers[2 * NAME_LEN];
             for (int i = 0; i < ncase; i++) {
                 char file[TEXT_LEN];
@@ -1168,7 +1168,7 @@ static void published_counts(void)
             }
             if (*block) {
                 figure_numbers(block, numbers, sizeof numbers);
-                append(differing, ", ", numbers + strcspn(numbers, " ") + 1);
+                append(same ? agreeing : differing, ", ", numbers + strcspn(numbers, " ") + 1);
             }
         }
         int kind = -1;
@@ -1199,6 +1199,7 @@ static void published_counts(void)
     out_result(o, "sigmas_agree", sigmas_agree);
     out_result(o, "sigmas_differ", sigmas - sigmas_agree);
     out_text(o, "sigmas_differing", *differing ? differing : "none");
+    out_text(o, "sigmas_agreeing", *agreeing ? agreeing : "none");
 }
 
 /* The readings of each case with a published sigma: READING_fits, yes or
