@@ -8,11 +8,11 @@ set -eu
 for file in $(value "$1/plan.dat" @families | tr ',' ' '); do
     f=$(basename "$file" .par)
     echo
-    echo "**Family $f.**"
+    say "**Family $f.**"
     echo
     i=1 n=$(value "$1/facts/$f.dat" '#findings')
     while [ "$i" -le "$n" ]; do
-        echo "- $(value "$1/facts/$f.dat" "@finding_$i")"
+        say "- $(value "$1/facts/$f.dat" "@finding_$i")"
         i=$((i + 1))
     done
 done

@@ -13,6 +13,6 @@ echo "## The numerical atlas"
 echo
 "$DATUM" -t report/text/atlas-intro.md
 echo
-echo "This report shows the **$name** atlas, built by \`$how\`. Its page,"
-echo "[$page.html]($page.html), gives the method, the grid, and each family's figure with a link to its points' data. What it shows:"
+say "This report shows the **$name** atlas, built by \`$how\`. Its page,"
+say "[$page.html]($page.html), gives the method, the grid, and each family's figure with a link to its points' data. What it shows:"
 sh report/atlas-findings.sh "$dir"

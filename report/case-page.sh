@@ -17,18 +17,18 @@ pub=$(published "data/$c-match.dat" '#sigma')
 [ -n "$pub" ] || PUBLISHED_ROWS=no
 m=data/$c-match.dat
 par=$(value "data/$c-case.dat" '@parameter file')
-echo "# Case $c"
+say "# Case $c"
 echo
 echo "A flexible cantilever carrying a mass that slides on a spring at s_e, tuned to the 1:2 internal resonance between the"
 echo "mass and the beam's first mode (Siddiqui, Golnaraghi and Heppler, J. Sound Vib. 2000): its Galerkin model integrated"
 echo "numerically, against the one-mode perturbation solution (PM1, the paper's Algorithm 3.1) at the detuning sigma whose"
 echo "beat period matches the run's (Algorithm 4.1). Notation and methods: the [report](../report.html)."
 echo
-echo "From \`$(value "data/$c-case.dat" '@parameter file')\`, checked by \`case-check\`" \
+say "From \`$(value "data/$c-case.dat" '@parameter file')\`, checked by \`case-check\`" \
      "([data/$c-case.dat](../../data/$c-case.dat)); made by \`make case CASE=$(value "data/$c-case.dat" '@parameter file')\`$( [ -n "$pub" ] &&
      echo ", one of the paper's cases (the [report](../report.html) judges it against the paper)")."
 p10=$(value "data/$c-case.dat" '#p10') p20=$(value "data/$c-case.dat" '#p20')
-echo "The start's amplitudes (eq. 19): p10 = s0 - s_e = $(printf '%.6g' "$p10"), p20 = v_t0 / 2 = $(printf '%.6g' "$p20")."
+say "The start's amplitudes (eq. 19): p10 = s0 - s_e = $(printf '%.6g' "$p10"), p20 = v_t0 / 2 = $(printf '%.6g' "$p20")."
 echo "The case's file:"
 echo
 echo '```'
@@ -37,7 +37,7 @@ echo '```'
 echo
 echo "## Natural frequencies"
 echo
-echo "Of the beam with the mass at rest at s_e ([data/$c-frequencies.dat](../../data/$c-frequencies.dat), \`fem-frequencies\`):" \
+say "Of the beam with the mass at rest at s_e ([data/$c-frequencies.dat](../../data/$c-frequencies.dat), \`fem-frequencies\`):" \
      "finite elements ($(value "data/$c-frequencies.dat" @elements) elements), the exact frequency equation, and the" \
      "$(value "data/$c-frequencies.dat" @modes)-mode Galerkin model, an upper bound; the one-mode omega_1 of eq. (10) is" \
      "$(printf '%.6f' "$(value "data/$c-frequencies.dat" '#omega1_onemode')")."
@@ -56,7 +56,7 @@ echo
 echo "The beat period of the numerical run, its certificate, and the sigma that Algorithm 4.1 matches to it" \
      "(\`sigma-match\`, [$m](../../$m)); the interval covers the spread of the periods and the certificate's change."
 echo
-echo "| | Case $c |"
+say "| | Case $c |"
 echo "|---|---|"
 case_rows "$c"
 pm1_row() { # LABEL SUMMARY
@@ -101,13 +101,13 @@ echo
 echo "## Figures"
 for f; do
     echo
-    echo "[![$f](../../$f)](../../$f)"
+    say "[![$f](../../$f)](../../$f)"
     echo
-    echo "Larger: [PNG](../../$f), [PDF](../../${f%.png}.pdf)."
+    say "Larger: [PNG](../../$f), [PDF](../../${f%.png}.pdf)."
 done
 echo
 echo "## Provenance"
 echo
 for f in $CASE_DATA; do
-    echo "- [\`$f\`](../../$f): written by \`$(head -n 1 "$f" | sed 's/^# //')\`"
+    say "- [\`$f\`](../../$f): written by \`$(head -n 1 "$f" | sed 's/^# //')\`"
 done

@@ -7,11 +7,11 @@ set -eu # a template that cannot be filled fails the table
 n=$1 title=$2; shift 2
 . report/lookup.sh
 . report/case-rows.sh
-echo "# Table $n. $title"
+say "# Table $n. $title"
 echo
 # The rows' explanation once, under Table 2; Table 4 points to it.
 if [ "$n" = 2 ]; then "$DATUM" -t report/text/cases-table.md; else echo "The rows are those of Table 2, which says how each is computed."; fi
 echo
-echo "| | $(for c in "$@"; do printf 'Figures %s | ' "$(figure_numbers "$c" ', ')"; done)"
-echo "|---|$(for c in "$@"; do printf -- '---|'; done)"
+say "| | $(for c in "$@"; do printf 'Figures %s | ' "$(figure_numbers "$c" ', ')"; done)"
+say "|---|$(for c in "$@"; do printf -- '---|'; done)"
 case_rows "$@"

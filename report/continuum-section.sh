@@ -16,7 +16,7 @@ fi
 F=$CONTINUUM_FACTS
 "$DATUM" -t report/text/continuum.md facts="$F"
 echo
-echo "| case | model | modes | beat period at each N | estimate | in range | order | check | N = $(value "$F" '#continuum_paper_modes') from the estimate | sigma estimate | published | fits |"
+say "| case | model | modes | beat period at each N | estimate | in range | order | check | N = $(value "$F" '#continuum_paper_modes') from the estimate | sigma estimate | published | fits |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 for c; do
     for m in $CONTINUUM_MODELS; do
@@ -45,12 +45,12 @@ echo
 # the caption once, under the first case's figure
 first=$1
 for c; do
-    echo "[![Continuum, $c](../figures/continuum/$c.png)](../figures/continuum/$c.png)"
+    say "[![Continuum, $c](../figures/continuum/$c.png)](../figures/continuum/$c.png)"
     echo
     if [ "$c" = "$first" ]; then
-        echo "*The continuum study of $c*, $("$DATUM" -t report/text/continuum-caption.md case="$c")"
+        say "*The continuum study of $c*, $("$DATUM" -t report/text/continuum-caption.md case="$c")"
     else
-        echo "*The continuum study of $c.*"
+        say "*The continuum study of $c.*"
     fi
     echo
 done

@@ -10,7 +10,7 @@
 # sheet's address from the page, report.css unless given)
 # Through a temporary of this process's own, as report/markdown.sh.
 set -eu
-command -v pandoc >/dev/null || { echo "pandoc not installed: no HTML page $3"; exit 0; }
+command -v pandoc >/dev/null || { printf 'pandoc not installed: no HTML page %s\n' "$3"; exit 0; }
 . solvers/temporary.sh
 temporary "$3"
 pandoc -s -t html --template=report/page.html --mathml --toc --toc-depth=2 --shift-heading-level-by=-1 -f markdown-implicit_figures \

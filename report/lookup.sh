@@ -1,6 +1,9 @@
 # Lookups shared by the report scripts (`. report/lookup.sh`), all through
 # bin/datum, the one reader of the project's files.
 DATUM=${BIN:-bin}/datum
+# say TEXT...: a line of text as it is; dash's echo would read backslash
+# escapes in it ($\tau_b$ became a TAB).
+say() { printf '%s\n' "$*"; }
 # value FILE KEY [ROW]: a quantity of a data file (KEY "#name" for its
 # "# result name = value" line, or a column with ROW).
 value() { "$DATUM" "$@"; }
@@ -16,7 +19,7 @@ figure_numbers() {
 }
 # case_of_figure FIGURE: the case a figure of the paper draws, from make's
 # FIGURE_CASES (FIGURE=CASE ...); nothing for a figure of no case.
-case_of_figure() { for fc in $FIGURE_CASES; do [ "${fc%%=*}" != "$1" ] || echo "${fc#*=}"; done; }
+case_of_figure() { for fc in $FIGURE_CASES; do [ "${fc%%=*}" != "$1" ] || say "${fc#*=}"; done; }
 # certified MATCH: the certificate's verdict in words.
 certified() {
     case "$(value "$1" '#certified' 2>/dev/null)" in

@@ -12,12 +12,12 @@ commit=$(git rev-parse HEAD 2>/dev/null || echo unknown)
 git diff --quiet HEAD -- 2>/dev/null || commit="$commit (with uncommitted changes)"
 # the families, in the plan's order: the atlas's family files
 files=$(value "$dir/plan.dat" @families | tr ',' ' ')
-page_figs=$(echo "$figs" | sed 's|^figures/|../figures/|')
+page_figs=$(say "$figs" | sed 's|^figures/|../figures/|')
 
 cat <<EOF2
 # Numerical atlas: where the perturbation solution holds
 
-Built by \`make atlas$( [ "$name" = default ] || { [ "$par" = "params/atlas-$name.par" ] && echo " ATLAS=$name" || echo " ATLAS=$par"; })\` at commit \`$commit\` from
+Built by \`make atlas$( [ "$name" = default ] || { [ "$par" = "params/atlas-$name.par" ] && say " ATLAS=$name" || say " ATLAS=$par"; })\` at commit \`$commit\` from
 \`$par\`: $(value "$dir/plan.dat" '#points') points, each run, certified and
 compared with PM1 as *Method* says. Back to the [reproduction report](report.html).
 
@@ -38,7 +38,7 @@ echo '```'
 echo
 echo "## Summary"
 echo
-first=$(basename "$(echo "$files" | awk '{ print $1 }')" .par)
+first=$(basename "$(say "$files" | awk '{ print $1 }')" .par)
 "$DATUM" -t - facts="$dir/facts/$first.dat" <<'EOF2'
 Points of each family by how far the beat period of {{{facts}:@model}} is from
 PM1's (|tau - tau_PM1| / tau_PM1), how many had no beat within their run,
@@ -59,14 +59,14 @@ echo
 for file in $files; do
     f=$(basename "$file" .par)
     F=$dir/facts/$f.dat
-    echo "## Family $f"
+    say "## Family $f"
     echo
     "$DATUM" -t - facts="$F" <<'EOF2'
 Family `{{{facts}:@family_file}}`: energy starting in the {{{facts}:@start}} (p10 = {{{facts}:#p10 | %g}}, p20 = {{{facts}:#p20 | %g}}), swept over {{{facts}:@sweep}}.
 EOF2
     echo
-    echo "![$f]($page_figs/$f.png)"
+    say "![$f]($page_figs/$f.png)"
     echo
-    echo "[PDF]($page_figs/$f.pdf). What the family shows is summed up under *What this atlas shows*. Every point, with its beat periods, their relative difference, its amplitudes and certificate, is a row of [\`$dir/$f.dat\`](../$dir/$f.dat), its columns named in its header."
+    say "[PDF]($page_figs/$f.pdf). What the family shows is summed up under *What this atlas shows*. Every point, with its beat periods, their relative difference, its amplitudes and certificate, is a row of [\`$dir/$f.dat\`](../$dir/$f.dat), its columns named in its header."
     echo
 done

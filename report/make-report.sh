@@ -24,8 +24,8 @@ cell() { value "$1" "$2" "$3"; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # first_figure_of CASE: the first figure that draws it.
-first_figure_of() { for fc in $FIGURE_CASES; do [ "${fc#*=}" != "$1" ] || echo "${fc%%=*}"; done | head -n 1; }
-figure_number() { echo "$1" | sed 's/fig0*//'; }
+first_figure_of() { for fc in $FIGURE_CASES; do [ "${fc#*=}" != "$1" ] || say "${fc%%=*}"; done | head -n 1; }
+figure_number() { say "$1" | sed 's/fig0*//'; }
 
 # The abstract first: pandoc sets it under the title, before the contents.
 echo "---"
@@ -52,9 +52,9 @@ for r in $(rows report/figures.tsv); do
     fig=$(cell report/figures.tsv figure "$r")
     n=$(figure_number "$fig")
     echo "::: card"
-    echo "[![Figure $n](../figures/$fig.png)](#figure-$n)"
+    say "[![Figure $n](../figures/$fig.png)](#figure-$n)"
     echo
-    echo "[Figure $n](#figure-$n): $(status "$fig"). $(headline "$fig")."
+    say "[Figure $n](#figure-$n): $(status "$fig"). $(headline "$fig")."
     echo ":::"
     echo
 done
@@ -75,7 +75,7 @@ fill "$work/verdicts.md"
 echo ":::"
 echo
 for n in 1 2 3 4; do
-    echo "## $(head -n 1 report/table$n.md | sed 's/^# //')"
+    say "## $(head -n 1 report/table$n.md | sed 's/^# //')"
     body report/table$n.md
     echo
 done
@@ -85,7 +85,7 @@ echo
 fill report/text/figures.md
 echo
 printf 'Each case of the registry (`params/cases/`) also has its whole analysis on a page of its own (`make case CASE=NAME`): '
-for c in $CASES; do echo "[$c](cases/$c.html)"; done | paste -sd ',' | sed 's/,/, /g; s/$/./'
+for c in $CASES; do say "[$c](cases/$c.html)"; done | paste -sd ',' | sed 's/,/, /g; s/$/./'
 # The two figures of a case share its claims (report/judgements/
 # case-claims.md), listed under the first where its template's marker
 # asks for them, and pointed to from the second's.
@@ -96,18 +96,18 @@ for r in $(rows report/figures.tsv); do
     n=$(figure_number "$fig")
     case=$(case_of_figure "$fig")
     echo
-    echo "### Figure $n: $(outcome "$fig") {#figure-$n}"
+    say "### Figure $n: $(outcome "$fig") {#figure-$n}"
     echo
-    echo "**$(headline "$fig").**"
+    say "**$(headline "$fig").**"
     echo
     # on a phone the figure keeps a readable size and scrolls sideways
     echo "::: figure-scroll"
-    echo "[![Figure $n](../figures/$fig.png)](../figures/$fig.png)"
+    say "[![Figure $n](../figures/$fig.png)](../figures/$fig.png)"
     echo ":::"
     echo
-    echo "Larger: [PNG](../figures/$fig.png), [PDF](../figures/$fig.pdf)."
+    say "Larger: [PNG](../figures/$fig.png), [PDF](../figures/$fig.pdf)."
     echo
-    echo "**The paper's caption** (our notes in square brackets): *$caption*"
+    say "**The paper's caption** (our notes in square brackets): *$caption*"
     echo
     fill "report/judgements/$fig.md" > "$work/figure.md"
     while IFS= read -r line; do
@@ -115,7 +115,7 @@ for r in $(rows report/figures.tsv); do
         "<!-- the case's claims -->") "$DATUM" -t report/judgements/case-claims.md block="$fig";;
         "<!-- the case's claims, under the first figure -->")
             first=$(first_figure_of "$case")
-            echo "- **The claims of its case** are listed under [Figure $(figure_number "$first")](#figure-$(figure_number "$first"))."
+            say "- **The claims of its case** are listed under [Figure $(figure_number "$first")](#figure-$(figure_number "$first"))."
             ;;
         *) printf '%s\n' "$line";;
         esac
@@ -130,14 +130,14 @@ for r in $(rows report/figures.tsv); do
     echo
     echo "<details><summary>How it is drawn</summary>"
     echo
-    echo "Drawn by [\`figures/$fig.gp\`](../figures/$fig.gp)$( [ -n "$inputs" ] && echo " from:" || echo .)"
+    say "Drawn by [\`figures/$fig.gp\`](../figures/$fig.gp)$( [ -n "$inputs" ] && echo " from:" || echo .)"
     echo
     case=$(case_of_figure "$fig")
-    for f in $(echo "$inputs" | sed "s/CASE/$case/g"); do
+    for f in $(say "$inputs" | sed "s/CASE/$case/g"); do
         case "$f" in
-        params/*) echo "- [\`$f\`](../$f), the parameter file";;
+        params/*) say "- [\`$f\`](../$f), the parameter file";;
         *) from=$(value "$f" '@parameter file' 2>/dev/null || :)
-           echo "- [\`$f\`](../$f): written by \`$(head -n 1 "$f" | sed 's/^# \([^ ]*\).*/\1/')\`${from:+ from \`$from\`}";;
+           say "- [\`$f\`](../$f): written by \`$(head -n 1 "$f" | sed 's/^# \([^ ]*\).*/\1/')\`${from:+ from \`$from\`}";;
         esac
     done
     echo
@@ -149,7 +149,7 @@ echo "## Discrepancies"
 for k in $(value "$F" @kinds); do
     [ "$(value "$F" "#published_differ_$k")" -gt 0 ] || continue
     echo
-    echo "### Differences that are $(value "$F" "@kind_$k")"
+    say "### Differences that are $(value "$F" "@kind_$k")"
     for r in $(rows tests/published.tsv); do
         [ "$(cell tests/published.tsv kind "$r")" = "$k" ] || continue
         id=$(cell tests/published.tsv id "$r") source=$(cell tests/published.tsv source "$r")
@@ -158,7 +158,7 @@ for k in $(value "$F" @kinds); do
         quantity=$(fill "$work/quantity.md")
         reason=$(fill "$work/reason.md")
         echo
-        echo "**$quantity** ($source; \`$id\`): $reason"
+        say "**$quantity** ($source; \`$id\`): $reason"
     done
 done
 
@@ -194,7 +194,7 @@ for c in $CASES; do
         # refined (data/certified.sh): the rtol of the runs that were kept
         rt=$(value "$m" '#rtol')
         [ "$rt" = "$(value "data/$c-numerical.dat" '#rtol')" ] || change="$change, at rtol $(printf '%.0e' "$rt")"
-        interval=$(echo "{{ interval($m:#sigma_low, $m:#sigma_high) }}" | "$DATUM" -t -)
+        interval=$(say "{{ interval($m:#sigma_low, $m:#sigma_high) }}" | "$DATUM" -t -)
         printf '| %s | %s | %.8g | %s | %s | %s | %.6g +- %.2g | %s | %s |\n' "$c" "$r" "$(value "$m" '#sigma')" \
             "$(value "$F" "@${stem}_fits")" "$pub" "$interval" \
             "$(value "$m" '#tau_measured')" "$(value "$m" '#tau_spread')" "$change" "$(energy "$m")"
@@ -207,7 +207,7 @@ echo "Which readings, and whether the natural detuning, each published sigma fit
 echo
 for c in $CASES; do
     [ -n "$(published "data/$c-match.dat" '#sigma')" ] || continue
-    echo "- Figures $(figure_numbers "$c" -): $(value "$F" "@${c}_fitting")."
+    say "- Figures $(figure_numbers "$c" -): $(value "$F" "@${c}_fitting")."
 done
 echo
 fill report/text/readings-after.md
@@ -229,21 +229,21 @@ paper() { value report/paper.tsv "$1" 1; }
 date=$(git log -1 --format=%cs 2>/dev/null || echo unknown)
 echo '```bibtex'
 echo "@article{siddiqui2000,"
-echo "  author  = {$(paper authors | sed 's/, / and /g; s/ and and / and /')},"
-echo "  title   = {$(paper title)},"
-echo "  journal = {$(paper journal)}, volume = {$(paper volume)}, number = {$(paper issue)},"
-echo "  pages   = {$(paper pages | sed 's/-/--/')}, year = {$(paper year)}, doi = {$(paper doi)}"
+say "  author  = {$(paper authors | sed 's/, / and /g; s/ and and / and /')},"
+say "  title   = {$(paper title)},"
+say "  journal = {$(paper journal)}, volume = {$(paper volume)}, number = {$(paper issue)},"
+say "  pages   = {$(paper pages | sed 's/-/--/')}, year = {$(paper year)}, doi = {$(paper doi)}"
 echo "}"
 echo "@misc{reproduction,"
-echo "  title   = {A reproduction of: $(paper title)},"
-echo "  note    = {commit $commit},"
-echo "  year    = {${date%%-*}}, date = {$date}"
+say "  title   = {A reproduction of: $(paper title)},"
+say "  note    = {commit $commit},"
+say "  year    = {${date%%-*}}, date = {$date}"
 echo "}"
 echo '```'
 echo
 echo "## Environment"
 echo
-echo "Built by \`make report\` at commit \`$commit\`, from data made by $programs (each data file's first line names its program and source id)."
+say "Built by \`make report\` at commit \`$commit\`, from data made by $programs (each data file's first line names its program and source id)."
 echo
 sh report/environment.sh
 echo

@@ -90,7 +90,7 @@ report/report.html: report/report.md $(HTML_PAGE) $(foreach c,$(CASES),report/ca
 	$(call html_page,Reproduction report)
 # The run times of the steps up to the report: after it, and not an input
 # of it, since they change from run to run.
-report/timings.md: report/report.md report/timings.sh
+report/timings.md: report/report.md report/timings.sh report/lookup.sh
 	$(call markdown,report/timings.sh build/steps.log)
 report/timings.html: report/timings.md $(HTML_PAGE)
 	$(call html_page,Run times)

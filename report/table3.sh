@@ -11,9 +11,9 @@ echo
 for f in "$@"; do
     m=$(value "$f" @m) se=$(value "$f" @se) modes=$(value "$f" @modes)
     echo
-    echo "## m = $m, s_e = $se ($f)"
+    say "## m = $m, s_e = $se ($f)"
     echo
-    echo "| n | FEM | exact | Galerkin ($modes modes) | published | FEM - published |"
+    say "| n | FEM | exact | Galerkin ($modes modes) | published | FEM - published |"
     echo "|---|---|---|---|---|---|"
     awk '!/^#/' "$f" | tail -n +2 | while read -r n fem exact gal; do
         p=$(published "$f" fem "$n")

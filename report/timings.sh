@@ -5,10 +5,11 @@
 # change from run to run, so they have their own page.
 # Usage: sh report/timings.sh build/steps.log > report/timings.md
 set -eu
+. report/lookup.sh
 log=$1
 echo "# Run times of the last build"
 echo
-echo "From \`$log\`: for each kind of step, how many targets it has made and"
+say "From \`$log\`: for each kind of step, how many targets it has made and"
 echo "their seconds summed, each target's latest time (core-seconds when make"
 echo "ran them in parallel, inflated when other work shared the cores), on the"
 echo "machine the report's *Environment* names. *-tight* and *-second* runs are"
@@ -29,7 +30,7 @@ while read -r l n s top at; do
     ENVEL) what="envelopes for the figures";; STFT) what="spectra";; PLOT) what="figures";;
     TEXT|HTML) what="tables and pages";; PLAN|TABLE) what="atlas plans and tables";; *) what="";;
     esac
-    echo "| $l | $what | $n | $s | $top (\`$at\`) |"
+    say "| $l | $what | $n | $s | $top (\`$at\`) |"
 done
 echo
 echo "By part of the pipeline (each target's latest time, summed):"
@@ -45,4 +46,4 @@ awk '{ last[$2] = $3 }
               else p = "the cases, sweeps, figures and report"
               n[p]++; s[p] += last[t] }
           for (p in n) printf "%s\t%d\t%.1f\n", p, n[p], s[p] }' "$log" | sort -t "$(printf '\t')" -k3 -n -r |
-while IFS="$(printf '\t')" read -r p n s; do echo "| $p | $n | $s |"; done
+while IFS="$(printf '\t')" read -r p n s; do say "| $p | $n | $s |"; done

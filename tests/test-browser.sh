@@ -12,6 +12,11 @@ out=build/browser
 [ -f "$page" ] || { echo "FAIL report/report.html is missing (make report)"; exit 0; }
 command -v chromium >/dev/null || { echo "FAIL chromium is not installed (make deps)"; exit 0; }
 mkdir -p "$out"
+# No control character in the pages' Markdown (a TAB from an echo that
+# read "\t" in $\tau_b$, which pandoc keeps in the maths).
+controls=$(grep -lP '[\x00-\x09\x0b-\x1f\x7f]' report/*.md report/cases/*.md 2>/dev/null)
+[ -z "$controls" ] && echo "PASS report pages: no control characters in their Markdown" ||
+    echo "FAIL report pages: control characters in $controls"
 # The text height of the figures' PNGs, in pixels (figures/style.gp).
 text_px=$(sed -n 's/.*pngcairo.*font "DejaVu Sans,\([0-9.]*\)".*/\1/p' figures/style.gp)
 frame() { # width height: a probe page framing the report

@@ -67,3 +67,9 @@ printf '%s\n' '{{ a:#x - a:#y }}' '{{ a:#x > 0 ? yes : no }}' '{{ abs(a:#x) }}' 
 found=$(computing "$dir/probe.md" | wc -l)
 [ "$found" -eq 4 ] && pass "report text: the check finds each of 4 made-up computing placeholders, and passes a lookup" ||
     fail "report text: the check finds $found of 4 made-up computing placeholders (and a lookup): $(computing "$dir/probe.md")"
+# The scripts that write the report print text that holds data (a fact,
+# a cell, a variable) with printf, never echo: dash's echo reads backslash
+# escapes, so $\tau_b$ in a claim's subject came out as a TAB and "au_b".
+echoes=$(grep -n 'echo "[^"]*\$' report/*.sh data/*.sh 2>/dev/null)
+[ -z "$echoes" ] && pass "report scripts: no echo of text that holds a value" ||
+    fail "report scripts: echo of text that holds a value (use say, report/lookup.sh): $(printf '%s\n' "$echoes" | head -3)"
