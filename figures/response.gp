@@ -161,7 +161,7 @@ cursor = cursor + unit + gap
 set palette positive defined (0 "#e2e2e2", 1 "#000000")
 set colorbox vertical user origin graph 1.02, 0 size character 1.5, graph 1
 set logscale cb; set format cb "10^{%T}"
-set cblabel "PSD (4 decades)" offset -0.5, 0
+set cblabel "PSD (4 decades)" offset 1.5, 0
 in_band(lo, hi) = (column("omega") / w1 >= lo && column("omega") / w1 <= hi)
 half_bin = result(spec, "resolution_omega") / w1 / 2
 set ylabel "{/Symbol w} / {/Symbol w}_1"; set ytics 0.5

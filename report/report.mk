@@ -66,7 +66,8 @@ REPORT_ATLAS = $(if $(wildcard report/atlas.md),report/atlas,report/atlas-quick)
 # its own make wrote, found when it has run.
 REPORT_ATLAS_DATA = data/atlas/$(if $(wildcard report/atlas.md),default,quick)
 data/atlas-summary.dat: $(REPORT_ATLAS).md $(BIN)/atlas-facts
-	$(call step,FACTS,$(BIN)/atlas-facts -q -o $@ families="$$(ls $(REPORT_ATLAS_DATA)/facts/*.dat | paste -sd ' ')")
+	$(call step,FACTS,$(BIN)/atlas-facts -q -o $@ family_facts="$$(ls $(REPORT_ATLAS_DATA)/facts/*.dat | paste -sd ' ')" \
+	    atlas_name=$(notdir $(REPORT_ATLAS_DATA)))
 # The continuum study's models, corrected cases and facts, for its scripts.
 report/report.md: export CASES := $(CASES)
 report/report.md: export READING_DATA := $(READING_DATA)

@@ -22,9 +22,9 @@
  *       (data/certified.sh); and the uncertified points, with how far
  *       their period moved under the certificate and whether that move
  *       could carry them across a band's edge.
- * With families= (the files written so, blank-separated) instead of in=,
+ * With family_facts= (the files written so, blank-separated) instead of in=,
  * the sums of the counts over the families, and their model, which must
- * be one.
+ * be one; and the atlas's name, where atlas_name= gives it.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -40,7 +40,8 @@
 
 static const struct par_use use[] = {
     {"in", PAR_OPTIONAL},
-    {"families", PAR_OPTIONAL},
+    {"family_facts", PAR_OPTIONAL},
+    {"atlas_name", PAR_OPTIONAL},
     {"settings_file", "data/settings.dat"},
 };
 /* what it reads of the family's own parameter file */
@@ -50,7 +51,7 @@ static const char synopsis[] =
     "Decides what one family table of the numerical atlas shows (in=): its\n"
     "points by band of |tau - tau_PM1| / tau_PM1, those without a beat or\n"
     "not computed, the certified ones, and the findings in words; or\n"
-    "(families=, the facts it wrote for each family) the atlas's counts.";
+    "(family_facts=, the facts it wrote for each family) the atlas's counts.";
 
 enum { TEXT_LEN = 1024, FINDINGS_MAX = 64 };
 static struct out *o;
@@ -136,7 +137,7 @@ static void sum(const char *families)
     }
     free(list);
     if (!nfamilies)
-        die_input("families: no facts file given");
+        die_input("family_facts: no facts file given");
     out_result(o, "families", nfamilies);
     for (int k = 0; k < COUNTS; k++)
         out_result(o, counts[k], total[k]);
@@ -148,12 +149,14 @@ int main(int argc, char **argv)
     struct cli cli = {0};
     cli_parse(argc, argv, synopsis, use, sizeof use / sizeof use[0], &cli);
     struct params *p = cli.par;
-    if (par_has(p, "in") == par_has(p, "families"))
-        par_die(p, "in", "give either in= (a family's table) or families= (their facts files)");
-    if (par_has(p, "families")) {
+    if (par_has(p, "in") == par_has(p, "family_facts"))
+        par_die(p, "in", "give either in= (a family's table) or family_facts= (their facts files)");
+    if (par_has(p, "family_facts")) {
         o = out_open(cli.output);
         out_begin(o, "atlas-facts", p);
-        sum(par_word(p, "families"));
+        sum(par_word(p, "family_facts"));
+        if (par_has(p, "atlas_name"))
+            out_text(o, "atlas", par_word(p, "atlas_name"));
         out_close(o);
         params_free(p);
         return 0;

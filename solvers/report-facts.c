@@ -70,8 +70,8 @@
  *   p1max_rises       p1max at the sweep's last s_e over its first, the
  *                     least over masses, above 10: it rises towards the
  *                     free end.
- *   keeps             |p1max - p10| and |p2min - p20| on the figure's
- *                     scale (over the largest p1max, p2max), at most 0.01.
+ *   keeps             |p1max / p10 - 1| and |p2min / p20 - 1|, at most
+ *                     0.01; their departures on the figure's scale beside.
  *   exchange_follows_gap  the steps at which 1 - p2min/p2max and xi3 - xi2
  *                     move apart: none.
  *   peak_at_closest   |sigma of tau_b's peak - sigma of the least xi2 -
@@ -894,10 +894,10 @@ static struct outcome rule_exchange_follows_gap(const char *p, const char *path,
     return (struct outcome){opposite, 0, 0, 1};
 }
 
-/* p1max and p2min against their initial values p10 and p20, on the
- * figure's scale: the largest |p1max - p10| over the largest p1max and
- * |p2min - p20| over the largest p2max, at most 0.01; beside it, the
- * largest change of p2min relative to p20 itself. */
+/* p1max and p2min against their initial values p10 and p20: the largest
+ * |p1max / p10 - 1| and |p2min / p20 - 1|, at most 0.01, relative to the
+ * initial value as p2min_falls measures it; beside it, the same departures
+ * on the figure's scale, over the largest p1max and p2max. */
 static struct outcome rule_keeps(const char *p, const char *path, int unused)
 {
     (void)unused; /* the table of rules gives every rule an argument */
@@ -905,12 +905,16 @@ static struct outcome rule_keeps(const char *p, const char *path, int unused)
     double *a = sweep_numbers(path, "p1max", &n), *b = sweep_numbers(path, "p2min", &n),
            *c = sweep_numbers(path, "p2max", &n);
     double p10 = lookup_number(path, "@p10", NULL), p20 = lookup_number(path, "@p20", NULL);
-    double top1 = greatest(a, n), top2 = greatest(c, n), worst = 0, own = 0;
+    double top1 = greatest(a, n), top2 = greatest(c, n), worst = 0, scaled = 0, p1 = 0, p2 = 0;
     for (long i = 0; i < n; i++) {
-        worst = fmax(worst, fmax(fabs(a[i] - p10) / top1, fabs(b[i] - p20) / top2));
-        own = fmax(own, fabs(b[i] / p20 - 1));
+        p1 = fmax(p1, fabs(a[i] / p10 - 1));
+        p2 = fmax(p2, fabs(b[i] / p20 - 1));
+        scaled = fmax(scaled, fmax(fabs(a[i] - p10) / top1, fabs(b[i] - p20) / top2));
     }
-    number(p, "p2min_own_percent", 100 * own);
+    worst = fmax(p1, p2);
+    number(p, "p1max_percent", 100 * p1);
+    number(p, "p2min_percent", 100 * p2);
+    number(p, "scaled", scaled);
     free(a), free(b), free(c);
     return (struct outcome){worst, 0.01, 0, 1};
 }
@@ -1084,19 +1088,6 @@ static const char *case_of(const char *figure)
  * published, as written there): within half a unit of its last digit, in
  * its mantissa's decimals and its exponent; "none" where it documents
  * none. */
-/* "Figures 2-3": the figures that draw case c, or "" for none. */
-static void case_figures(const char *c, char *out, size_t n)
-{
-    char block[TEXT_LEN] = "";
-    for (int i = 0; i < ncase; i++)
-        if (strcmp(case_name[i], c) == 0)
-            append(block, " ", case_figure[i]);
-    if (*block)
-        figure_numbers(block, out, n);
-    else
-        *out = 0;
-}
-
 static const char *documented(double difference, const char *doc)
 {
     if (!*doc)
@@ -1228,58 +1219,24 @@ static void fits_across(const char *key, int case_bit, int fits)
         fit_cases[k] |= 1ul << case_bit;
 }
 
-/* "No one reading fits the published sigma of every case: `a`, `b` fit
- * Figures 2-3; the natural detuning Figures 16-17", or the readings that
- * fit them all. */
-static void readings_across(const char *const cases_seen[], int ncases)
+/* The readings that fit the published sigma of every case, or "No one
+ * reading fits" them all (the list per case is above it on the page). */
+static void readings_across(int ncases)
 {
-    char all[TEXT_LEN] = "", groups[TEXT_LEN] = "";
-    unsigned long every = ncases ? (1ul << ncases) - 1 : 0, done = 0;
+    char all[TEXT_LEN] = "", text[2 * TEXT_LEN];
+    unsigned long every = ncases ? (1ul << ncases) - 1 : 0;
     for (int k = 0; k < nkeys; k++)
-        if (fit_cases[k] == every && every)
+        if (every && fit_cases[k] == every)
             append(all, ", ", fit_key[k]);
-    for (int k = 0; k < nkeys && !*all; k++) {
-        unsigned long mask = fit_cases[k];
-        if (!mask || (done & mask) == mask)
-            continue;
-        char names[TEXT_LEN] = "", figures[TEXT_LEN] = "";
-        for (int j = k; j < nkeys; j++)
-            if (fit_cases[j] == mask)
-                append(names, ", ", fit_key[j]);
-        for (int c = 0; c < ncases; c++)
-            if (mask & (1ul << c)) {
-                char numbers[2 * NAME_LEN];
-                case_figures(cases_seen[c], numbers, sizeof numbers);
-                append(figures, " and ", numbers);
-            }
-        char group[2 * TEXT_LEN];
-        snprintf(group, sizeof group, "%s %s %s", names, strchr(names, ',') ? "fit" : "fits", figures);
-        append(groups, "; ", group);
-        done |= mask;
-    }
-    char unfitted[TEXT_LEN] = "";
-    for (int c = 0; c < ncases && !*all; c++)
-        if (!(done & (1ul << c))) {
-            char numbers[2 * NAME_LEN];
-            case_figures(cases_seen[c], numbers, sizeof numbers);
-            append(unfitted, " and ", numbers);
-        }
-    if (*unfitted) {
-        char none[2 * TEXT_LEN];
-        snprintf(none, sizeof none, "none fits %s", unfitted);
-        append(groups, "; ", none);
-    }
-    char text[3 * TEXT_LEN];
     if (*all)
         snprintf(text, sizeof text, "%s %s the published $\\sigma$ of every case.", all, strchr(all, ',') ? "fit" : "fits");
     else
-        snprintf(text, sizeof text, "No one reading fits the published $\\sigma$ of every case: %s.", *groups ? groups : "none fits any");
+        snprintf(text, sizeof text, "No one reading fits the published $\\sigma$ of every case.");
     out_text(o, "readings_across", text);
 }
 
 static void readings(const char *matches)
 {
-    const char *published_case[CASES_MAX];
     int npublished = 0;
     for (int k = 0; k < ncase; k++) {
         const char *c = case_name[k];
@@ -1304,7 +1261,6 @@ static void readings(const char *matches)
             append(fitting, "; ", name);
         if (npublished == FIT_CASES_MAX)
             die_input("more than %d cases with a published sigma", FIT_CASES_MAX);
-        published_case[npublished] = c;
         fits_across(key, npublished, fits);
         words(c, "fits", fits ? "yes" : "no");
         if (snprintf(prefix, sizeof prefix, "data/%s-reading-", c) >= (int)sizeof prefix)
@@ -1355,7 +1311,7 @@ static void readings(const char *matches)
         number(c, "largest_modes", largest);
         words(c, "fitting_largest", *fitting_largest ? fitting_largest : "none of them");
     }
-    readings_across(published_case, npublished);
+    readings_across(npublished);
 }
 
 /* Table 3: |FEM - exact| of each frequency of each file (STEM_gap_N, the
@@ -1410,7 +1366,8 @@ static void claims_decide(const char *claims)
     if (t->nrow > CLAIMS_MAX)
         die_input("%s: more than %d claims", claims, CLAIMS_MAX);
     long counts[3] = {0}; /* reproduced, differs, not checked */
-    char differing[TEXT_LEN] = "", others[TEXT_LEN] = "";
+    char differing[TEXT_LEN] = "", others[TEXT_LEN] = "", other_figures[CLAIMS_MAX][NAME_LEN];
+    const char *other_subject[CLAIMS_MAX];
     int nothers = 0, others_cut = 0; /* a list too long for a sentence is counted instead */
     for (long r = 0; r < t->nrow; r++) {
         char **row = t->rows[r], block[NAME_LEN], prefix[2 * NAME_LEN];
@@ -1446,14 +1403,15 @@ static void claims_decide(const char *claims)
         /* the differing claims besides sigma and the exchange at it, which
          * the abstract explains case by case */
         if (k == 1 && strcmp(row[rule_col], "sigma") != 0 && strcmp(row[rule_col], "exchange") != 0) {
-            char where[NAME_LEN], claim[TEXT_LEN];
+            char where[NAME_LEN];
             figure_numbers(row[figures_col], where, sizeof where);
-            snprintf(claim, sizeof claim, "%s in %s", row[subject_col], where);
-            nothers++;
-            if (strlen(others) + strlen(claim) + 2 < TEXT_LEN)
-                append(others, "; ", claim);
-            else
-                others_cut = 1;
+            int j = 0; /* one entry a subject: "the fall in Figures 12 and 13" */
+            while (j < nothers && strcmp(other_subject[j], row[subject_col]) != 0)
+                j++;
+            if (j == nothers)
+                other_subject[nothers++] = row[subject_col], *other_figures[j] = 0;
+            size_t used = strlen(other_figures[j]);
+            snprintf(other_figures[j] + used, NAME_LEN - used, "%s%s", used ? " and " : "", where + strcspn(where, " ") + 1);
         }
         char text[TEXT_LEN];
         snprintf(text, sizeof text, "%s %s", row[subject_col], word);
@@ -1512,6 +1470,15 @@ static void claims_decide(const char *claims)
     }
     out_text(o, "differing", *differing ? differing : "none");
     char sentence[TEXT_LEN + 64];
+    for (int j = 0; j < nothers; j++) {
+        char claim[2 * TEXT_LEN];
+        snprintf(claim, sizeof claim, "%.900s in %s %.200s", other_subject[j],
+                 strpbrk(other_figures[j], "- ") ? "Figures" : "Figure", other_figures[j]);
+        if (strlen(others) + strlen(claim) + 2 < TEXT_LEN)
+            append(others, "; ", claim);
+        else
+            others_cut = 1;
+    }
     if (others_cut)
         snprintf(sentence, sizeof sentence, "%d other claims differ, each under its figure.", nothers);
     else

@@ -70,20 +70,20 @@ table "$dir/bad.dat" "$header" "$columns"
 sed -i 's/^0.4 0.5 /NaN 0.5 /' "$dir/bad.dat"
 refuses "a mass that is NaN" "row 3 of 'm' is 'NaN'" atlas-facts -o "$dir/out" in="$dir/bad.dat" settings_file="$dir/settings.dat"
 
-# The atlas's counts summed over its families' facts (families=), for the
+# The atlas's counts summed over its families' facts (family_facts=), for the
 # report's abstract: two made-up facts files of one model add up; a second
-# model among them, or in= and families= together, are refused.
+# model among them, or in= and family_facts= together, are refused.
 facts() { # FILE MODEL POINTS NEAR MIDDLE FAR NOBEAT
     printf '# atlas-facts (made up)\n# result points = %s\n# result near = %s\n# result middle = %s\n# result far = %s\n# result nobeat = %s\n# result missing = 0\n# result measured = %s\n# result certified = %s\n# result near_percent = 1\n# result far_percent = 10\n# model: %s\n' \
         "$3" "$4" "$5" "$6" "$7" "$(($4 + $5 + $6))" "$(($4 + $5 + $6))" "$2" > "$1"
 }
 facts "$dir/f1.dat" nm1 10 1 5 3 1; facts "$dir/f2.dat" nm1 8 2 5 1 0
-"$BIN/atlas-facts" -q -o "$dir/sum.dat" families="$dir/f1.dat $dir/f2.dat"
+"$BIN/atlas-facts" -q -o "$dir/sum.dat" family_facts="$dir/f1.dat $dir/f2.dat"
 s() { "$BIN/datum" "$dir/sum.dat" "$1"; }
 [ "$(s '#points')" = 18 ] && [ "$(s '#near')" = 3 ] && [ "$(s '#middle')" = 10 ] && [ "$(s '#far')" = 4 ] &&
     [ "$(s '#nobeat')" = 1 ] && [ "$(s '#measured')" = 17 ] && [ "$(s '#families')" = 2 ] && [ "$(s @model)" = nm1 ] &&
     pass "atlas-facts: two families' counts summed (18 points, 3 near, 10 middle, 4 far, 1 without a beat)" ||
     fail "atlas-facts: sums $(s '#points') points, $(s '#near') near, $(s '#middle') middle, $(s '#far') far, model $(s @model)"
 facts "$dir/f3.dat" lagrangian-1 8 2 5 1 0
-refuses "families of two models" "model 'lagrangian-1', where the other families have 'nm1'" atlas-facts -o "$dir/out" families="$dir/f1.dat $dir/f3.dat"
-refuses "in= and families= together" "either in=" atlas-facts -o "$dir/out" in="$dir/bad.dat" families="$dir/f1.dat"
+refuses "families of two models" "model 'lagrangian-1', where the other families have 'nm1'" atlas-facts -o "$dir/out" family_facts="$dir/f1.dat $dir/f3.dat"
+refuses "in= and family_facts= together" "either in=" atlas-facts -o "$dir/out" in="$dir/bad.dat" family_facts="$dir/f1.dat"

@@ -210,7 +210,7 @@ readings_world() { # B_LAGRANGIAN: case b's lagrangian-4 sigma
 rd() { "$BIN/datum" "$dir/read/facts.dat" "$1"; }
 readings_world -0.1
 [ "$(rd @a_fitting)" = "\`nm1\`, the figures' run; \`lagrangian-4\`" ] && [ "$(rd @b_fitting)" = "the natural detuning" ] &&
-    [ "$(rd @readings_across)" = "No one reading fits the published \$\\sigma\$ of every case: \`nm1\`, \`lagrangian-4\` fit Figures 90-91; the natural detuning fits Figures 92-93." ] &&
+    [ "$(rd @readings_across)" = "No one reading fits the published \$\\sigma\$ of every case." ] &&
     pass "report-facts: the readings that fit each case, and none that fits both" ||
     fail "report-facts: readings: a '$(rd @a_fitting)', b '$(rd @b_fitting)', across '$(rd @readings_across)'"
 readings_world -0.00972

@@ -59,6 +59,9 @@ const struct par_def vocabulary[] = {
     {"families", PAR_WORD, 0, 0, 0, NULL,
      "an atlas's sweep families: their parameter files, comma-separated"},
     {"family", PAR_WORD, 0, 0, 0, NULL, "one family of an atlas, by name"},
+    {"family_facts", PAR_WORD, 0, 0, 0, NULL,
+     "the facts files of an atlas's families (atlas-facts' own), blank-separated"},
+    {"atlas_name", PAR_WORD, 0, 0, 0, NULL, "the atlas's name, as its summary gives it"},
     {"models", PAR_WORD, 0, 0, 0, NULL,
      "an atlas's models, comma-separated: nm1, or nm, lagrangian or "
      "arclength with its modes (nm-4)"},
