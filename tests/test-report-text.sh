@@ -9,16 +9,16 @@
 # the resonance and a coefficient of a subscripted symbol (2 omega_1).  Any other digit is a number someone
 # typed, and fails here with its file and line.
 . tests/lib.sh
-us=$(printf '\037')
 for f in report/text/*.md report/judgements/*.md; do
     [ -f "$f" ] && awk -v f="$f" '{ print f ":" FNR ": " $0 }' "$f"
 done > "$dir/lines"
-tail -n +2 tests/published.tsv | tr '\t' "$us" |
-    while IFS=$us read -r id source quantity rest; do
-        reason=$(printf '%s\n' "$rest" | cut -d"$us" -f8)
-        printf 'tests/published.tsv, %s quantity: %s\n' "$id" "$quantity"
-        [ -n "$reason" ] && printf 'tests/published.tsv, %s reason: %s\n' "$id" "$reason"
-    done >> "$dir/lines"
+# the published table's texts, its columns by name
+cell() { "$BIN/datum" tests/published.tsv "$1" "$2"; }
+for r in $(seq 1 "$(($(wc -l < tests/published.tsv) - 1))"); do
+    id=$(cell id "$r") quantity=$(cell quantity "$r") reason=$(cell reason "$r")
+    printf 'tests/published.tsv, %s quantity: %s\n' "$id" "$quantity"
+    [ -n "$reason" ] && printf 'tests/published.tsv, %s reason: %s\n' "$id" "$reason"
+done >> "$dir/lines"
 perl tests/typed-numbers.pl "$dir/lines" > "$dir/typed"
 n=$(wc -l < "$dir/lines")
 if [ -s "$dir/typed" ]; then
