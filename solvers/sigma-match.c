@@ -137,29 +137,33 @@ static double golden_min(double (*f)(double), double a, double b)
 
 /* The separatrix nearest sigma = 0 between 0 and sigma_m on its branch,
  * or NAN: each local minimum of m1 and maximum of tau_b on the scan's
- * geometric grid, in order from zero, refined by golden section. */
+ * geometric grid, in order from zero, refined by golden section.  Each
+ * grid point's PM1 is solved once. */
 static double separatrix_before(double sigma_m)
 {
     double sign = sigma_m < 0 ? -1 : 1, top = fabs(sigma_m);
     if (top <= 1e-7)
         return NAN;
-#define AT(j) (sign * 1e-7 * pow(top / 1e-7, (double)(j) / GRID))
+    static double at[GRID + 1], m1[GRID + 1], tau[GRID + 1];
+    for (int j = 0; j <= GRID; j++) {
+        struct pm1 s;
+        at[j] = sign * 1e-7 * pow(top / 1e-7, (double)j / GRID);
+        int failed = pm1_solve(&coef, at[j], p10, p20, &s) != NULL;
+        m1[j] = failed ? NAN : s.m1;
+        tau[j] = failed ? NAN : s.tau_b;
+    }
     for (int j = 1; j < GRID; j++) {
-        double before = complement(AT(j - 1)), here = complement(AT(j)),
-               after = complement(AT(j + 1));
-        if (here <= before && here <= after) {
-            double x = golden_min(complement, AT(j - 1), AT(j + 1));
-            if (complement(x) < SEPARATRIX_DROP * fmax(before, after))
+        if (m1[j] <= m1[j - 1] && m1[j] <= m1[j + 1]) {
+            double x = golden_min(complement, at[j - 1], at[j + 1]);
+            if (complement(x) < SEPARATRIX_DROP * fmax(m1[j - 1], m1[j + 1]))
                 return x;
         }
-        before = tau_b(AT(j - 1)), here = tau_b(AT(j)), after = tau_b(AT(j + 1));
-        if (here >= before && here >= after) {
-            double x = golden_min(minus_tau_b, AT(j - 1), AT(j + 1));
-            if (tau_b(x) > POLE_RISE * fmax(before, after))
+        if (tau[j] >= tau[j - 1] && tau[j] >= tau[j + 1]) {
+            double x = golden_min(minus_tau_b, at[j - 1], at[j + 1]);
+            if (tau_b(x) > POLE_RISE * fmax(tau[j - 1], tau[j + 1]))
                 return x;
         }
     }
-#undef AT
     return NAN;
 }
 
