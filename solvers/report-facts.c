@@ -366,13 +366,13 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
     const char *why = pm1_solve(&r.coef, natural, r.p10, r.p20, &at_natural);
     if (why)
         die_input("%sPM1 at the natural detuning %g: %s", lookup_where, natural, why);
-    double tau_run = lookup_number(m, "#tau_measured", NULL);
+    double tau_run = lookup_number(m, "#tau_measured", NULL), natural_percent = 100 * (tau_run / at_natural.tau_b - 1);
     number(p, "natural_tau", at_natural.tau_b);
-    number(p, "natural_period_percent", 100 * (tau_run / at_natural.tau_b - 1));
+    number(p, "natural_period_percent", natural_percent);
     char natural_text[TEXT_LEN];
     snprintf(natural_text, sizeof natural_text,
              "At the run's own detuning, $\\omega - 2\\omega_1$ = %.6f, PM1 beats with $\\tau_b$ = %.5g, the run relative to it %+.2g%%",
-             natural, at_natural.tau_b, 100 * (tau_run / at_natural.tau_b - 1));
+             natural, at_natural.tau_b, natural_percent);
     if (!published_sigma(c, &pub, &tol)) {
         words(p, "natural_sentence", natural_text);
         return (struct outcome){0};
@@ -424,20 +424,25 @@ static void exchange_period(const char *p, const char *c, double mass_run, doubl
     }
     char rule[128], text[TEXT_LEN], brief[TEXT_LEN];
     snprintf(rule, sizeof rule, "with its largest mass and tip amplitudes within a fraction %g of the run's", SAME_EXCHANGE);
-    if (isnan(at))
-    {
+    if (isnan(at)) {
         snprintf(text, sizeof text, "At no detuning does PM1 exchange energy as the run does, %s", rule);
         snprintf(brief, sizeof brief, "at no detuning does PM1 exchange energy as the run does");
-    }
-    else if (isnan(root) && shortest > r.tau) {
-        number(p, "like_run_shortest", shortest);
-        number(p, "like_run_shortest_sigma", at);
-        snprintf(text, sizeof text, "Where PM1 exchanges energy as the run does, %s, on either side of exact tuning, its beat period is never shorter than %.4g, at $\\sigma$ = %+.3g, %.2g%% above the run's %.5g: no detuning gives both the run's period and its exchange", rule, shortest, at, 100 * (shortest / r.tau - 1), r.tau);
-        snprintf(brief, sizeof brief, "no detuning gives PM1 both the run's beat period and its exchange: where it exchanges so, its period is %.2g%% longer at least", 100 * (shortest / r.tau - 1));
     } else if (isnan(root)) {
-        number(p, "like_run_longest", longest);
-        snprintf(text, sizeof text, "Where PM1 exchanges energy as the run does, %s, on either side of exact tuning, its beat period is never longer than %.4g, %.2g%% below the run's %.5g: no detuning gives both the run's period and its exchange", rule, longest, 100 * (1 - longest / r.tau), r.tau);
-        snprintf(brief, sizeof brief, "no detuning gives PM1 both the run's beat period and its exchange: where it exchanges so, its period is %.2g%% shorter at least", 100 * (1 - longest / r.tau));
+        /* every such period on one side of the run's: its nearest bound */
+        int slower = shortest > r.tau;
+        double bound = slower ? shortest : longest, off = 100 * fabs(bound / r.tau - 1);
+        if (slower) {
+            number(p, "like_run_shortest", shortest);
+            number(p, "like_run_shortest_sigma", at);
+        } else
+            number(p, "like_run_longest", longest);
+        char where[64] = "";
+        if (slower)
+            snprintf(where, sizeof where, ", at $\\sigma$ = %+.3g", at);
+        snprintf(text, sizeof text, "Where PM1 exchanges energy as the run does, %s, on either side of exact tuning, its beat period is never %s than %.4g%s, %.2g%% %s the run's %.5g: no detuning gives both the run's period and its exchange",
+                 rule, slower ? "shorter" : "longer", bound, where, off, slower ? "above" : "below", r.tau);
+        snprintf(brief, sizeof brief, "no detuning gives PM1 both the run's beat period and its exchange: where it exchanges so, its period is %.2g%% %s at least",
+                 off, slower ? "longer" : "shorter");
     } else {
         number(p, "like_run_sigma", root);
         int same = root >= lookup_number(m, "#sigma_low", NULL) && root <= lookup_number(m, "#sigma_high", NULL);
@@ -480,21 +485,33 @@ static struct outcome rule_tip_grows(const char *p, const char *c, int unused)
     return (struct outcome){top / start, 100, 1, 1};
 }
 
+/* A power spectrum's lines: line[j], j = 1 .. last, the largest power
+ * within 0.3 omega_1 of j omega_1 (line[0] = 0); returns the spectrum's
+ * last omega. */
+static double psd_lines(const char *psd, double w1, double *line, int last)
+{
+    long n, k;
+    double *w = lookup_numbers(psd, "omega", &n), *s = lookup_numbers(psd, "psd", &k), top = 0;
+    for (int j = 0; j <= last; j++)
+        line[j] = 0;
+    for (long i = 0; i < n; i++) {
+        double r = w[i] / w1;
+        long j = lround(r);
+        top = fmax(top, w[i]);
+        if (j >= 1 && j <= last && fabs(r - j) < 0.3)
+            line[j] = fmax(line[j], s[i]);
+    }
+    free(w), free(s);
+    return top;
+}
+
 static struct outcome rule_lines(const char *p, const char *c, int parity)
 {
     enum { K = 13 };
     const char *psd = case_file(c, parity ? "psd-tip" : "psd-mass");
     double w1 = lookup_number(case_file(c, "numerical"), "@omega", NULL) / 2;
-    long n, k;
-    double *w = lookup_numbers(psd, "omega", &n), *s = lookup_numbers(psd, "psd", &k);
-    double line[K + 2] = {0};
-    for (long i = 0; i < n; i++) {
-        double r = w[i] / w1;
-        long j = lround(r);
-        if (j >= 1 && j <= K + 1 && fabs(r - j) < 0.3)
-            line[j] = fmax(line[j], s[i]);
-    }
-    free(w), free(s);
+    double line[K + 2];
+    psd_lines(psd, w1, line, K + 1);
     double margin = INFINITY;
     for (int j = 1; j <= K; j++)
         if (j % 2 == parity) {
@@ -518,17 +535,7 @@ static struct outcome rule_lines_rise(const char *p, const char *c, int parity)
     int modes = parity ? 3 : 2;
     const char *psd = case_file(c, parity ? "psd-tip" : "psd-mass");
     double w1 = lookup_number(case_file(c, "numerical"), "@omega", NULL) / 2;
-    long n, k;
-    double *w = lookup_numbers(psd, "omega", &n), *s = lookup_numbers(psd, "psd", &k);
-    double line[K + 3] = {0}, top = 0;
-    for (long i = 0; i < n; i++) {
-        double r = w[i] / w1;
-        long j = lround(r);
-        top = fmax(top, w[i]);
-        if (j >= 1 && j <= K + 2 && fabs(r - j) < 0.3)
-            line[j] = fmax(line[j], s[i]);
-    }
-    free(w), free(s);
+    double line[K + 3], top = psd_lines(psd, w1, line, K + 2);
     double weakest = INFINITY;
     for (int m = 2; m <= modes; m++) {
         char row[16];
@@ -685,7 +692,6 @@ static struct outcome rule_coupling(const char *p, const char *path, int widens)
     number(p, "apart_steps", apart);
     return (struct outcome){gap_hi, ROOTS_MEET, 0, 1};
 }
-
 
 static struct outcome rule_p2min_falls(const char *p, const char *path, int unused)
 {
@@ -905,18 +911,17 @@ static struct outcome rule_keeps(const char *p, const char *path, int unused)
     double *a = sweep_numbers(path, "p1max", &n), *b = sweep_numbers(path, "p2min", &n),
            *c = sweep_numbers(path, "p2max", &n);
     double p10 = lookup_number(path, "@p10", NULL), p20 = lookup_number(path, "@p20", NULL);
-    double top1 = greatest(a, n), top2 = greatest(c, n), worst = 0, scaled = 0, p1 = 0, p2 = 0;
+    double top1 = greatest(a, n), top2 = greatest(c, n), scaled = 0, p1 = 0, p2 = 0;
     for (long i = 0; i < n; i++) {
         p1 = fmax(p1, fabs(a[i] / p10 - 1));
         p2 = fmax(p2, fabs(b[i] / p20 - 1));
         scaled = fmax(scaled, fmax(fabs(a[i] - p10) / top1, fabs(b[i] - p20) / top2));
     }
-    worst = fmax(p1, p2);
     number(p, "p1max_percent", 100 * p1);
     number(p, "p2min_percent", 100 * p2);
     number(p, "scaled", scaled);
     free(a), free(b), free(c);
-    return (struct outcome){worst, 0.01, 0, 1};
+    return (struct outcome){fmax(p1, p2), 0.01, 0, 1};
 }
 
 /* Per mass: tau_b's greatest value, and after it its least; a least value
