@@ -18,9 +18,8 @@ git diff --quiet HEAD -- 2>/dev/null || commit="$commit (with uncommitted change
 programs=$(for f in data/*.dat; do head -n 1 "$f"; done | sed -n 's/^# \([^ ]*\) \(sources:[0-9a-f]*\)$/`\1` \2/p' |
     sort -u | paste -sd ',' | sed 's/,/, /g')
 body() { tail -n +2 "$1" | sed 's/^## /### /'; }  # a table file without its title
-# rows TABLE: its row numbers; cell TABLE COLUMN ROW: a cell, by name.
+# rows TABLE: its row numbers, for value TABLE COLUMN ROW.
 rows() { seq 1 "$(($(wc -l < "$1") - 1))"; }
-cell() { value "$1" "$2" "$3"; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # first_figure_of CASE: the first figure that draws it.
@@ -49,7 +48,7 @@ fill report/text/glance.md
 echo
 echo "::: gallery"
 for r in $(rows report/figures.tsv); do
-    fig=$(cell report/figures.tsv figure "$r")
+    fig=$(value report/figures.tsv figure "$r")
     n=$(figure_number "$fig")
     echo "::: card"
     say "[![Figure $n](../figures/$fig.png)](#figure-$n)"
@@ -91,8 +90,8 @@ for c in $CASES; do say "[$c](cases/$c.html)"; done | paste -sd ',' | sed 's/,/,
 # asks for them, and pointed to from the second's.
 previous_case=
 for r in $(rows report/figures.tsv); do
-    fig=$(cell report/figures.tsv figure "$r")
-    inputs=$(cell report/figures.tsv data "$r") caption=$(cell report/figures.tsv caption "$r")
+    fig=$(value report/figures.tsv figure "$r")
+    inputs=$(value report/figures.tsv data "$r") caption=$(value report/figures.tsv caption "$r")
     n=$(figure_number "$fig")
     case=$(case_of_figure "$fig")
     echo
@@ -151,10 +150,10 @@ for k in $(value "$F" @kinds); do
     echo
     say "### Differences that are $(value "$F" "@kind_$k")"
     for r in $(rows tests/published.tsv); do
-        [ "$(cell tests/published.tsv kind "$r")" = "$k" ] || continue
-        id=$(cell tests/published.tsv id "$r") source=$(cell tests/published.tsv source "$r")
-        cell tests/published.tsv reason "$r" > "$work/reason.md"
-        cell tests/published.tsv quantity "$r" > "$work/quantity.md"
+        [ "$(value tests/published.tsv kind "$r")" = "$k" ] || continue
+        id=$(value tests/published.tsv id "$r") source=$(value tests/published.tsv source "$r")
+        value tests/published.tsv reason "$r" > "$work/reason.md"
+        value tests/published.tsv quantity "$r" > "$work/quantity.md"
         quantity=$(fill "$work/quantity.md")
         reason=$(fill "$work/reason.md")
         echo
