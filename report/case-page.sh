@@ -69,6 +69,9 @@ F=data/$c-facts.dat
 printf '| largest amplitude, numerical and PM1 at the matched sigma | mass %.4g and %.4g, tip %.4g and %.4g |\n' \
     "$(value "$F" '#case_exchange_mass_run')" "$(value "$F" '#case_exchange_mass_pm1')" \
     "$(value "$F" '#case_exchange_tip_run')" "$(value "$F" '#case_exchange_tip_pm1')"
+printf '| depth of the exchange (one less the least amplitude over a period over the greatest), numerical and PM1 | mass %.3g and %.3g, tip %.3g and %.3g |\n' \
+    "$(value "$F" '#case_exchange_mass_depth_run')" "$(value "$F" '#case_exchange_mass_depth_pm1')" \
+    "$(value "$F" '#case_exchange_tip_depth_run')" "$(value "$F" '#case_exchange_tip_depth_pm1')"
 echo
 echo "## Conditioning"
 echo
@@ -80,7 +83,7 @@ printf 'The condition of the match, |(tau / sigma) d sigma / d tau|, by which a 
 if [ "$(value "$F" '@case_exchange_outcome')" = differs ]; then
     echo
     echo "**Warning: the matched perturbation solution does not move the energy as the run does**: its largest mass or tip" \
-         "amplitude differs from the run's by more than half (the row above, and panel (a) of the figures). Only the beat" \
+         "amplitude, or the depth of its exchange, differs from the run's by more than half (the rows above, and panel (a) of the figures). Only the beat" \
          "period is matched; this sigma does not describe the motion."
 fi
 if [ "$(value "$m" '#ill_conditioned')" = 1 ]; then

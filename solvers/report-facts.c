@@ -26,8 +26,10 @@
  *                     and, where it is not near zero, ours' distance
  *                     from it in percent.
  *   exchange          PM1 at the matched sigma reaches the run's largest
- *                     mass and tip amplitudes within half of each: the
- *                     largest |PM1 / run - 1| at most 0.5.
+ *                     mass and tip amplitudes within half of each, and
+ *                     the depth of each one's exchange (one less its least
+ *                     amplitude over a period over its greatest): the
+ *                     largest |PM1 / run - 1| of the four at most 0.5.
  *   tip_grows         the tip's largest deflection over its start, at
  *                     least 100: a beam started almost at rest grows.
  *   even_lines, odd_lines  the weakest ratio by which the power at the
@@ -89,7 +91,9 @@
  *   peak_moves        |s_e of tau_b's peak, heaviest - lightest| above 0.
  *
  * A figure's outcome is "differs" if one of its claims differs, else
- * "reproduced" if one was checked, else "not checked"; its headline names
+ * "reproduced" if every one was checked, "partly checked" if some but not
+ * all were, else "not checked": a figure whose checked claims hold is not
+ * called reproduced while a claim of it is unchecked.  Its headline names
  * each claim's outcome.  The published values (count_published=yes): how
  * many rows of `published` agree within their tolerance, how many differ,
  * by the kind their row gives, and each row's ours and difference (ours
@@ -181,6 +185,35 @@ static double largest_amplitude(const char *path, const char *name, double centr
         m = fmax(m, fmax(fabs(lo[i] - centre), fabs(hi[i] - centre)));
     free(lo), free(hi);
     return m;
+}
+
+/* How deep a beat's exchange is in an envelope file: one less the least
+ * amplitude of column name about centre over its greatest, where the
+ * amplitude at a time is the largest |value - centre| over the bins of one
+ * oscillation period from it (the envelope's bins are shorter than one).
+ * A dip shorter than a period is not an amplitude's, so it is not seen;
+ * the same reading of PM1's and the run's envelopes compares like with
+ * like. */
+static double exchange_depth(const char *path, const char *name, double centre, double period)
+{
+    char lo_name[NAME_LEN], hi_name[NAME_LEN];
+    snprintf(lo_name, sizeof lo_name, "%s_min", name);
+    snprintf(hi_name, sizeof hi_name, "%s_max", name);
+    long n, k;
+    double *t = lookup_numbers(path, "t", &n), *lo = lookup_numbers(path, lo_name, &k),
+           *hi = lookup_numbers(path, hi_name, &k);
+    long span = n > 1 ? (long)ceil(period / (t[1] - t[0])) + 1 : 1;
+    if (n < 2 * span)
+        die_input("%s: %ld rows of %s, fewer than two oscillation periods of %ld bins", path, n, name, span);
+    double least = INFINITY, greatest = 0;
+    for (long i = 0; i + span <= n; i++) {
+        double a = 0;
+        for (long j = i; j < i + span; j++)
+            a = fmax(a, fmax(fabs(lo[j] - centre), fabs(hi[j] - centre)));
+        least = fmin(least, a), greatest = fmax(greatest, a);
+    }
+    free(t), free(lo), free(hi);
+    return greatest > 0 ? 1 - least / greatest : 0;
 }
 
 /* How far the mass's amplitude falls over a beat in a PM1 summary, in
@@ -300,7 +333,10 @@ static double natural_detuning(const char *c)
 }
 
 /* PM1 exchanges energy as the run does when its largest mass and tip
- * amplitudes are each within this fraction of the run's. */
+ * amplitudes, and the depths of their exchange (exchange_depth), are each
+ * within this fraction of the run's.  The scan of detunings below asks the
+ * amplitudes only, a weaker condition: a detuning it rules out is ruled
+ * out by the whole one. */
 #define SAME_EXCHANGE 0.5
 
 /* The detunings at which PM1 exchanges as the run does, scanned on a
@@ -422,11 +458,11 @@ static void exchange_period(const char *p, const char *c, double mass_run, doubl
         }
         prev = tau;
     }
-    char rule[128], text[TEXT_LEN], brief[TEXT_LEN];
-    snprintf(rule, sizeof rule, "with its largest mass and tip amplitudes within a fraction %g of the run's", SAME_EXCHANGE);
+    char rule[256], text[TEXT_LEN], brief[TEXT_LEN];
+    snprintf(rule, sizeof rule, "with its largest mass and tip amplitudes within a fraction %g of the run's, their amplitudes alone and not the depths that the exchange's test also asks", SAME_EXCHANGE);
     if (isnan(at)) {
-        snprintf(text, sizeof text, "At no detuning does PM1 exchange energy as the run does, %s", rule);
-        snprintf(brief, sizeof brief, "at no detuning does PM1 exchange energy as the run does");
+        snprintf(text, sizeof text, "At no detuning does PM1 move energy as far as the run does, %s", rule);
+        snprintf(brief, sizeof brief, "at no detuning does PM1 move energy as far as the run does");
     } else if (isnan(root)) {
         /* every such period on one side of the run's: its nearest bound */
         int slower = shortest > r.tau;
@@ -439,15 +475,15 @@ static void exchange_period(const char *p, const char *c, double mass_run, doubl
         char where[64] = "";
         if (slower)
             snprintf(where, sizeof where, ", at $\\sigma$ = %+.3g", at);
-        snprintf(text, sizeof text, "Where PM1 exchanges energy as the run does, %s, on either side of exact tuning, its beat period is never %s than %.4g%s, %.2g%% %s the run's %.5g: no detuning gives both the run's period and its exchange",
+        snprintf(text, sizeof text, "Where PM1 moves energy as far as the run does, %s, on either side of exact tuning, its beat period is never %s than %.4g%s, %.2g%% %s the run's %.5g: no detuning gives both the run's period and its exchange",
                  rule, slower ? "shorter" : "longer", bound, where, off, slower ? "above" : "below", r.tau);
-        snprintf(brief, sizeof brief, "no detuning gives PM1 both the run's beat period and its exchange: where it exchanges so, its period is %.2g%% %s at least",
+        snprintf(brief, sizeof brief, "no detuning gives PM1 both the run's beat period and its amplitudes: where it has them, its period is %.2g%% %s at least",
                  off, slower ? "longer" : "shorter");
     } else {
         number(p, "like_run_sigma", root);
         int same = root >= lookup_number(m, "#sigma_low", NULL) && root <= lookup_number(m, "#sigma_high", NULL);
-        snprintf(text, sizeof text, "PM1 exchanges energy as the run does, %s, and has the run's beat period at $\\sigma$ = %.6f, %s", rule, root, same ? "the matched $\\sigma$ itself" : "not the matched $\\sigma$");
-        snprintf(brief, sizeof brief, "PM1 has both the run's beat period and its exchange at $\\sigma$ = %.6f", root);
+        snprintf(text, sizeof text, "PM1 moves energy as far as the run does, %s, and has the run's beat period at $\\sigma$ = %.6f, %s", rule, root, same ? "the matched $\\sigma$ itself" : "not the matched $\\sigma$");
+        snprintf(brief, sizeof brief, "PM1 has both the run's beat period and its amplitudes at $\\sigma$ = %.6f", root);
     }
     words(p, "like_run", text);
     words(p, "like_run_brief", brief);
@@ -469,8 +505,21 @@ static struct outcome rule_exchange(const char *p, const char *c, int unused)
     number(p, "tip_run", tip_run);
     number(p, "tip_pm1", tip_pm1);
     exchange_period(p, c, mass_run, tip_run);
-    double worst = fmax(fabs(mass_pm1 / mass_run - 1), fabs(tip_pm1 / tip_run - 1));
-    return (struct outcome){worst, SAME_EXCHANGE, 0, 1};
+    struct like_run r;
+    case_pm1(c, &r);
+    double period = 2 * M_PI / r.coef.omega1; /* the tip's; the mass's is half */
+    double depth[2][2] = {{exchange_depth(run, "s", se, period), exchange_depth(run, "tip", 0, period)},
+                          {exchange_depth(pm1, "s1", 0, period), exchange_depth(pm1, "tip", 0, period)}};
+    number(p, "mass_depth_run", depth[0][0]);
+    number(p, "tip_depth_run", depth[0][1]);
+    number(p, "mass_depth_pm1", depth[1][0]);
+    number(p, "tip_depth_pm1", depth[1][1]);
+    double amplitudes = fmax(fabs(mass_pm1 / mass_run - 1), fabs(tip_pm1 / tip_run - 1));
+    double depths = fmax(fabs(depth[1][0] / depth[0][0] - 1), fabs(depth[1][1] / depth[0][1] - 1));
+    number(p, "amplitudes", amplitudes);
+    number(p, "depths", isfinite(depths) ? depths : INFINITY);
+    double worst = fmax(amplitudes, depths);
+    return (struct outcome){isnan(worst) ? INFINITY : worst, SAME_EXCHANGE, 0, 1};
 }
 
 static struct outcome rule_tip_grows(const char *p, const char *c, int unused)
@@ -1433,7 +1482,7 @@ static void claims_decide(const char *claims)
         }
     }
     snprintf(lookup_where, sizeof lookup_where, "%s", "");
-    long figures[3] = {0};
+    long figures[4] = {0}; /* reproduced, differs, partly checked, not checked */
     /* the figures with a claim that differs, their numbers in runs: "2-6, 12" */
     for (int i = 0, run = 0; i < nfigs; i++) {
         int n = atoi(figs[i].name + strcspn(figs[i].name, "0123456789"));
@@ -1453,8 +1502,10 @@ static void claims_decide(const char *claims)
     }
     for (int i = 0; i < nfigs; i++) {
         struct figure *f = &figs[i];
-        const char *word = f->differs ? "differs" : f->reproduced ? "reproduced" : "not checked";
-        figures[f->differs ? 1 : f->reproduced ? 0 : 2]++;
+        int k = f->differs ? 1 : !f->reproduced ? 3 : f->unchecked ? 2 : 0;
+        static const char *const word_of[] = {"reproduced", "differs", "partly checked", "not checked"};
+        const char *word = word_of[k];
+        figures[k]++;
         if (f->unchecked && !*f->headline)
             snprintf(f->headline, TEXT_LEN, "no claim checked by a number");
         else if (f->unchecked) {
@@ -1466,13 +1517,13 @@ static void claims_decide(const char *claims)
         f->headline[0] = (char)toupper((unsigned char)f->headline[0]); /* it opens a sentence */
         words(f->name, "headline", f->headline);
     }
-    static const char *const names[] = {"reproduced", "differ", "unchecked"};
+    static const char *const names[] = {"reproduced", "differ", "partly", "unchecked"};
     out_result(o, "claims", t->nrow);
     out_result(o, "figures", nfigs);
-    for (int k = 0; k < 3; k++) {
-        number("claims", names[k], counts[k]);
+    for (int k = 0; k < 4; k++)
         number("figures", names[k], figures[k]);
-    }
+    for (int k = 0; k < 3; k++)
+        number("claims", names[k == 2 ? 3 : k], counts[k]);
     out_text(o, "differing", *differing ? differing : "none");
     char sentence[TEXT_LEN + 64];
     for (int j = 0; j < nothers; j++) {

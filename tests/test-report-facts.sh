@@ -5,8 +5,8 @@
 # claim the paper makes holds, in the bad one every claim fails by a
 # margin the rule's own comment names.  Every figure of the real claims
 # with a checked claim must then come out "reproduced" in the good world
-# and "differs" in the bad one, each checked claim likewise, and the
-# counts must add up.  The published values' counts are checked on a
+# ("partly checked" if a claim of it is not checked) and "differs" in the
+# bad one, each checked claim likewise, and the counts must add up.  The published values' counts are checked on a
 # made-up table, and bad claim tables are refused (exit 2, no file).
 . tests/lib.sh
 claims=$PWD/report/claims.tsv
@@ -78,6 +78,18 @@ sweep() {
 # times the published, tau_b 50% off, PM1's tip a thousandth of the
 # run's, the tip grows tenfold, the lines swapped, the spectrograms'
 # lines varying by half).
+# envelope FILE MASS_COLUMN CENTRE MASS TIP [DEPTH]: a made-up envelope of
+# one beat over 24 bins of one time unit (about ten periods of the tip at
+# omega_1 near 2.9): the tip's amplitude falls from TIP to TIP (1 - DEPTH)
+# and back as the mass's rises from MASS (1 - DEPTH) to MASS; DEPTH 0.9
+# unless given.
+envelope() {
+    awk -v col="$2" -v c="$3" -v m="$4" -v tip="$5" -v depth="${6:-0.9}" 'BEGIN {
+        print "# envelope (made up)"; printf "t %s_min %s_max tip_min tip_max\n", col, col
+        for (i = 0; i < 24; i++) { f = (1 + cos(6.283185307179586 * i / 24)) / 2
+            a = m * (1 - depth * f); b = tip * (1 - depth * (1 - f))
+            printf "%d %.17g %.17g %.17g %.17g\n", i, c - a, c + a, -b, b } }' > "$1"
+}
 case_files() {
     d=$1 c=$2 good=$3
     sigma=$( [ "$good" = 1 ] && echo -0.0008 || echo -0.008)
@@ -97,9 +109,9 @@ EOT
     printf '# perturb-elliptic (made up)\n# result tau_b = 100\n# result p1min = 0.01\n# result p1max = 0.03\n' > "$d/$c-matched-summary.dat"
     printf '# galerkin-integrate (made up)\n# model = nm1  (made up)\n# omega = 2.0008  (made up)\n# m = 1  (made up)\n# se = 0.5  (made up)\n# s0 = 0.53  (made up)\n# vt0 = 0.00001  (made up)\n# dt_out = 0.02  (made up)\nt s tip\n0 0.5 0.00001\n' > "$d/$c-numerical.dat"
     tip=$( [ "$good" = 1 ] && echo 0.01 || echo 0.0001)
-    printf '# envelope (made up)\nt s_min s_max tip_min tip_max\n0 0.47 0.53 -%s %s\n1 0.48 0.52 -0.00001 0.00001\n' "$tip" "$tip" > "$d/$c-numerical-envelope.dat"
+    envelope "$d/$c-numerical-envelope.dat" s 0.5 0.03 "$tip"
     pm1=$( [ "$good" = 1 ] && echo "$tip" || echo 0.0000001)
-    printf '# envelope (made up)\nt s1_min s1_max tip_min tip_max\n0 -0.03 0.03 -%s %s\n' "$pm1" "$pm1" > "$d/$c-perturbation-envelope.dat"
+    envelope "$d/$c-perturbation-envelope.dat" s1 0 0.03 "$pm1"
     # spectrograms, the case's window and our finer one: the line (omega
     # for the mass, omega_1 for the tip) rises and falls a thousandfold
     # (good) or by a factor of two (bad)
@@ -155,27 +167,40 @@ w=$("$BIN/datum" "$dir/good/facts.dat" '#fig02_fading_window_time' 2>&1) b=$("$B
 awk -v w="$w" -v b="$b" 'BEGIN { exit !(w - 81.92 < 1e-12 && 81.92 - w < 1e-12 && b - 0.8192 < 1e-15 && 0.8192 - b < 1e-15) }' &&
     pass "the case's window spans 16 x 256 x 0.02 = 81.92 time units, 0.8192 beats of 100" ||
     fail "the window's span: $w time units, $b beats"
-# Each checked claim, and each figure with one, in each world.
-expect() { [ "$1" = good ] && echo reproduced || echo differs; }
+# Each checked claim, and each figure with one, in each world.  In the
+# good world a figure with a claim left unchecked is "partly checked",
+# never "reproduced"; in the bad one a checked claim that differs decides.
 awk -F '\t' 'NR > 1 && $4 != "unchecked" { split($1, f, " "); print f[1] "_" $2 }' "$claims" > "$dir/checked"
-awk -F '\t' 'NR > 1 && $4 != "unchecked" { n = split($1, f, " "); for (i = 1; i <= n; i++) print f[i] }' "$claims" | sort -u > "$dir/figures"
+figures_where() { # TEST on the rule column: the figures of the claims it selects
+    awk -F '\t' "NR > 1 && $1"' { n = split($1, f, " "); for (i = 1; i <= n; i++) print f[i] }' "$claims" | sort -u
+}
+figures_where '$4 != "unchecked"' > "$dir/figures"
+figures_where '$4 == "unchecked"' | comm -12 - "$dir/figures" > "$dir/figures-partly"
+comm -23 "$dir/figures" "$dir/figures-partly" > "$dir/figures-whole"
 for w in good bad; do
     [ -f "$dir/$w/facts.dat" ] || continue
-    want=$(expect $w)
     # each NAME of a list whose outcome is not the one expected
-    for list in checked figures; do
+    for list in checked figures-whole figures-partly; do
+        want=$(case $w:$list in good:figures-partly) echo partly checked ;; good:*) echo reproduced ;; *) echo differs ;; esac)
         wrong=$(while read -r c; do
             got=$("$BIN/datum" "$dir/$w/facts.dat" "@${c}_outcome" 2>&1)
             [ "$got" = "$want" ] || echo "$c=$got"
         done < "$dir/$list" | paste -sd ' ')
-        [ -z "$wrong" ] && pass "report-facts, $w world: all $(wc -l < "$dir/$list") $list (claims; figures with a checked claim) are $want" ||
+        [ -z "$wrong" ] && pass "report-facts, $w world: all $(wc -l < "$dir/$list") of $list are $want" ||
             fail "report-facts, $w world: $list not $want: $wrong"
     done
-    n=$(wc -l < "$dir/checked") f=$(wc -l < "$dir/figures")
-    k=$( [ $w = good ] && echo reproduced || echo differ)
-    [ "$("$BIN/datum" "$dir/$w/facts.dat" "#claims_$k")" = "$n" ] && [ "$("$BIN/datum" "$dir/$w/facts.dat" "#figures_$k")" = "$f" ] &&
-        pass "report-facts, $w world: the summary counts $n claims and $f figures as $k" ||
-        fail "report-facts, $w world: the summary counts $("$BIN/datum" "$dir/$w/facts.dat" "#claims_$k") claims and $("$BIN/datum" "$dir/$w/facts.dat" "#figures_$k") figures as $k, not $n and $f"
+    n=$(wc -l < "$dir/checked")
+    if [ $w = good ]; then
+        counts="claims_reproduced=$n figures_reproduced=$(wc -l < "$dir/figures-whole") figures_partly=$(wc -l < "$dir/figures-partly") figures_differ=0"
+    else
+        counts="claims_differ=$n figures_differ=$(wc -l < "$dir/figures") figures_reproduced=0 figures_partly=0"
+    fi
+    wrong=$(for c in $counts; do
+        got=$("$BIN/datum" "$dir/$w/facts.dat" "#${c%=*}" 2>&1)
+        [ "$got" = "${c#*=}" ] || echo "${c%=*}=$got, not ${c#*=}"
+    done | paste -sd ' ')
+    [ -z "$wrong" ] && pass "report-facts, $w world: the summary counts $counts" ||
+        fail "report-facts, $w world: the summary counts $wrong"
 done
 # The headline names each claim's outcome, and a difference by its word.
 [ -f "$dir/bad/facts.dat" ] && first=$(sed -n 1p "$dir/figures") &&
@@ -250,19 +275,32 @@ meet() { "$BIN/datum" "$dir/$1/facts.dat" "#fig06_meet_$2" 2>/dev/null || echo n
 
 # The energy exchange at the matched sigma, which a case's page warns on:
 # PM1 within half of the run's largest mass (0.05) and tip (0.1)
-# amplitudes reproduces it; a mass or a tip amplitude off by more differs.
+# amplitudes, and of the depth of their exchange (0.9), reproduces it; a
+# mass or a tip amplitude, or a depth, off by more differs.
 mkdir -p "$dir/amp/data" "$dir/amp/tests"
 case_files "$dir/amp/data" x 1
-printf '# envelope\nt s_min s_max tip_min tip_max\n1 0.45 0.55 -0.1 0.1\n2 0.49 0.51 -0.01 0.01\n' > "$dir/amp/data/x-numerical-envelope.dat"
+envelope "$dir/amp/data/x-numerical-envelope.dat" s 0.5 0.05 0.1
 printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\tprinted\n' > "$dir/amp/tests/published.tsv"
-for want in "reproduced 0.04 0.09" "differs 0.02 0.1" "differs 0.05 0.0001" "differs 0.08 0.1"; do
+for want in "reproduced 0.04 0.09 0.9" "reproduced 0.05 0.1 0.5" "differs 0.02 0.1 0.9" "differs 0.05 0.0001 0.9" \
+            "differs 0.08 0.1 0.9" "differs 0.05 0.1 0.4" "differs 0.05 0.1 0"; do
     set -- $want
-    printf '# envelope\nt s1_min s1_max tip_min tip_max\n1 -%s %s -%s %s\n' "$2" "$2" "$3" "$3" > "$dir/amp/data/x-perturbation-envelope.dat"
+    envelope "$dir/amp/data/x-perturbation-envelope.dat" s1 0 "$2" "$3" "$4"
     got=$(cd "$dir/amp" && "$BIN/report-facts" -q -o facts.dat claims="$OLDPWD/report/case-claims.tsv" cases=case=x count_published=no &&
           "$BIN/datum" facts.dat @case_exchange_outcome)
-    [ "$got" = "$1" ] && pass "report-facts: the exchange with a mass amplitude $2 and a tip amplitude $3 against 0.05 and 0.1 $got" ||
-        fail "report-facts: the exchange with $2, $3 against 0.05, 0.1: $got, want $1"
+    [ "$got" = "$1" ] && pass "report-facts: the exchange with a mass amplitude $2, a tip amplitude $3 and a depth $4 against 0.05, 0.1 and 0.9 $got" ||
+        fail "report-facts: the exchange with $2, $3, depth $4 against 0.05, 0.1, 0.9: $got, want $1"
 done
+# The depth is read over a period: a dip of the run's tip to zero in one
+# bin, shorter than a period, leaves its exchange's depth as it was.
+envelope "$dir/amp/data/x-perturbation-envelope.dat" s1 0 0.05 0.1
+tip_depth() { (cd "$dir/amp" && "$BIN/report-facts" -q -o facts.dat claims="$OLDPWD/report/case-claims.tsv" cases=case=x count_published=no &&
+               "$BIN/datum" facts.dat '#case_exchange_tip_depth_run'); }
+smooth=$(tip_depth)
+awk 'NR == 15 { $4 = 0; $5 = 0 } 1' "$dir/amp/data/x-numerical-envelope.dat" > "$dir/amp/dip" && mv "$dir/amp/dip" "$dir/amp/data/x-numerical-envelope.dat"
+dipped=$(tip_depth)
+[ -n "$smooth" ] && [ "$dipped" = "$smooth" ] &&
+    pass "report-facts: a one-bin dip of the tip to zero leaves its exchange's depth at $smooth, not 1" ||
+    fail "report-facts: the tip's depth is $smooth without a one-bin dip and $dipped with it"
 
 # Whether some detuning gives PM1 both the run's beat period and its
 # exchange, on Figures 16-17's parameters (m = 1, s_e = 0.9, the energy in
@@ -280,7 +318,7 @@ printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocume
 printf '# galerkin-integrate (made up)\n# m = 1  (made up)\n# se = 0.9  (made up)\n# s0 = 0.95  (made up)\n# vt0 = 0.00001  (made up)\n# omega = 3.5  (made up)\nt s tip\n0 0.95 0.00001\n' > "$dir/like/data/x-numerical.dat"
 like() { # TAU TIP: the facts of a run with that period and largest tip
     printf '# sigma-match (made up)\n# result sigma = -0.10075929\n# result sigma_low = -0.1007634\n# result sigma_high = -0.1007552\n# result tau_measured = %s\n# result dtau_dsigma = 1e5\n# result tau_allowed = 0.04\n# result omega1_onemode = 1.7635424\nbeat t_start t_end period\n1 0 %s %s\n' "$1" "$1" "$1" > "$dir/like/data/x-match.dat"
-    printf '# envelope\nt s_min s_max tip_min tip_max\n1 0.85 0.95 -%s %s\n' "$2" "$2" > "$dir/like/data/x-numerical-envelope.dat"
+    envelope "$dir/like/data/x-numerical-envelope.dat" s 0.9 0.05 "$2"
     (cd "$dir/like" && "$BIN/report-facts" -q -o facts.dat claims="$OLDPWD/report/case-claims.tsv" cases=case=x count_published=no)
 }
 tau_at() { "$BIN/perturb-elliptic" -q -o "$dir/like/s.dat" run=summary m=1 se=0.9 s0=0.95 vt0=0.00001 sigma="$1" && "$BIN/datum" "$dir/like/s.dat" "#tau_b"; }
