@@ -21,6 +21,12 @@ WIDE_SWEEP = sweep_min=-1.4 sweep_max=1.4 sweep_points=2801
 data/pm1-%-wide.dat: params/pm1-%.par $(BIN)/perturb-elliptic
 	$(call step,PM1,$(BIN)/perturb-elliptic -q -o $@ $< $(WIDE_SWEEP))
 
+# A sweep at exact tuning, sigma = 0: where a caption prints no sigma and
+# the sweep's is a choice of ours (Figure 12's, data/pm1-se-beam.dat), its
+# claim is decided again there (report/claims.tsv, FILE ALSO).
+data/pm1-%-exact.dat: params/pm1-%.par $(BIN)/perturb-elliptic
+	$(call step,PM1,$(BIN)/perturb-elliptic -q -o $@ $< sigma=0)
+
 # The registry, and what make reads of it (data/registry.awk): one
 # process as the Makefile is read.  CASE, where given, is a registry
 # case's name or a file anywhere (a path, or NAME.par).

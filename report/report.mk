@@ -28,7 +28,7 @@ table4: report/table4.md
 FIGURE_CASES = $(patsubst figure:%,%,$(filter figure:%,$(CASE_FACTS)))
 # Every output that tests/published.tsv compares against.
 PUBLISHED_DATA = $(sort $(patsubst published-file:%,%,$(filter published-file:%,$(CASE_FACTS))))
-FACTS_DATA = $(foreach f,sigma-beam sigma-mass se-beam se-mass sigma-beam-wide sigma-mass-wide,data/pm1-$f.dat) \
+FACTS_DATA = $(foreach f,sigma-beam sigma-mass se-beam se-mass sigma-beam-wide sigma-mass-wide se-beam-exact,data/pm1-$f.dat) \
     $(foreach c,$(CASES),$(call case_data,$c)) $(PUBLISHED_DATA)
 data/report-facts.dat: report/claims.tsv tests/published.tsv $(BIN)/report-facts $(FACTS_DATA) \
                       $(READING_DATA) $(TABLE3_DATA) data/settings.dat

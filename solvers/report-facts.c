@@ -9,7 +9,9 @@
  * one case share it), a name, the subject as the headline writes it, the
  * rule that checks it and the rule's input (a data file, or CASE: the
  * files of the case that the block's first figure draws, from `cases`,
- * FIGURE=CASE ...), and optionally its window: "COLUMN LO HI", the rows
+ * FIGURE=CASE ...; or "FILE ALSO": decided on FILE and again on ALSO, the
+ * same sweep at another sigma, where FILE's is a choice of ours, and the
+ * headline says whether the outcome is the same there), and optionally its window: "COLUMN LO HI", the rows
  * of a data file's sweep that the figure draws where the caption gives
  * its range (the claim is about what the figure shows), or "-".  Each rule measures one deciding number and compares
  * it with a threshold; its outcome is "reproduced" or "differs" (or "not
@@ -289,6 +291,11 @@ struct outcome {
     int checked; /* 0: not checked */
 };
 
+/* What a claim's headline adds to its outcome, where a rule sets it: how
+ * much its threshold allows, or where its deciding number was read, when
+ * the outcome alone would say more than was tested.  decide() clears it. */
+static char qualifier[TEXT_LEN];
+
 static const char *outcome_word(struct outcome r)
 {
     if (!r.checked)
@@ -434,6 +441,7 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
     number(p, "period_size_percent", 100 * fabs(tau / tau_pub - 1));
     words(p, "period_direction", tau < tau_pub ? "shorter" : "longer");
     number(p, "period_allowed_percent", 100 * allowed / tau_pub);
+    snprintf(qualifier, sizeof qualifier, "its printed digits leaving the beat period %.2g%% of room", 100 * allowed / tau_pub);
     words(p, "published_vs_natural", published_within(natural, pub, tol) ? "equals" : "differs from");
     return (struct outcome){fabs(ours - pub), tol, 0, 1}; /* published_within(), as outcome_word decides it */
 }
@@ -737,6 +745,7 @@ static struct outcome rule_coupling(const char *p, const char *path, int widens)
     if (!isnan(meet)) {
         number(p, "meet_sigma", meet);
         number(p, "meet_omega1_percent", 100 * meet / meet_w1);
+        snprintf(qualifier, sizeof qualifier, "at $|\\sigma|$ = %.3g, %.2g%% of $\\omega_1$", meet, 100 * meet / meet_w1);
     }
     number(p, "apart_steps", apart);
     return (struct outcome){gap_hi, ROOTS_MEET, 0, 1};
@@ -1049,6 +1058,7 @@ static const struct rule {
 
 static struct outcome decide(const char *p, const char *rule, const char *in, const char *c)
 {
+    *qualifier = 0;
     if (strcmp(rule, "unchecked") == 0)
         return (struct outcome){0};
     for (size_t i = 0; i < sizeof rules / sizeof *rules; i++) {
@@ -1443,7 +1453,29 @@ static void claims_decide(const char *claims)
                 die_input("%sa window is a sweep's rows, and a case's rule has none", lookup_where);
             window.on = 1;
         }
-        struct outcome res = decide(prefix, row[rule_col], row[input_col], case_of(block));
+        /* "FILE ALSO": decided on FILE, and again on ALSO, the same sweep
+         * at exact tuning, where the sigma of FILE is a choice of ours */
+        char input[TEXT_LEN], *also = NULL;
+        snprintf(input, sizeof input, "%s", row[input_col]);
+        if ((also = strchr(input, ' ')) != NULL)
+            *also++ = 0;
+        struct outcome res = decide(prefix, row[rule_col], input, case_of(block));
+        if (also) {
+            char also_prefix[3 * NAME_LEN], own[TEXT_LEN];
+            snprintf(own, sizeof own, "%s", qualifier);
+            snprintf(also_prefix, sizeof also_prefix, "%s_also", prefix);
+            if (strchr(also, ' ') || !res.checked)
+                die_input("%sinput '%s' is not FILE or FILE ALSO, for a checked rule", lookup_where, row[input_col]);
+            struct outcome there = decide(also_prefix, row[rule_col], also, case_of(block));
+            const char *again = outcome_word(there);
+            number(also_prefix, "value", there.value);
+            double sigma = lookup_number(also, "@sigma", NULL);
+            number(prefix, "also_sigma", sigma);
+            words(prefix, "also_outcome", again);
+            int same = strcmp(again, outcome_word(res)) == 0;
+            snprintf(qualifier, sizeof qualifier, "%.900s%s%s%s at $\\sigma$ = %g%s", own, *own ? ", " : "",
+                     same ? "and" : "but ", same ? "" : again, sigma, same ? " too" : "");
+        }
         window.on = 0;
         const char *word = outcome_word(res);
         words(prefix, "outcome", word);
@@ -1468,7 +1500,7 @@ static void claims_decide(const char *claims)
             snprintf(other_figures[j] + used, NAME_LEN - used, "%s%s", used ? " and " : "", where + strcspn(where, " ") + 1);
         }
         char text[TEXT_LEN];
-        snprintf(text, sizeof text, "%s %s", row[subject_col], word);
+        snprintf(text, sizeof text, "%s %s%s%s", row[subject_col], word, *qualifier ? ", " : "", qualifier);
         char copy[TEXT_LEN];
         snprintf(copy, sizeof copy, "%s", row[figures_col]);
         for (char *f = strtok(copy, " "); f; f = strtok(NULL, " ")) {

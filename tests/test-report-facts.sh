@@ -25,9 +25,10 @@ cases=$(awk -F '\t' 'NR > 1 && $5 == "CASE" { n = split($1, f, " ")
 #         with m (good) or rises; p1min drops below p10 / 2 (good) or never;
 #         tau_b peaks at a position that moves with m and falls to the end
 #         (good), or peaks at one position and rises before the end (bad).
-sweep() {
-    awk -v kind="$2" -v good="$3" 'BEGIN {
+sweep() { # FILE KIND GOOD [SIGMA]
+    awk -v kind="$2" -v good="$3" -v sigma="${4:--0.0002}" 'BEGIN {
         print "# perturb-elliptic (made up)"
+        print "# sigma = " sigma "  (made up)"
         print "# p10 = 0.03  (made up)"
         print "# p20 = 0.05  (made up)"
         if (kind ~ /^sigma/) {
@@ -148,6 +149,7 @@ world() { # DIR GOOD
     sweep "$1/data/pm1-sigma-beam-wide.dat" sigma-beam "$2"
     sweep "$1/data/pm1-sigma-mass-wide.dat" sigma-mass "$2"
     sweep "$1/data/pm1-se-beam.dat" se-beam "$2"
+    sweep "$1/data/pm1-se-beam-exact.dat" se-beam "$2" 0
     sweep "$1/data/pm1-se-mass.dat" se-mass "$2"
     for c in $(echo "$cases" | tr ' ' '\n' | sed 's/.*=//' | sort -u); do case_files "$1/data" "$c" "$2"; done
     { printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\tprinted\n'
@@ -273,6 +275,28 @@ meet() { "$BIN/datum" "$dir/$1/facts.dat" "#fig06_meet_$2" 2>/dev/null || echo n
     pass "report-facts: the roots come together at every step and meet at 0.1 (good), part at 4 steps and never meet (bad)" ||
     fail "report-facts: the roots' steps apart $(meet good apart_steps), $(meet bad apart_steps); where they meet $(meet good meet_sigma), $(meet bad meet_sigma)"
 
+# A headline says how much a reproduced claim tested: sigma with the room
+# its printed digits leave the beat period, the roots' meeting with where
+# it happens, each the number the claim's own facts give.
+room=$(printf '%.2g' "$("$BIN/datum" "$dir/good/facts.dat" '#fig02_sigma_period_allowed_percent' 2>&1)")
+at=$(printf '%.3g' "$(meet good meet_sigma)")
+"$BIN/datum" "$dir/good/facts.dat" @fig02_headline | grep -qF "reproduced, its printed digits leaving the beat period $room% of room" &&
+    "$BIN/datum" "$dir/good/facts.dat" @fig06_headline | grep -qF "reproduced, at \$|\\sigma|\$ = $at," &&
+    pass "report-facts: the headlines qualify sigma by its room, $room%, and the roots' meeting by where, $at" ||
+    fail "report-facts: the headlines '$("$BIN/datum" "$dir/good/facts.dat" @fig02_headline)' and '$("$BIN/datum" "$dir/good/facts.dat" @fig06_headline)' do not give room $room% and meeting $at"
+
+# A claim decided again at exact tuning (FILE ALSO) says so in its
+# headline, and whether the outcome there is the same: the good world's
+# Figure 12 with the bad world's sweep at sigma = 0 reproduces but
+# differs there.
+printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig12\tfalls\tthe fall\tfalls_outwards\tdata/pm1-se-beam.dat %s\tse 0.01 0.9\n' \
+    "$dir/bad/data/pm1-se-beam-exact.dat" > "$dir/good/also.tsv"
+also=$(cd "$dir/good" && "$BIN/report-facts" -q -o also.dat claims=also.tsv count_published=no && "$BIN/datum" also.dat @fig12_headline)
+[ "$("$BIN/datum" "$dir/good/facts.dat" @fig12_headline)" = 'The fall towards the free end reproduced, and at $\sigma$ = 0 too' ] &&
+    [ "$also" = 'The fall reproduced, but differs at $\sigma$ = 0' ] &&
+    pass "report-facts: a claim decided again at sigma = 0 says whether it holds there too" ||
+    fail "report-facts: the headlines of a claim decided again at sigma = 0: '$("$BIN/datum" "$dir/good/facts.dat" @fig12_headline)', '$also'"
+
 # The energy exchange at the matched sigma, which a case's page warns on:
 # PM1 within half of the run's largest mass (0.05) and tip (0.1)
 # amplitudes, and of the depth of their exchange (0.9), reproduces it; a
@@ -349,6 +373,7 @@ bad "an unknown rule" "$(printf 'fig06\tx\tx\tmagic\tdata/pm1-sigma-beam.dat')" 
 bad "a case rule given a file" "$(printf 'fig02\tx\tx\tsigma\tdata/pm1-sigma-beam.dat')" "bad.tsv:2: rule sigma takes CASE"
 bad "a file rule given CASE" "$(printf 'fig06\tx\tx\troots_meet\tCASE')" "bad.tsv:2: rule roots_meet takes a data file"
 bad "a case rule of a figure no case draws" "$(printf 'fig06\tx\tx\tsigma\tCASE')" "bad.tsv:2: no case draws"
+bad "an input of three files" "$(printf 'fig12\tx\tx\tfalls_outwards\tdata/pm1-se-beam.dat a b')" "is not FILE or FILE ALSO"
 bad "a missing input" "$(printf 'fig06\tx\tx\troots_meet\tdata/none.dat')" "bad.tsv:2: data/none.dat: cannot open"
 bad "a claim listed twice" "$(printf 'fig06\tx\tx\tunchecked\t-\nfig06\tx\tx\tunchecked\t-')" "claim x of fig06 is listed twice"
 printf 'figures\tclaim\tsubject\trule\n' > bad.tsv
