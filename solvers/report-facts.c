@@ -48,7 +48,10 @@
  *                     are printed (Figures 2-5), and lost with Table 4
  *                     (Figures 14-17).  The case's window's ratio beside
  *                     it, with its span in time and in beat periods at
- *                     the run's output step.
+ *                     the run's output step, and the finer window's line
+ *                     averaged over as many columns as the case's window
+ *                     has segments: the case's factor again, since each
+ *                     of its columns is that mean.
  *   fading_tip3       as fading_tip, the tip's line at three times omega_1.
  *   steady_tip11      the tip's line at eleven times omega_1 in our finer
  *                     window: its greatest over its least power, at most
@@ -621,24 +624,46 @@ static struct outcome rule_lines_rise(const char *p, const char *c, int parity)
 /* The spread over time of a spectrogram's power at one line: the ratio of
  * its greatest to its least value over the windows, at the bin nearest
  * the line. */
-static double line_spread(const char *path, double line)
+/* A spectrogram's power at its frequency nearest line, one value a
+ * window in time order, into *power (*count of them, the caller frees),
+ * each averaged over `average` consecutive windows (1: as they are); the
+ * greatest over the least is returned. */
+static double line_series(const char *path, double line, long average, double **power, long *count)
 {
-    long n;
+    long n, m = 0;
     double *t = lookup_numbers(path, "t", &n), *w = lookup_numbers(path, "omega", &n),
-           *s = lookup_numbers(path, "psd", &n);
-    double hi = 0, lo = INFINITY;
+           *s = lookup_numbers(path, "psd", &n), *v = xmalloc((size_t)n * sizeof *v);
     for (long i = 0; i < n;) { /* one window: the rows of one t */
         long best = i, j = i;
         for (; j < n && t[j] == t[i]; j++)
             if (fabs(w[j] - line) < fabs(w[best] - line))
                 best = j;
-        hi = fmax(hi, s[best]), lo = fmin(lo, s[best]);
+        v[m++] = s[best];
         i = j;
     }
     free(t), free(w), free(s);
+    if (m < average)
+        die_input("%s%s: %ld windows, fewer than the %ld to average", lookup_where, path, m, average);
+    double hi = 0, lo = INFINITY;
+    for (long i = 0; i + average <= m; i++) {
+        double sum = 0;
+        for (long j = i; j < i + average; j++)
+            sum += v[j];
+        v[i] = sum / average, hi = fmax(hi, v[i]), lo = fmin(lo, v[i]);
+    }
     if (!(lo > 0))
         die_input("%s%s: no power at omega = %g in some window", lookup_where, path, line);
+    *power = v, *count = m - average + 1;
     return hi / lo;
+}
+
+static double line_spread(const char *path, double line)
+{
+    double *power;
+    long count;
+    double ratio = line_series(path, line, 1, &power, &count);
+    free(power);
+    return ratio;
 }
 
 /* The beats in a spectrogram: the mass's line at omega (arg 0) or the
@@ -658,6 +683,19 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
     number(p, "segments", lookup_number(window, "@segments", NULL));
     number(p, "segment", lookup_number(window, "@segment", NULL));
     number(p, "case_ratio", line_spread(window, line));
+    /* The case's window of N segments is, column for column, the mean of
+     * N consecutive columns of the finer one of one segment (stft's Welch
+     * average; tests/test-stft.sh): the finer line so averaged should give
+     * the case's ratio, so that its weaker fading is the window's alone. */
+    long per = (long)lookup_number(window, "@segments", NULL), per_fine = (long)lookup_number(fine, "@segments", NULL);
+    if (per_fine == 1 && lookup_number(window, "@segment", NULL) == lookup_number(fine, "@segment", NULL)) {
+        double *power;
+        long count;
+        double averaged = line_series(fine, line, per, &power, &count);
+        free(power);
+        number(p, "averaged_ratio", averaged);
+        number(p, "averaged_difference", fabs(averaged / line_spread(window, line) - 1));
+    }
     /* each window in time and in beat periods, at the run's output step:
      * a window spanning much of a beat averages its rise and fall */
     double span = lookup_number(window, "@segments", NULL) * lookup_number(window, "@segment", NULL) * dt;

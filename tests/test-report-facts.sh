@@ -122,7 +122,8 @@ EOT
                 print "# stft (made up)"; print "# segment = 256  (made up)"
                 printf "# segments = %d  (made up)\n", fine ? 1 : 16; print "t omega f psd"
                 line = part == "tip" ? 1.0004 : 2.0008
-                for (k = 0; k < 8; k++) for (j = 0; j <= 120; j++) { w = j / 10
+                # the finer window has 15 windows more, as one of 16 segments has
+                for (k = 0; k < (fine ? 23 : 8); k++) for (j = 0; j <= 120; j++) { w = j / 10
                     near = (w - line) ^ 2 < 0.0025 || (part == "tip" && (w - 3.0012) ^ 2 < 0.0025)
                     eleven = part == "tip" && (w - 11.0044) ^ 2 < 0.0025
                     deep = good == 1 ? 0.001 : 0.5

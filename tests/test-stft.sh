@@ -37,5 +37,21 @@ if awk -v s="$times" 'function near(a, b) { return (a - b < 1e-12) && (b - a < 1
 else
     echo "FAIL spectrogram column times: $times"
 fi
+# A window of 4 segments is, column for column, the mean of 4 consecutive
+# columns of one segment each (the report reads the case's spectrogram
+# window as the finer one's average, bin/report-facts): equal to rounding,
+# 1e-13 of the largest power, for the mean-detrended column too.
+for d in none mean; do
+    "$BIN/stft" -q -o "$dir/sg4.dat" in="$dir/sig.dat" column=x mode=spectrogram segment=256 segments=4 detrend=$d
+    "$BIN/stft" -q -o "$dir/sg1.dat" in="$dir/sig.dat" column=x mode=spectrogram segment=256 segments=1 detrend=$d
+    worst=$(awk '!/^#/ && NF == 4 && $1 != "t" { if (FILENAME == ARGV[1]) { if ($1 != last) { c++; last = $1; k = 0 } one[c, k++] = $4; bins = k }
+                 else { if ($1 != last4) { c4++; last4 = $1; k4 = 0 } four[c4, k4++] = $4; top = $4 > top ? $4 : top } }
+        END { for (j = 1; j <= c4; j++) for (k = 0; k < bins; k++) { m = (one[j, k] + one[j + 1, k] + one[j + 2, k] + one[j + 3, k]) / 4
+                  d = m - four[j, k]; d = d < 0 ? -d : d; worst = d > worst ? d : worst }
+              printf "%.3g", ((c4 > 0 && c == c4 + 3) ? worst / top : -1) }' "$dir/sg1.dat" "$dir/sg4.dat")
+    awk -v w="$worst" 'BEGIN { exit !(w >= 0 && w <= 1e-13) }' &&
+        echo "PASS spectrogram of 4 segments = the mean of 4 consecutive 1-segment columns (detrend=$d; largest difference $worst of the largest power)" ||
+        echo "FAIL spectrogram of 4 segments against 1-segment columns averaged (detrend=$d): $worst"
+done
 n=$(awk '!/^#/ && NF == 4 && $1 != "t" { print $1 }' "$dir/sg.dat" | uniq | wc -l)
 [ "$n" -eq $(( (5000 - 1024) / 256 + 1 )) ] && echo "PASS spectrogram has (N - W)/hop + 1 = $n windows" || echo "FAIL spectrogram windows: $n"
