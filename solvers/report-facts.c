@@ -42,12 +42,14 @@
  *                     omega_1 in our finer spectrogram window: the ratio
  *                     of its greatest to its least power over the run, at
  *                     least 10, a decade (it fades and returns with the
- *                     beats).  Decided there for every figure: the paper
- *                     gives its windows in samples and not its output
- *                     step, so their span in time is unknown where they
- *                     are printed (Figures 2-5), and lost with Table 4
- *                     (Figures 14-17).  The case's window's ratio beside
- *                     it, with its span in time and in beat periods at
+ *                     beats).  The paper gives its windows in samples
+ *                     and not its output step, so their span in time is
+ *                     unknown where they are printed (Figures 2-5), and
+ *                     lost with Table 4 (Figures 14-17): holding in our
+ *                     finer window and not in the case's, the claim is
+ *                     not checked (undecided), its numbers given.  The
+ *                     case's window's ratio beside it, with its span in
+ *                     time and in beat periods at
  *                     the run's output step, and the finer window's line
  *                     averaged over as many columns as the case's window
  *                     has segments: the case's factor again, since each
@@ -63,14 +65,16 @@
  *                     parity either side; the weakest ratio, above 1.
  *   coupling_widens   the sigma range where xi3 - xi2 > 1/2 (eq. 33's
  *                     roots: strong coupling) widens at every step of m.
- *   roots_meet        xi3 - xi2 at the sweep's ends, at most 0.01 (one
+ *   roots_meet        WIDE DRAWN: xi3 - xi2 at WIDE's ends, at most 0.01 (one
  *                     hundredth of the roots' range): they come together;
  *                     beside it, the steps at which they move apart going
  *                     out from exact tuning and where they first come
  *                     within 0.01.  The paper prints no sigma range, so
  *                     Figures 6-7 are judged on sweeps out to nearly
  *                     omega_1 / 2, the edge of the analysis
- *                     (data/pm1-sigma-*-wide.dat, data/cases.mk).
+ *                     (data/pm1-sigma-*-wide.dat, data/cases.mk); where
+ *                     they meet only beyond the range of sigma DRAWN
+ *                     (ours, at small detuning), not checked (undecided).
  *   p2min_falls       p2min's least value over p20, at most 0.1.
  *   p1max_falls_with_mass  the (s_e, next heavier m) pairs where p1max
  *                     does not fall: none.
@@ -290,8 +294,11 @@ static struct sweep sweep_blocks(const char *path)
 
 struct outcome {
     double value, threshold;
-    int above;   /* reproduced when value > threshold, else when <= */
-    int checked; /* 0: not checked */
+    int above;     /* reproduced when value > threshold, else when <= */
+    int checked;   /* 0: not checked */
+    int undecided; /* checked, and it holds only in a frame of ours (a
+                      finer window, a wider range) and not in the case's or
+                      the drawn one: "not checked", its numbers given */
 };
 
 /* What a claim's headline adds to its outcome, where a rule sets it: how
@@ -299,8 +306,22 @@ struct outcome {
  * the outcome alone would say more than was tested.  decide() clears it. */
 static char qualifier[TEXT_LEN];
 
+/* x to two significant digits without an exponent, as prose gives a
+ * factor: 1074 as 1100, 3.54 as 3.5. */
+static const char *two_digits(double x, char *buf, size_t size)
+{
+    if (fabs(x) >= 10) {
+        double scale = pow(10, floor(log10(fabs(x))) - 1);
+        snprintf(buf, size, "%.0f", round(x / scale) * scale);
+    } else
+        snprintf(buf, size, "%.2g", x);
+    return buf;
+}
+
 static const char *outcome_word(struct outcome r)
 {
+    if (r.undecided)
+        return "not checked";
     if (!r.checked)
         return "not checked";
     return (r.above ? r.value > r.threshold : r.value <= r.threshold) ? "reproduced" : "differs";
@@ -446,7 +467,7 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
     number(p, "period_allowed_percent", 100 * allowed / tau_pub);
     snprintf(qualifier, sizeof qualifier, "its printed digits leaving the beat period %.2g%% of room", 100 * allowed / tau_pub);
     words(p, "published_vs_natural", published_within(natural, pub, tol) ? "equals" : "differs from");
-    return (struct outcome){fabs(ours - pub), tol, 0, 1}; /* published_within(), as outcome_word decides it */
+    return (struct outcome){fabs(ours - pub), tol, 0, 1, 0}; /* published_within(), as outcome_word decides it */
 }
 
 static void exchange_period(const char *p, const char *c, double mass_run, double tip_run)
@@ -530,7 +551,7 @@ static struct outcome rule_exchange(const char *p, const char *c, int unused)
     number(p, "amplitudes", amplitudes);
     number(p, "depths", isfinite(depths) ? depths : INFINITY);
     double worst = fmax(amplitudes, depths);
-    return (struct outcome){isnan(worst) ? INFINITY : worst, SAME_EXCHANGE, 0, 1};
+    return (struct outcome){isnan(worst) ? INFINITY : worst, SAME_EXCHANGE, 0, 1, 0};
 }
 
 static struct outcome rule_tip_grows(const char *p, const char *c, int unused)
@@ -542,7 +563,7 @@ static struct outcome rule_tip_grows(const char *p, const char *c, int unused)
     free(hi);
     number(p, "tip_max", top);
     number(p, "tip_start", start);
-    return (struct outcome){top / start, 100, 1, 1};
+    return (struct outcome){top / start, 100, 1, 1, 0};
 }
 
 /* A power spectrum's lines: line[j], j = 1 .. last, the largest power
@@ -580,7 +601,7 @@ static struct outcome rule_lines(const char *p, const char *c, int parity)
         }
     number(p, "multiples", K);
     number(p, "line11", line[11] / line[1]);
-    return (struct outcome){margin, 1, 1, 1};
+    return (struct outcome){margin, 1, 1, 1, 0};
 }
 
 /* The lines of one parity peaking at the beam's higher frequencies: for
@@ -618,7 +639,7 @@ static struct outcome rule_lines_rise(const char *p, const char *c, int parity)
         weakest = fmin(weakest, ratio);
     }
     number(p, "modes", modes);
-    return (struct outcome){weakest, 1, 1, 1};
+    return (struct outcome){weakest, 1, 1, 1, 0};
 }
 
 /* The spread over time of a spectrogram's power at one line: the ratio of
@@ -670,6 +691,7 @@ static double line_spread(const char *path, double line)
  * tip's at omega_1 (arg 1) rises and falls over the run by a factor of at
  * least 10 in our finer window (data/CASE-spectrogram-PART-fine.dat); the
  * case's window's factor beside it, the one its figure draws first. */
+#define FADES 10 /* a decade: a line that fades and returns with the beats */
 static struct outcome rule_fading(const char *p, const char *c, int multiple)
 {
     int tip = multiple % 2; /* the mass's lines are the even multiples, the tip's the odd */
@@ -703,7 +725,15 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
     number(p, "window_time", span);
     number(p, "window_beats", span / tau);
     number(p, "fine_window_beats", fine_span / tau);
-    return (struct outcome){fine_ratio, 10, 1, 1};
+    /* the paper's window's span in time is not known: a fading seen in
+     * our finer window and not in the case's is not counted as either */
+    int only_fine = fine_ratio >= FADES && line_spread(window, line) < FADES;
+    if (only_fine) {
+        char a[32], b[32];
+        snprintf(qualifier, sizeof qualifier, "holding in our finer window only, by a factor of %s against the case's window's %s",
+                 two_digits(fine_ratio, a, sizeof a), two_digits(line_spread(window, line), b, sizeof b));
+    }
+    return (struct outcome){fine_ratio, FADES, 1, 1, only_fine};
 }
 
 /* A tip line that does not beat: its spread over time in our finer
@@ -713,7 +743,7 @@ static struct outcome rule_steady(const char *p, const char *c, int multiple)
 {
     double line = multiple * lookup_number(case_file(c, "numerical"), "@omega", NULL) / 2;
     number(p, "multiple", multiple);
-    return (struct outcome){line_spread(case_file(c, "spectrogram-tip-fine"), line), 2, 0, 1};
+    return (struct outcome){line_spread(case_file(c, "spectrogram-tip-fine"), line), 2, 0, 1, 0};
 }
 
 /* The width of the sigma range where xi3 - xi2 > 1/2, per mass; the gaps at
@@ -723,7 +753,7 @@ static struct outcome rule_steady(const char *p, const char *c, int multiple)
  * largest |sigma| at which it first comes within ROOTS_MEET (NaN where on
  * some side it never does). */
 #define ROOTS_MEET 0.01
-static struct outcome rule_coupling(const char *p, const char *path, int widens)
+static struct outcome coupling(const char *p, const char *path, int widens, double *meet_at)
 {
     struct sweep s = sweep_blocks(path);
     long n;
@@ -778,7 +808,7 @@ static struct outcome rule_coupling(const char *p, const char *path, int widens)
         number(p, "width_first", first);
         number(p, "width_last", last);
         number(p, "steps", s.nblock - 1);
-        return (struct outcome){narrowing, 0, 0, 1};
+        return (struct outcome){narrowing, 0, 0, 1, 0};
     }
     if (!isnan(meet)) {
         number(p, "meet_sigma", meet);
@@ -786,7 +816,42 @@ static struct outcome rule_coupling(const char *p, const char *path, int widens)
         snprintf(qualifier, sizeof qualifier, "at $|\\sigma|$ = %.3g, %.2g%% of $\\omega_1$", meet, 100 * meet / meet_w1);
     }
     number(p, "apart_steps", apart);
-    return (struct outcome){gap_hi, ROOTS_MEET, 0, 1};
+    *meet_at = meet;
+    return (struct outcome){gap_hi, ROOTS_MEET, 0, 1, 0};
+}
+
+static struct outcome rule_coupling(const char *p, const char *path, int widens)
+{
+    double meet;
+    return coupling(p, path, widens, &meet);
+}
+
+/* "WIDE DRAWN": the roots meet over the wide sweep, and where they do
+ * lies within the drawn sweep's range of sigma; meeting only beyond it,
+ * far from small detuning, they are not counted as either. */
+static struct outcome rule_roots_meet(const char *p, const char *input, int unused)
+{
+    (void)unused; /* the table of rules gives every rule an argument */
+    char wide[TEXT_LEN];
+    const char *drawn = strchr(input, ' ');
+    if (!drawn || strchr(drawn + 1, ' '))
+        die_input("%sroots_meet takes two files, WIDE DRAWN, not '%s'", lookup_where, input);
+    snprintf(wide, sizeof wide, "%.*s", (int)(drawn++ - input), input);
+    double meet, end = 0;
+    struct outcome r = coupling(p, wide, 0, &meet);
+    long n;
+    double *x = sweep_numbers(drawn, "sigma", &n);
+    for (long i = 0; i < n; i++)
+        end = fmax(end, fabs(x[i]));
+    free(x);
+    number(p, "drawn_end", end);
+    if (outcome_word(r)[0] == 'r' && meet > end) {
+        char where[TEXT_LEN];
+        snprintf(where, sizeof where, "%s", qualifier);
+        snprintf(qualifier, sizeof qualifier, "meeting only %.900s, beyond the range drawn, $|\\sigma|$ up to %.3g", where, end);
+        r.undecided = 1;
+    }
+    return r;
 }
 
 static struct outcome rule_p2min_falls(const char *p, const char *path, int unused)
@@ -802,7 +867,7 @@ static struct outcome rule_p2min_falls(const char *p, const char *path, int unus
             clamp = fmin(clamp, v[i]);
     free(se), free(v);
     number(p, "clamp", clamp / p20);
-    return (struct outcome){floor / p20, 0.1, 0, 1};
+    return (struct outcome){floor / p20, 0.1, 0, 1, 0};
 }
 
 static struct outcome rule_p1max_falls_with_mass(const char *p, const char *path, int unused)
@@ -822,7 +887,7 @@ static struct outcome rule_p1max_falls_with_mass(const char *p, const char *path
     free(se), free(a), free(s.start);
     number(p, "pairs", pairs);
     number(p, "falling", pairs - rising);
-    return (struct outcome){rising, 0, 0, 1};
+    return (struct outcome){rising, 0, 0, 1, 0};
 }
 
 /* The least over masses of p1max at the sweep's last s_e over its first:
@@ -837,7 +902,7 @@ static struct outcome rule_p1max_rises(const char *p, const char *path, int unus
         least = fmin(least, a[s.start[b + 1] - 1] / a[s.start[b]]);
     number(p, "masses", s.nblock);
     free(a), free(s.start);
-    return (struct outcome){least, 10, 1, 1};
+    return (struct outcome){least, 10, 1, 1, 0};
 }
 
 static struct outcome rule_p1min_drops(const char *p, const char *path, int unused)
@@ -859,7 +924,7 @@ static struct outcome rule_p1min_drops(const char *p, const char *path, int unus
     }
     number(p, "masses", s.nblock);
     free(se), free(v), free(s.start);
-    return (struct outcome){missing, 0, 0, 1};
+    return (struct outcome){missing, 0, 0, 1, 0};
 }
 
 static struct outcome rule_single_peak(const char *p, const char *path, int unused)
@@ -877,7 +942,7 @@ static struct outcome rule_single_peak(const char *p, const char *path, int unus
     free(x), free(t), free(s.start);
     number(p, "peak_sigma", far);
     number(p, "steps", steps);
-    return (struct outcome){away, 0, 0, 1};
+    return (struct outcome){away, 0, 0, 1, 0};
 }
 
 /* A mass's two peaks of tau_b, rows from .. to - 1 of a sigma sweep: its
@@ -916,7 +981,7 @@ static struct outcome rule_peaks_separate(const char *p, const char *path, int u
     number(p, "first", first);
     number(p, "last", last);
     number(p, "steps", s.nblock - 1);
-    return (struct outcome){closing, 0, 0, 1};
+    return (struct outcome){closing, 0, 0, 1, 0};
 }
 
 /* Between tau_b's two peaks (as peaks_separate finds them), its value at
@@ -945,7 +1010,7 @@ static struct outcome rule_least_between(const char *p, const char *path, int un
     free(x), free(t), free(s.start);
     number(p, "masses", s.nblock);
     number(p, "where_percent", 100 * where);
-    return (struct outcome){worst, 0.01, 0, 1};
+    return (struct outcome){worst, 0.01, 0, 1, 0};
 }
 
 /* The sigma of tau_b's greatest value against that of the least xi2 -
@@ -972,7 +1037,7 @@ static struct outcome rule_peak_at_closest(const char *p, const char *path, int 
     }
     number(p, "masses", s.nblock);
     free(x), free(t), free(x1), free(x2), free(s.start);
-    return (struct outcome){worst, step, 0, 1};
+    return (struct outcome){worst, step, 0, 1, 0};
 }
 
 /* The energy exchanged, 1 - p2min / p2max, against xi3 - xi2: the steps
@@ -993,7 +1058,7 @@ static struct outcome rule_exchange_follows_gap(const char *p, const char *path,
         }
     number(p, "steps", n - s.nblock);
     free(x2), free(x3), free(lo), free(hi), free(s.start);
-    return (struct outcome){opposite, 0, 0, 1};
+    return (struct outcome){opposite, 0, 0, 1, 0};
 }
 
 /* p1max and p2min against their initial values p10 and p20: the largest
@@ -1017,7 +1082,7 @@ static struct outcome rule_keeps(const char *p, const char *path, int unused)
     number(p, "p2min_percent", 100 * p2);
     number(p, "scaled", scaled);
     free(a), free(b), free(c);
-    return (struct outcome){fmax(p1, p2), 0.01, 0, 1};
+    return (struct outcome){fmax(p1, p2), 0.01, 0, 1, 0};
 }
 
 /* Per mass: tau_b's greatest value, and after it its least; a least value
@@ -1048,7 +1113,7 @@ static struct outcome rule_falls_outwards(const char *p, const char *path, int m
     if (moves) {
         number(p, "first", peak_first);
         number(p, "last", peak_last);
-        return (struct outcome){fabs(peak_last - peak_first), 0, 1, 1};
+        return (struct outcome){fabs(peak_last - peak_first), 0, 1, 1, 0};
     }
     number(p, "masses", s.nblock);
     number(p, "rise_percent", 100 * rise);
@@ -1057,7 +1122,7 @@ static struct outcome rule_falls_outwards(const char *p, const char *path, int m
         number(p, "least_from", from);
         number(p, "least_to", to);
     }
-    return (struct outcome){rising, 0, 0, 1};
+    return (struct outcome){rising, 0, 0, 1, 0};
 }
 
 /* The rules by name: each takes a case (CASE) or a data file, and one
@@ -1066,33 +1131,43 @@ static const struct rule {
     const char *name;
     struct outcome (*decide)(const char *prefix, const char *input, int arg);
     int arg, of_case;
+    int files; /* 2: its input is two files of its own; else one, or FILE ALSO */
 } rules[] = {
-    {"sigma", rule_sigma, 0, 1},
-    {"exchange", rule_exchange, 0, 1},
-    {"tip_grows", rule_tip_grows, 0, 1},
-    {"even_lines", rule_lines, 0, 1},
-    {"fading_mass", rule_fading, 2, 1},
-    {"fading_tip", rule_fading, 1, 1},
-    {"fading_tip3", rule_fading, 3, 1},
-    {"steady_tip11", rule_steady, 11, 1},
-    {"even_lines_rise", rule_lines_rise, 0, 1},
-    {"odd_lines_rise", rule_lines_rise, 1, 1},
-    {"odd_lines", rule_lines, 1, 1},
-    {"coupling_widens", rule_coupling, 1, 0},
-    {"roots_meet", rule_coupling, 0, 0},
-    {"p2min_falls", rule_p2min_falls, 0, 0},
-    {"p1max_falls_with_mass", rule_p1max_falls_with_mass, 0, 0},
-    {"p1max_rises", rule_p1max_rises, 0, 0},
-    {"least_between", rule_least_between, 0, 0},
-    {"peak_at_closest", rule_peak_at_closest, 0, 0},
-    {"exchange_follows_gap", rule_exchange_follows_gap, 0, 0},
-    {"keeps", rule_keeps, 0, 0},
-    {"p1min_drops", rule_p1min_drops, 0, 0},
-    {"single_peak", rule_single_peak, 0, 0},
-    {"peaks_separate", rule_peaks_separate, 0, 0},
-    {"falls_outwards", rule_falls_outwards, 0, 0},
-    {"peak_moves", rule_falls_outwards, 1, 0},
+    {"sigma", rule_sigma, 0, 1, 1},
+    {"exchange", rule_exchange, 0, 1, 1},
+    {"tip_grows", rule_tip_grows, 0, 1, 1},
+    {"even_lines", rule_lines, 0, 1, 1},
+    {"fading_mass", rule_fading, 2, 1, 1},
+    {"fading_tip", rule_fading, 1, 1, 1},
+    {"fading_tip3", rule_fading, 3, 1, 1},
+    {"steady_tip11", rule_steady, 11, 1, 1},
+    {"even_lines_rise", rule_lines_rise, 0, 1, 1},
+    {"odd_lines_rise", rule_lines_rise, 1, 1, 1},
+    {"odd_lines", rule_lines, 1, 1, 1},
+    {"coupling_widens", rule_coupling, 1, 0, 1},
+    {"roots_meet", rule_roots_meet, 0, 0, 2},
+    {"p2min_falls", rule_p2min_falls, 0, 0, 1},
+    {"p1max_falls_with_mass", rule_p1max_falls_with_mass, 0, 0, 1},
+    {"p1max_rises", rule_p1max_rises, 0, 0, 1},
+    {"least_between", rule_least_between, 0, 0, 1},
+    {"peak_at_closest", rule_peak_at_closest, 0, 0, 1},
+    {"exchange_follows_gap", rule_exchange_follows_gap, 0, 0, 1},
+    {"keeps", rule_keeps, 0, 0, 1},
+    {"p1min_drops", rule_p1min_drops, 0, 0, 1},
+    {"single_peak", rule_single_peak, 0, 0, 1},
+    {"peaks_separate", rule_peaks_separate, 0, 0, 1},
+    {"falls_outwards", rule_falls_outwards, 0, 0, 1},
+    {"peak_moves", rule_falls_outwards, 1, 0, 1},
 };
+
+/* How many files a rule's input names of its own: 2, or 1 (none is a rule). */
+static int rule_files(const char *rule)
+{
+    for (size_t i = 0; i < sizeof rules / sizeof *rules; i++)
+        if (strcmp(rule, rules[i].name) == 0)
+            return rules[i].files == 2 ? 2 : 1;
+    return 1;
+}
 
 static struct outcome decide(const char *p, const char *rule, const char *in, const char *c)
 {
@@ -1120,6 +1195,7 @@ struct figure {
     char name[NAME_LEN];
     char headline[TEXT_LEN];
     int reproduced, differs, unchecked;
+    int unlisted; /* unchecked claims the headline counts rather than names */
 };
 static struct figure figs[FIGURES_MAX];
 static int nfigs;
@@ -1495,7 +1571,7 @@ static void claims_decide(const char *claims)
          * at exact tuning, where the sigma of FILE is a choice of ours */
         char input[TEXT_LEN], *also = NULL;
         snprintf(input, sizeof input, "%s", row[input_col]);
-        if ((also = strchr(input, ' ')) != NULL)
+        if (rule_files(row[rule_col]) != 2 && (also = strchr(input, ' ')) != NULL)
             *also++ = 0;
         struct outcome res = decide(prefix, row[rule_col], input, case_of(block));
         if (also) {
@@ -1522,7 +1598,7 @@ static void claims_decide(const char *claims)
             number(prefix, "threshold", res.threshold);
             words(prefix, "test", res.above ? "above" : "at most");
         }
-        int k = !res.checked ? 2 : word[0] == 'd';
+        int k = !res.checked || res.undecided ? 2 : word[0] == 'd';
         counts[k]++;
         /* the differing claims besides sigma and the exchange at it, which
          * the abstract explains case by case */
@@ -1545,9 +1621,12 @@ static void claims_decide(const char *claims)
             struct figure *fig = figure_named(f);
             if (k == 2)
                 fig->unchecked++;
+            if (k == 2 && !res.undecided)
+                fig->unlisted++;
             else {
                 append(fig->headline, "; ", text);
-                *(k ? &fig->differs : &fig->reproduced) += 1;
+                if (k < 2)
+                    *(k ? &fig->differs : &fig->reproduced) += 1;
             }
         }
     }
@@ -1576,11 +1655,11 @@ static void claims_decide(const char *claims)
         static const char *const word_of[] = {"reproduced", "differs", "partly checked", "not checked"};
         const char *word = word_of[k];
         figures[k]++;
-        if (f->unchecked && !*f->headline)
+        if (f->unlisted && !*f->headline)
             snprintf(f->headline, TEXT_LEN, "no claim checked by a number");
-        else if (f->unchecked) {
+        else if (f->unlisted) {
             char more[NAME_LEN];
-            snprintf(more, sizeof more, "%d not checked", f->unchecked);
+            snprintf(more, sizeof more, "%d not checked", f->unlisted);
             append(f->headline, "; ", more);
         }
         words(f->name, "outcome", word);

@@ -276,6 +276,26 @@ meet() { "$BIN/datum" "$dir/$1/facts.dat" "#fig06_meet_$2" 2>/dev/null || echo n
     pass "report-facts: the roots come together at every step and meet at 0.1 (good), part at 4 steps and never meet (bad)" ||
     fail "report-facts: the roots' steps apart $(meet good apart_steps), $(meet bad apart_steps); where they meet $(meet good meet_sigma), $(meet bad meet_sigma)"
 
+# A claim that holds only in a frame of ours is "not checked", with its
+# numbers and why in the headline, and counted so: the good world's
+# spectrogram of the case's window made as shallow as the bad world's
+# (the finer one still fades a thousandfold); the good world's roots,
+# which meet at |sigma| = 0.1, against a drawn sweep cut to |sigma| <= 0.05.
+mkdir -p "$dir/frame" && cp -R "$dir/good/data" "$dir/good/tests" "$dir/frame/"
+cp "$dir/bad/data/case-fig02-spectrogram-mass.dat" "$dir/frame/data/case-fig02-spectrogram-mass.dat"
+awk 'BEGIN { c = 0 } /^#/ { print; next } !c { for (i = 1; i <= NF; i++) if ($i == "sigma") c = i; print; next }
+     { v = $c < 0 ? -$c : $c; if (v <= 0.05) print }' "$dir/good/data/pm1-sigma-beam.dat" > "$dir/frame/data/pm1-sigma-beam-cut.dat"
+printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig02\tfading\tthe fading\tfading_mass\tCASE\t-\nfig06\tmeet\tthe meeting\troots_meet\tdata/pm1-sigma-beam-wide.dat data/pm1-sigma-beam-cut.dat\t-\n' > "$dir/frame/frame.tsv"
+(cd "$dir/frame" && "$BIN/report-facts" -q -o frame.dat claims=frame.tsv cases="$cases" count_published=no) 2> "$dir/frame.err"
+fr() { "$BIN/datum" "$dir/frame/frame.dat" "$1" 2>&1; }
+[ "$(fr @fig02_fading_outcome)" = "not checked" ] && [ "$(fr @fig06_meet_outcome)" = "not checked" ] &&
+    [ "$(fr '#claims_unchecked')" = 2 ] && [ "$(fr '#claims_reproduced')" = 0 ] && [ "$(fr '#figures_unchecked')" = 2 ] &&
+    fr @fig02_headline | grep -qF "The fading not checked, holding in our finer window only, by a factor of 1000 against the case's window's 2" &&
+    fr @fig06_headline | grep -qF 'The meeting not checked, meeting only at $|\sigma|$ = 0.1' && fr @fig06_headline | grep -qF 'beyond the range drawn, $|\sigma|$ up to 0.05' &&
+    [ -n "$(fr '#fig02_fading_value')" ] &&
+    pass "report-facts: a fading seen in our finer window only, and roots meeting beyond the drawn range, are not checked, and say why" ||
+    fail "report-facts: claims held in a frame of ours: $(fr @fig02_fading_outcome), $(fr @fig06_meet_outcome); '$(fr @fig02_headline)'; '$(fr @fig06_headline)'; $(cat "$dir/frame.err")"
+
 # A headline says how much a reproduced claim tested: sigma with the room
 # its printed digits leave the beat period, the roots' meeting with where
 # it happens, each the number the claim's own facts give.
@@ -375,7 +395,8 @@ bad "a case rule given a file" "$(printf 'fig02\tx\tx\tsigma\tdata/pm1-sigma-bea
 bad "a file rule given CASE" "$(printf 'fig06\tx\tx\troots_meet\tCASE')" "bad.tsv:2: rule roots_meet takes a data file"
 bad "a case rule of a figure no case draws" "$(printf 'fig06\tx\tx\tsigma\tCASE')" "bad.tsv:2: no case draws"
 bad "an input of three files" "$(printf 'fig12\tx\tx\tfalls_outwards\tdata/pm1-se-beam.dat a b')" "is not FILE or FILE ALSO"
-bad "a missing input" "$(printf 'fig06\tx\tx\troots_meet\tdata/none.dat')" "bad.tsv:2: data/none.dat: cannot open"
+bad "a missing input" "$(printf 'fig06\tx\tx\tcoupling_widens\tdata/none.dat')" "bad.tsv:2: data/none.dat: cannot open"
+bad "the roots' meeting without its drawn sweep" "$(printf 'fig06\tx\tx\troots_meet\tdata/pm1-sigma-beam-wide.dat')" "roots_meet takes two files, WIDE DRAWN"
 bad "a claim listed twice" "$(printf 'fig06\tx\tx\tunchecked\t-\nfig06\tx\tx\tunchecked\t-')" "claim x of fig06 is listed twice"
 printf 'figures\tclaim\tsubject\trule\n' > bad.tsv
 refuses "report-facts refuses a claims table without its input column" "has no column 'input'" report-facts -q -o "$dir/out" claims=bad.tsv cases="$cases"
