@@ -63,7 +63,7 @@ echo "## Glossary"
 echo
 fill report/text/glossary.md
 echo
-echo "## Verdict table"
+echo "## Verdict table {#verdicts}"
 echo
 echo "Each published number, ours, the difference, the tolerance (half a unit"
 echo "of the last printed digit) and the status, as \`make check\` checks them."

@@ -1218,6 +1218,22 @@ static void append(char *to, const char *sep, const char *text)
         die_input("%sa headline or list longer than %d characters", lookup_where, TEXT_LEN - 1);
 }
 
+/* A list built by append(, "; ", ) as prose, in place: "a, b and c". */
+static void prose_list(char *list)
+{
+    char out[TEXT_LEN] = "", *last = NULL;
+    for (char *at = strstr(list, "; "); at; at = strstr(at + 2, "; "))
+        last = at;
+    for (char *item = list, *next; *item; item = next) {
+        char *end = strstr(item, "; ");
+        next = end ? end + 2 : item + strlen(item);
+        size_t n = strlen(out);
+        snprintf(out + n, TEXT_LEN - n, "%s%.*s", n == 0 ? "" : end || !last ? ", " : " and ",
+                 (int)(end ? (size_t)(end - item) : strlen(item)), item);
+    }
+    snprintf(list, TEXT_LEN, "%s", out);
+}
+
 /* "Figure 6" or "Figures 2-3" (a block's first and last). */
 static void figure_numbers(const char *block, char *out, size_t n)
 {
@@ -1433,7 +1449,7 @@ static void readings(const char *matches)
             snprintf(key, sizeof key, "`nm-%s`", lookup(run, "@modes", NULL));
         else
             snprintf(key, sizeof key, "`%s`", model);
-        snprintf(name, sizeof name, "%s, the figures' run", key);
+        snprintf(name, sizeof name, "the figures' run %s", key);
         int fits = published_within(lookup_number(case_file(c, "match"), "#sigma", NULL), pub, tol);
         if (fits)
             append(fitting, "; ", name);
@@ -1483,8 +1499,22 @@ static void readings(const char *matches)
         fits = published_within(natural, pub, tol);
         fits_across("the natural detuning", npublished++, fits);
         words(c, "natural_fits", fits ? "yes" : "no");
+        char models[TEXT_LEN]; /* the run and the readings that fit */
+        snprintf(models, sizeof models, "%s", fitting);
         if (fits)
             append(fitting, "; ", "the natural detuning");
+        /* the sentence: which fit, of the run and readings, of the natural
+         * detuning, and at the most modes */
+        char sentence[3 * TEXT_LEN];
+        int several = strstr(models, "; ") != NULL, several_largest = strstr(fitting_largest, "; ") != NULL;
+        prose_list(fitting), prose_list(fitting_largest), prose_list(models);
+        if (!*models)
+            snprintf(sentence, sizeof sentence, "%s", fits ? "the run's natural detuning fits the printed value and no model does" : "no model fits the printed value");
+        else
+            snprintf(sentence, sizeof sentence, "%.1000s %s the printed value%s, and at %ld modes %.1000s%s", models, several ? "fit" : "fits",
+                     fits ? ", as does the run's natural detuning" : "", largest, *fitting_largest ? fitting_largest : "none does",
+                     !*fitting_largest ? "" : several_largest ? " do" : " does");
+        words(c, "fitting_sentence", sentence);
         words(c, "fitting", *fitting ? fitting : "none of them");
         number(c, "largest_modes", largest);
         words(c, "fitting_largest", *fitting_largest ? fitting_largest : "none of them");
@@ -1587,8 +1617,8 @@ static void claims_decide(const char *claims)
             number(prefix, "also_sigma", sigma);
             words(prefix, "also_outcome", again);
             int same = strcmp(again, outcome_word(res)) == 0;
-            snprintf(qualifier, sizeof qualifier, "%.900s%s%s%s at $\\sigma$ = %g%s", own, *own ? ", " : "",
-                     same ? "and" : "but ", same ? "" : again, sigma, same ? " too" : "");
+            snprintf(qualifier, sizeof qualifier, "%.900s%s%s%s at $\\sigma$ = %g", own, *own ? ", " : "",
+                     same ? "likewise" : "but ", same ? "" : again, sigma);
         }
         window.on = 0;
         const char *word = outcome_word(res);

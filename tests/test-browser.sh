@@ -142,4 +142,8 @@ for html in report/report.html report/atlas.html report/atlas-quick.html; do
     n=$(grep -o '\(href\|src\)="[^"]*"' "$html" | sort -u | wc -l)
     [ -z "$bad" ] && echo "PASS links of $html: all $n lead to a file or anchor that exists" ||
         echo "FAIL links of $html: missing: $bad"
+    # an anchor names one element: an id given twice leads to the first only
+    twice=$(grep -o ' id="[^"]*"' "$html" | sort | uniq -d | sed 's/ id="//; s/"$//' | paste -sd ' ')
+    [ -z "$twice" ] && echo "PASS ids of $html: each names one element" ||
+        echo "FAIL ids of $html: given more than once: $twice"
 done

@@ -237,10 +237,16 @@ readings_world() { # B_LAGRANGIAN: case b's lagrangian-4 sigma
 }
 rd() { "$BIN/datum" "$dir/read/facts.dat" "$1"; }
 readings_world -0.1
-[ "$(rd @a_fitting)" = "\`nm1\`, the figures' run; \`lagrangian-4\`" ] && [ "$(rd @b_fitting)" = "the natural detuning" ] &&
+[ "$(rd @a_fitting)" = "the figures' run \`nm1\` and \`lagrangian-4\`" ] && [ "$(rd @b_fitting)" = "the natural detuning" ] &&
     [ "$(rd @readings_across)" = "No one reading fits the published \$\\sigma\$ of every case." ] &&
     pass "report-facts: the readings that fit each case, and none that fits both" ||
     fail "report-facts: readings: a '$(rd @a_fitting)', b '$(rd @b_fitting)', across '$(rd @readings_across)'"
+# The same as sentences: the models that fit, then how many modes the
+# largest has and which of its readings fit; the natural detuning alone.
+[ "$(rd @a_fitting_sentence)" = "the figures' run \`nm1\` and \`lagrangian-4\` fit the printed value, and at 4 modes \`lagrangian-4\` does" ] &&
+    [ "$(rd @b_fitting_sentence)" = "the run's natural detuning fits the printed value and no model does" ] &&
+    pass "report-facts: which readings fit, as sentences" ||
+    fail "report-facts: the readings' sentences: a '$(rd @a_fitting_sentence)', b '$(rd @b_fitting_sentence)'"
 readings_world -0.00972
 [ "$(rd @readings_across)" = "\`lagrangian-4\` fits the published \$\\sigma\$ of every case." ] &&
     pass "report-facts: a reading that fits every case is named" ||
@@ -313,7 +319,7 @@ at=$(printf '%.3g' "$(meet good meet_sigma)")
 printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig12\tfalls\tthe fall\tfalls_outwards\tdata/pm1-se-beam.dat %s\tse 0.01 0.9\n' \
     "$dir/bad/data/pm1-se-beam-exact.dat" > "$dir/good/also.tsv"
 also=$(cd "$dir/good" && "$BIN/report-facts" -q -o also.dat claims=also.tsv count_published=no && "$BIN/datum" also.dat @fig12_headline)
-[ "$("$BIN/datum" "$dir/good/facts.dat" @fig12_headline)" = 'The fall towards the free end reproduced, and at $\sigma$ = 0 too' ] &&
+[ "$("$BIN/datum" "$dir/good/facts.dat" @fig12_headline)" = 'The fall towards the free end reproduced, likewise at $\sigma$ = 0' ] &&
     [ "$also" = 'The fall reproduced, but differs at $\sigma$ = 0' ] &&
     pass "report-facts: a claim decided again at sigma = 0 says whether it holds there too" ||
     fail "report-facts: the headlines of a claim decided again at sigma = 0: '$("$BIN/datum" "$dir/good/facts.dat" @fig12_headline)', '$also'"
