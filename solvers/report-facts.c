@@ -306,6 +306,13 @@ struct outcome {
  * the outcome alone would say more than was tested.  decide() clears it. */
 static char qualifier[TEXT_LEN];
 
+static void append(char *to, const char *sep, const char *text)
+{
+    size_t n = strlen(to);
+    if (snprintf(to + n, TEXT_LEN - n, "%s%s", n ? sep : "", text) >= (int)(TEXT_LEN - n))
+        die_input("%sa headline or list longer than %d characters", lookup_where, TEXT_LEN - 1);
+}
+
 /* x to two significant digits without an exponent, as prose gives a
  * factor: 1074 as 1100, 3.54 as 3.5. */
 static const char *two_digits(double x, char *buf, size_t size)
@@ -586,13 +593,27 @@ static double psd_lines(const char *psd, double w1, double *line, int last)
     return top;
 }
 
+/* Whether a spectrum whose last omega is top holds the whole band of the
+ * line at multiple j of w1 that psd_lines reads; if not, the qualifier
+ * says so: a line past the spectrum's top (the output step's Nyquist
+ * frequency) would read as no power, and a ratio against it as won. */
+static int line_in_spectrum(int j, double w1, double top)
+{
+    if ((j + 0.3) * w1 <= top)
+        return 1;
+    snprintf(qualifier, sizeof qualifier, "since the line at %d $\\omega_1$ it is judged against lies past the spectrum's top, %.3g $\\omega_1$, at the run's output step",
+             j, top / w1);
+    return 0;
+}
+
 static struct outcome rule_lines(const char *p, const char *c, int parity)
 {
     enum { K = 13 };
     const char *psd = case_file(c, parity ? "psd-tip" : "psd-mass");
     double w1 = lookup_number(case_file(c, "numerical"), "@omega", NULL) / 2;
     double line[K + 2];
-    psd_lines(psd, w1, line, K + 1);
+    if (!line_in_spectrum(K + 1, w1, psd_lines(psd, w1, line, K + 1)))
+        die_input("%s%s: the odd and even lines up to %d omega_1 are judged, %s", lookup_where, psd, K, qualifier + strlen("since "));
     double margin = INFINITY;
     for (int j = 1; j <= K; j++)
         if (j % 2 == parity) {
@@ -618,6 +639,8 @@ static struct outcome rule_lines_rise(const char *p, const char *c, int parity)
     double w1 = lookup_number(case_file(c, "numerical"), "@omega", NULL) / 2;
     double line[K + 3], top = psd_lines(psd, w1, line, K + 2);
     double weakest = INFINITY;
+    char detail[TEXT_LEN] = "", why[TEXT_LEN] = "";
+    const char *kind = parity ? "odd" : "even";
     for (int m = 2; m <= modes; m++) {
         char row[16];
         snprintf(row, sizeof row, "%d", m);
@@ -628,17 +651,30 @@ static struct outcome rule_lines_rise(const char *p, const char *c, int parity)
         for (int j = (int)ceil(kn - 2); j <= (int)floor(kn + 2); j++)
             if (j >= 3 && j % 2 == parity && (!best || line[j] > line[best]))
                 best = j;
-        double ratio = line[best] / fmax(line[best - 2], line[best + 2]);
-        char name[NAME_LEN];
+        char name[NAME_LEN], text[TEXT_LEN], factor[32];
         snprintf(name, sizeof name, "mode%d_multiple", m);
         number(p, name, best);
-        snprintf(name, sizeof name, "mode%d_ratio", m);
-        number(p, name, ratio);
         snprintf(name, sizeof name, "mode%d_at", m);
         number(p, name, kn);
-        weakest = fmin(weakest, ratio);
+        snprintf(text, sizeof text, "Near the beam's frequency %d, at %.3g $\\omega_1$, the strongest %s line is at %d $\\omega_1$", m, kn, kind, best);
+        if (!line_in_spectrum(best + 2, w1, top)) {
+            snprintf(why, sizeof why, "%s", qualifier);
+            snprintf(text + strlen(text), sizeof text - strlen(text), ": not judged, %s", why);
+        } else {
+            double ratio = line[best] / fmax(line[best - 2], line[best + 2]);
+            snprintf(name, sizeof name, "mode%d_ratio", m);
+            number(p, name, ratio);
+            weakest = fmin(weakest, ratio);
+            snprintf(text + strlen(text), sizeof text - strlen(text), " and stands above the %s lines either side by a factor of %s, against more than 1",
+                     kind, two_digits(ratio, factor, sizeof factor));
+        }
+        append(detail, ". ", text);
     }
     number(p, "modes", modes);
+    words(p, "detail", detail);
+    snprintf(qualifier, sizeof qualifier, "%s", why);
+    if (*why)
+        return (struct outcome){0}; /* a line it rests on is not in the spectrum */
     return (struct outcome){weakest, 1, 1, 1, 0};
 }
 
@@ -1211,12 +1247,6 @@ static struct figure *figure_named(const char *name)
     return &figs[nfigs++];
 }
 
-static void append(char *to, const char *sep, const char *text)
-{
-    size_t n = strlen(to);
-    if (snprintf(to + n, TEXT_LEN - n, "%s%s", n ? sep : "", text) >= (int)(TEXT_LEN - n))
-        die_input("%sa headline or list longer than %d characters", lookup_where, TEXT_LEN - 1);
-}
 
 /* A list built by append(, "; ", ) as prose, in place: "a, b and c". */
 static void prose_list(char *list)
@@ -1651,7 +1681,7 @@ static void claims_decide(const char *claims)
             struct figure *fig = figure_named(f);
             if (k == 2)
                 fig->unchecked++;
-            if (k == 2 && !res.undecided)
+            if (k == 2 && !*qualifier) /* a claim not checked for a reason the headline names is listed */
                 fig->unlisted++;
             else {
                 append(fig->headline, "; ", text);

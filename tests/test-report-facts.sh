@@ -302,6 +302,20 @@ fr() { "$BIN/datum" "$dir/frame/frame.dat" "$1" 2>&1; }
     pass "report-facts: a fading seen in our finer window only, and roots meeting beyond the drawn range, are not checked, and say why" ||
     fail "report-facts: claims held in a frame of ours: $(fr @fig02_fading_outcome), $(fr @fig06_meet_outcome); '$(fr @fig02_headline)'; '$(fr @fig06_headline)'; $(cat "$dir/frame.err")"
 
+# A line that a rule rests on past the spectrum's top (the output step's
+# Nyquist frequency) is not read as no power: the good world's tip
+# spectrum cut at 10.5 omega_1, the odd lines' rise near the beam's third
+# frequency (9.2 omega_1, the strongest odd line at 9) has no line at 11
+# to stand above, and is not checked, saying why.
+awk '/^#/ || $1 == "omega" || $1 <= 10.5 * 1.0004' "$dir/good/data/case-fig14-psd-tip.dat" > "$dir/frame/data/case-fig14-psd-tip.dat"
+printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig15\trise\tthe rise\todd_lines_rise\tCASE\t-\n' > "$dir/frame/top.tsv"
+(cd "$dir/frame" && "$BIN/report-facts" -q -o top.dat claims=top.tsv cases="$cases" count_published=no) 2> "$dir/top.err"
+tp() { "$BIN/datum" "$dir/frame/top.dat" "$1" 2>&1; }
+[ "$(tp @fig15_rise_outcome)" = "not checked" ] && tp @fig15_headline | grep -qF 'the line at 11 $\omega_1$ it is judged against lies past the spectrum' &&
+    tp @fig15_rise_detail | grep -qF 'the strongest odd line is at 5 $\omega_1$ and stands above' &&
+    pass "report-facts: a line past the spectrum's top leaves the claim not checked, and says why" ||
+    fail "report-facts: a line past the spectrum's top: $(tp @fig15_rise_outcome); '$(tp @fig15_headline)'; '$(tp @fig15_rise_detail)'; $(cat "$dir/top.err")"
+
 # A headline says how much a reproduced claim tested: sigma with the room
 # its printed digits leave the beat period, the roots' meeting with where
 # it happens, each the number the claim's own facts give.
