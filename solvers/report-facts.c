@@ -695,6 +695,10 @@ static double line_series(const char *path, double line, long average, double **
         for (; j < n && t[j] == t[i]; j++)
             if (fabs(w[j] - line) < fabs(w[best] - line))
                 best = j;
+        /* the nearest bin of a line past the spectrum's top is its last */
+        if (j - i < 2 || fabs(w[best] - line) > fabs(w[i + 1] - w[i]))
+            die_input("%s%s: no bin within one bin's width of omega = %g, the spectrum ending at %g",
+                      lookup_where, path, line, w[j - 1]);
         v[m++] = s[best];
         i = j;
     }

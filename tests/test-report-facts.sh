@@ -316,6 +316,12 @@ tp() { "$BIN/datum" "$dir/frame/top.dat" "$1" 2>&1; }
     pass "report-facts: a line past the spectrum's top leaves the claim not checked, and says why" ||
     fail "report-facts: a line past the spectrum's top: $(tp @fig15_rise_outcome); '$(tp @fig15_headline)'; '$(tp @fig15_rise_detail)'; $(cat "$dir/top.err")"
 
+# A spectrogram's line read past its top would read its last bin: refused.
+awk '/^#/ || $1 == "t" || $2 <= 2.5' "$dir/good/data/case-fig14-spectrogram-tip-fine.dat" > "$dir/frame/data/case-fig14-spectrogram-tip-fine.dat"
+printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig15\tsteady\tthe steady line\tsteady_tip11\tCASE\t-\n' > "$dir/frame/steady.tsv"
+(cd "$dir/frame" && refuses "report-facts refuses a spectrogram line past the spectrum's top" "no bin within one bin's width of omega = 11" \
+    report-facts -q -o "$dir/frame/steady.dat" claims=steady.tsv cases="$cases" count_published=no)
+
 # A headline says how much a reproduced claim tested: sigma with the room
 # its printed digits leave the beat period, the roots' meeting with where
 # it happens, each the number the claim's own facts give.
