@@ -498,9 +498,9 @@ static void exchange_period(const char *p, const char *c, double mass_run, doubl
         prev = tau;
     }
     char rule[256], text[TEXT_LEN], brief[TEXT_LEN];
-    snprintf(rule, sizeof rule, "with its largest mass and tip amplitudes within a fraction %g of the run's, their amplitudes alone and not the depths that the exchange's test also asks", SAME_EXCHANGE);
+    snprintf(rule, sizeof rule, "its largest mass and tip amplitudes within a fraction %g of the run's", SAME_EXCHANGE);
     if (isnan(at)) {
-        snprintf(text, sizeof text, "At no detuning does PM1 move energy as far as the run does, %s", rule);
+        snprintf(text, sizeof text, "At no detuning has PM1 %s. The amplitudes alone are a weaker test than the exchange's, which also asks their depths", rule);
         snprintf(brief, sizeof brief, "at no detuning does PM1 move energy as far as the run does");
     } else if (isnan(root)) {
         /* every such period on one side of the run's: its nearest bound */
@@ -514,14 +514,14 @@ static void exchange_period(const char *p, const char *c, double mass_run, doubl
         char where[64] = "";
         if (slower)
             snprintf(where, sizeof where, ", at $\\sigma$ = %+.3g", at);
-        snprintf(text, sizeof text, "Where PM1 moves energy as far as the run does, %s, on either side of exact tuning, its beat period is never %s than %.4g%s, %.2g%% %s the run's %.5g: no detuning gives both the run's period and its exchange",
+        snprintf(text, sizeof text, "On either side of exact tuning, wherever PM1 has %s, its beat period is never %s than %.4g%s, %.2g%% %s the run's %.5g: no detuning gives both the run's period and its exchange. The amplitudes alone are a weaker test than the exchange's, which also asks their depths",
                  rule, slower ? "shorter" : "longer", bound, where, off, slower ? "above" : "below", r.tau);
         snprintf(brief, sizeof brief, "no detuning gives PM1 both the run's beat period and its amplitudes: where it has them, its period is %.2g%% %s at least",
                  off, slower ? "longer" : "shorter");
     } else {
         number(p, "like_run_sigma", root);
         int same = root >= lookup_number(m, "#sigma_low", NULL) && root <= lookup_number(m, "#sigma_high", NULL);
-        snprintf(text, sizeof text, "PM1 moves energy as far as the run does, %s, and has the run's beat period at $\\sigma$ = %.6f, %s", rule, root, same ? "the matched $\\sigma$ itself" : "not the matched $\\sigma$");
+        snprintf(text, sizeof text, "PM1 has %s and the run's beat period at $\\sigma$ = %.6f, %s", rule, root, same ? "the matched $\\sigma$ itself" : "not the matched $\\sigma$");
         snprintf(brief, sizeof brief, "PM1 has both the run's beat period and its amplitudes at $\\sigma$ = %.6f", root);
     }
     words(p, "like_run", text);

@@ -28,6 +28,6 @@ int published_within(double x, double value, double tolerance)
 
 const struct published_kind published_kinds[PUBLISHED_KINDS] = {
     {"slip", "a slip of the paper"},
-    {"solver", "a property of the solver, not tested by a run of the paper's"},
+    {"solver", "a property of the solver, not tested by running the paper's solver"},
     {"unexplained", "not explained by what we have run"},
 };
