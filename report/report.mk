@@ -34,7 +34,7 @@ data/report-facts.dat: report/claims.tsv tests/published.tsv $(BIN)/report-facts
                       $(READING_DATA) $(TABLE3_DATA) data/settings.dat
 	$(call step,FACTS,$(BIN)/report-facts -q -o $@ claims=report/claims.tsv published=tests/published.tsv \
 	    cases='$(FIGURE_CASES)' reading_matches='$(READING_DATA)' table3_files='$(TABLE3_DATA)' \
-	    settings_file=data/settings.dat)
+	    settings_file=data/settings.dat root_steps_file=data/pm1-sigma-mass.dat)
 
 # The candidate readings drawn (make readings, and the report): each case
 # with a published sigma, its readings' matched sigma against the number

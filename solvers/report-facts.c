@@ -113,7 +113,8 @@
  * and its natural detuning fit the published sigma, the spread of its
  * beat periods and how far PM1's mass amplitude falls; for Table 3
  * (table3_files), the largest |FEM - exact|; the settings' fractions in
- * percent (settings_file).  Output: "# result NAME = NUMBER" and "# NAME:
+ * percent (settings_file); where a sigma sweep's xi2 steps, and whether at
+ * the zero of eq. (28)'s factor (root_steps_file).  Output: "# result NAME = NUMBER" and "# NAME:
  * TEXT" lines, for bin/datum (#NAME and @NAME).
  */
 #include <ctype.h>
@@ -139,6 +140,7 @@ static const struct par_use use[] = {
     {"reading_matches", PAR_OPTIONAL},
     {"table3_files", PAR_OPTIONAL},
     {"settings_file", PAR_OPTIONAL},
+    {"root_steps_file", PAR_OPTIONAL},
 };
 
 static const char synopsis[] =
@@ -1556,6 +1558,37 @@ static void readings(const char *matches)
     readings_across(npublished);
 }
 
+/* Where xi2 of a sigma sweep steps (Figure 7(b)): for each mass, the
+ * sigma of its largest change between neighbouring rows, and whether it
+ * lies within one step of sigma = -2 nu2 p10, where the factor
+ * 2 nu2 p10 + sigma of eq. (28) vanishes and the two roots it scales pass
+ * through zero together, so that the sorted roots change names. */
+static void root_steps(const char *path)
+{
+    struct sweep s = sweep_blocks(path);
+    long n;
+    double *x = sweep_numbers(path, "sigma", &n), *x2 = sweep_numbers(path, "xi2", &n),
+           *nu2 = sweep_numbers(path, "nu2", &n), p10 = lookup_number(path, "@p10", NULL);
+    long at_factor = 0;
+    for (long b = 0; b < s.nblock; b++) {
+        long top = -1;
+        for (long i = s.start[b]; i + 1 < s.start[b + 1]; i++)
+            if (top < 0 || fabs(x2[i + 1] - x2[i]) > fabs(x2[top + 1] - x2[top]))
+                top = i;
+        if (top < 0)
+            die_input("%s: a mass with fewer than two rows", path);
+        double at = (x[top] + x[top + 1]) / 2, factor = -2 * nu2[top] * p10;
+        at_factor += fabs(at - factor) <= fabs(x[top + 1] - x[top]);
+        if (b == 0)
+            number("root_steps", "sigma_first", at);
+        if (b == s.nblock - 1)
+            number("root_steps", "sigma_last", at);
+    }
+    number("root_steps", "masses", s.nblock);
+    number("root_steps", "at_factor", at_factor);
+    free(x), free(x2), free(nu2), free(s.start);
+}
+
 /* Table 3: |FEM - exact| of each frequency of each file (STEM_gap_N, the
  * file's name without its directory and .dat), the largest over all of
  * them, and over the fundamentals alone. */
@@ -1774,6 +1807,8 @@ int main(int argc, char **argv)
         table3(par_word(p, "table3_files"));
     if (par_has(p, "settings_file"))
         settings(par_word(p, "settings_file"));
+    if (par_has(p, "root_steps_file"))
+        root_steps(par_word(p, "root_steps_file"));
     out_close(o);
     params_free(p);
     return 0;

@@ -322,6 +322,20 @@ printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig15\tsteady\tthe steady 
 (cd "$dir/frame" && refuses "report-facts refuses a spectrogram line past the spectrum's top" "no bin within one bin's width of omega = 11" \
     report-facts -q -o "$dir/frame/steady.dat" claims=steady.tsv cases="$cases" count_published=no)
 
+# Where xi2 steps, against the zero of eq. (28)'s factor, -2 nu2 p10: two
+# masses (nu2 0.25 and 0.5, p10 0.03: zeros at -0.015 and -0.03) whose
+# xi2 steps there, then the heavier's moved two steps further out.
+steps() { # SIGMA_OF_THE_HEAVIER_STEP
+    awk -v at="$1" 'BEGIN { print "# perturb-elliptic (made up)"; print "# p10 = 0.03  (made up)"; print "m sigma nu2 xi2"
+        for (b = 1; b <= 2; b++) for (i = -40; i <= 0; i++) { x = i / 1000; z = b == 1 ? -0.015 : at
+            printf "%g %.17g %g %g\n", b, x, 0.25 * b, x < z ? 1e-9 : 7e-8 } }' > "$dir/frame/steps.dat"
+    (cd "$dir/frame" && "$BIN/report-facts" -q -o steps.out claims=none count_published=no root_steps_file=steps.dat &&
+     "$BIN/datum" steps.out '#root_steps_at_factor')
+}
+[ "$(steps -0.0305)" = 2 ] && [ "$(steps -0.0325)" = 1 ] &&
+    pass "report-facts: xi2's steps found at the zero of eq. (28)'s factor, and not when one lies two steps off" ||
+    fail "report-facts: xi2's steps at the factor's zero: $(steps -0.0305) and $(steps -0.0325), want 2 and 1"
+
 # A headline says how much a reproduced claim tested: sigma with the room
 # its printed digits leave the beat period, the roots' meeting with where
 # it happens, each the number the claim's own facts give.

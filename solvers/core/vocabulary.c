@@ -108,6 +108,7 @@ const struct par_def vocabulary[] = {
     {"reading_matches", PAR_WORD, 0, 0, 0, NULL, "the readings' match files, blank-separated"},
     {"table3_files", PAR_WORD, 0, 0, 0, NULL, "Table 3's data files, blank-separated"},
     {"settings_file", PAR_WORD, 0, 0, 0, NULL, "the settings the report states (data/settings.dat)"},
+    {"root_steps_file", PAR_WORD, 0, 0, 0, NULL, "a sigma sweep whose steps of xi2 the report explains (Figure 7)"},
     {"count_published", PAR_WORD, 0, 0, 0, "yes|no", "whether to count the published values' agreement"},
     {"columns", PAR_WORD, 0, 0, 0, NULL, "names of columns, blank-separated"},
     {"rows", PAR_WORD, 0, 0, 0, NULL,
