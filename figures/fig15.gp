@@ -8,4 +8,6 @@ part = "tip"; phases = 0; spectrum = 1; bands = "10:12 2:4 0:2"; fine = 1
 # reader sees where it ends: the odd line at 37 omega_1 is not in it
 fine_bands = "10:12 2:4 0:2"; spectrum_top = 38
 heading = "Figure 15. Tip deflection, 1:2 IR, m = 1, s_e = 0.9, s_0 = 0.90001, v_{t0} = 0.1"
+# the beam's higher frequencies that the lines' rise is judged near
+mode_marks = 1
 load "figures/response.gp"

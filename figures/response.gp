@@ -17,6 +17,9 @@
 #            claims measure there is drawn in a band of its own, on its
 #            own colour scale
 #   spectrum_top  the power spectrum's last omega / omega_1 (default 14)
+#   mode_marks  1 to mark on the power spectrum the beam's frequencies
+#            omega_n, n >= 2, of data/CASE-frequencies.dat (the FEM's),
+#            that the claims of the lines' rise refer to
 load "figures/style.gp"
 # Histories are drawn from their envelopes (solvers/envelope.c): the band
 # between the least and greatest sample of each time bin, which is what a
@@ -30,6 +33,7 @@ spec = "data/".case."-spectrogram-".part.".dat"
 if (!exists("fine")) fine = 0
 if (!exists("fine_bands")) fine_bands = "0:4"
 if (!exists("spectrum_top")) spectrum_top = 14
+if (!exists("mode_marks")) mode_marks = 0
 fine_panels = fine ? words(fine_bands) : 0
 spec_fine = "data/".case."-spectrogram-".part."-fine.dat"
 psd = "data/".case."-psd-".part.".dat"
@@ -196,6 +200,18 @@ if (spectrum) {
     # a tick every four decades
     set logscale y; set format y "10^{%T}"; set ytics 1e4; set mytics 4
     set xrange [0 : spectrum_top]
+    if (mode_marks) {
+        freqs = "data/".case."-frequencies.dat"
+        stats freqs using "fem" nooutput
+        do for [n = 2 : STATS_records] {
+            stats freqs every ::(n - 1)::(n - 1) using "fem" nooutput
+            at = STATS_min / w1
+            if (at < spectrum_top) {
+                set arrow n from at, graph 0 to at, graph 1 nohead dt 2 lc rgb "#3366cc" back
+                set label 10 + n sprintf("{/Symbol w}_%d", n) at at, graph 1.04 center textcolor rgb "#3366cc"
+            }
+        }
+    }
     plot psd using (column("omega") / w1):"psd" with lines ls 1
 }
 unset multiplot
