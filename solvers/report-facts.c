@@ -624,6 +624,20 @@ static struct outcome rule_lines(const char *p, const char *c, int parity)
         }
     number(p, "multiples", K);
     number(p, "line11", line[11] / line[1]);
+    /* between the lines, how the power falls away from the strongest (at
+     * omega_1 for the tip, twice it for the mass): the exponent of the
+     * distance from a half to three quarters of omega_1 beyond it, clear
+     * of the next multiple's line; six where the Hann window's leakage
+     * from it is all there is */
+    long n, k;
+    double *w = lookup_numbers(psd, "omega", &n), *s = lookup_numbers(psd, "psd", &k);
+    double strongest = (parity ? 1 : 2) * w1, near[2] = {0}, gap[2] = {INFINITY, INFINITY};
+    for (long i = 0; i < n; i++)
+        for (int h = 0; h < 2; h++)
+            if (fabs(w[i] - strongest - (h + 2) * w1 / 4) < gap[h])
+                gap[h] = fabs(w[i] - strongest - (h + 2) * w1 / 4), near[h] = s[i];
+    free(w), free(s);
+    number(p, "leak_exponent", log(near[0] / near[1]) / log(1.5));
     return (struct outcome){margin, 1, 1, 1, 0};
 }
 

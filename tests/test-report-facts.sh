@@ -336,6 +336,19 @@ steps() { # SIGMA_OF_THE_HEAVIER_STEP
     pass "report-facts: xi2's steps found at the zero of eq. (28)'s factor, and not when one lies two steps off" ||
     fail "report-facts: xi2's steps at the factor's zero: $(steps -0.0305) and $(steps -0.0325), want 2 and 1"
 
+# How the power falls between lines, on a made-up mass spectrum whose
+# background falls as the inverse sixth power of the distance from the
+# line at twice omega_1, as a Hann window's leakage does: k = 6, to the
+# grid's 0.005 in omega (a hundredth in k).
+awk 'BEGIN { print "# stft (made up)"; print "omega psd"
+    for (i = 1; i <= 3000; i++) { w = i / 200; r = w / 1.0004; k = int(r + 0.5); d = r - 2; d = d < 0 ? -d : d
+        printf "%.17g %.17g\n", w, ((r - k) ^ 2 < 0.0004 && k >= 1) ? (k % 2 ? 1e-12 : 1) : 1e-3 * d ^ -6 } }' > "$dir/frame/data/case-fig14-psd-mass.dat"
+printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig14\tlines\tthe lines\teven_lines\tCASE\t-\n' > "$dir/frame/leak.tsv"
+leak=$(cd "$dir/frame" && "$BIN/report-facts" -q -o leak.dat claims=leak.tsv cases="$cases" count_published=no && "$BIN/datum" leak.dat '#fig14_lines_leak_exponent')
+awk -v k="$leak" 'BEGIN { exit !(k > 5.99 && k < 6.01) }' &&
+    pass "report-facts: power falling as the inverse sixth power of the distance from a line gives k = $leak" ||
+    fail "report-facts: the leakage's exponent of a made-up inverse-sixth-power background: $leak, want 6"
+
 # A headline says how much a reproduced claim tested: sigma with the room
 # its printed digits leave the beat period, the roots' meeting with where
 # it happens, each the number the claim's own facts give.
