@@ -445,6 +445,7 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
     double tau_run = lookup_number(m, "#tau_measured", NULL), natural_percent = 100 * (tau_run / at_natural.tau_b - 1);
     number(p, "natural_tau", at_natural.tau_b);
     number(p, "natural_period_percent", natural_percent);
+    number(p, "natural_period_size_percent", fabs(natural_percent));
     char natural_text[TEXT_LEN];
     snprintf(natural_text, sizeof natural_text,
              "At the run's own detuning, $\\omega - 2\\omega_1$ = %.6f, PM1 beats with $\\tau_b$ = %.5g, the run relative to it %+.2g%%",
@@ -518,7 +519,7 @@ static void exchange_period(const char *p, const char *c, double mass_run, doubl
             snprintf(where, sizeof where, ", at $\\sigma$ = %+.3g", at);
         snprintf(text, sizeof text, "On either side of exact tuning, wherever PM1 has %s, its beat period is never %s than %.4g%s, %.2g%% %s the run's %.5g: no detuning gives both the run's period and its exchange. The amplitudes alone are a weaker test than the exchange's, which also asks their depths",
                  rule, slower ? "shorter" : "longer", bound, where, off, slower ? "above" : "below", r.tau);
-        snprintf(brief, sizeof brief, "no detuning gives PM1 both the run's beat period and its amplitudes: where it has them, its period is %.2g%% %s at least",
+        snprintf(brief, sizeof brief, "no detuning gives PM1 both the run's beat period and its amplitudes: wherever its amplitudes are the run's, its beat period is at least %.2g%% %s than the run's",
                  off, slower ? "longer" : "shorter");
     } else {
         number(p, "like_run_sigma", root);
