@@ -98,6 +98,11 @@
  *   falls_outwards    the masses whose tau_b, after its greatest value,
  *                     has a least value before the sweep's end: none.
  *   peak_moves        |s_e of tau_b's peak, heaviest - lightest| above 0.
+ *   weaker_high_mass, weaker_high_tip  CASE FIGURE: the power of the
+ *                     strongest even (mass) or odd (tip) line within two
+ *                     multiples of the beam's second frequency, over the
+ *                     line at twice omega_1 (mass) or omega_1 (tip), over
+ *                     the same in FIGURE's case: at most 0.1, a decade.
  *
  * A figure's outcome is "differs" if one of its claims differs, else
  * "reproduced" if every one was checked, "partly checked" if some but not
@@ -695,6 +700,48 @@ static struct outcome rule_lines_rise(const char *p, const char *c, int parity)
     return (struct outcome){weakest, 1, 1, 1, 0};
 }
 
+/* The power near the beam's second frequency over that of the main line
+ * (twice omega_1 for the mass, omega_1 for the tip) in a case's spectrum:
+ * the strongest line of the parity within two multiples of omega_2. */
+static double high_over_main(const char *c, int parity, int *at)
+{
+    enum { K = 64 };
+    const char *psd = case_file(c, parity ? "psd-tip" : "psd-mass");
+    double w1 = lookup_number(case_file(c, "numerical"), "@omega", NULL) / 2;
+    double line[K + 3], top = psd_lines(psd, w1, line, K + 2);
+    double kn = lookup_number(case_file(c, "frequencies"), "fem", "2") / w1;
+    int best = 0;
+    for (int j = (int)ceil(kn - 2); j <= (int)floor(kn + 2) && j <= K; j++)
+        if (j >= 3 && j % 2 == parity && (!best || line[j] > line[best]))
+            best = j;
+    if (!best || !line_in_spectrum(best, w1, top))
+        die_input("%s%s: no line of the parity near the beam's second frequency within the spectrum", lookup_where, psd);
+    *at = best;
+    return line[best] / line[parity ? 1 : 2];
+}
+
+static const char *case_of(const char *figure);
+
+/* "CASE FIGURE": much less energy at the beam's higher frequencies than
+ * in FIGURE's case: the power near omega_2 over the main line's, over
+ * the same in FIGURE's case, at most 0.1 (a decade, as for fading). */
+static struct outcome rule_weaker_high(const char *p, const char *c, int parity)
+{
+    char own[NAME_LEN];
+    const char *other = strchr(c, ' ');
+    snprintf(own, sizeof own, "%.*s", (int)(other - c), c);
+    const char *ref = case_of(other + 1);
+    if (!ref)
+        die_input("%sno case draws %s, the figure compared with", lookup_where, other + 1);
+    int at, ref_at;
+    double ratio = high_over_main(own, parity, &at), ref_ratio = high_over_main(ref, parity, &ref_at);
+    number(p, "ratio", ratio);
+    number(p, "multiple", at);
+    number(p, "reference_ratio", ref_ratio);
+    number(p, "reference_multiple", ref_at);
+    return (struct outcome){ratio / ref_ratio, 0.1, 0, 1, 0};
+}
+
 /* The spread over time of a spectrogram's power at one line: the ratio of
  * its greatest to its least value over the windows, at the bin nearest
  * the line. */
@@ -1188,7 +1235,8 @@ static const struct rule {
     const char *name;
     struct outcome (*decide)(const char *prefix, const char *input, int arg);
     int arg, of_case;
-    int files; /* 2: its input is two files of its own; else one, or FILE ALSO */
+    int files; /* 2: its input is two words of its own (WIDE DRAWN, or CASE
+                  FIGURE for a case's rule); else one, or FILE ALSO */
 } rules[] = {
     {"sigma", rule_sigma, 0, 1, 1},
     {"exchange", rule_exchange, 0, 1, 1},
@@ -1203,6 +1251,8 @@ static const struct rule {
     {"odd_lines", rule_lines, 1, 1, 1},
     {"coupling_widens", rule_coupling, 1, 0, 1},
     {"roots_meet", rule_roots_meet, 0, 0, 2},
+    {"weaker_high_mass", rule_weaker_high, 0, 1, 2},
+    {"weaker_high_tip", rule_weaker_high, 1, 1, 2},
     {"p2min_falls", rule_p2min_falls, 0, 0, 1},
     {"p1max_falls_with_mass", rule_p1max_falls_with_mass, 0, 0, 1},
     {"p1max_rises", rule_p1max_rises, 0, 0, 1},
@@ -1235,12 +1285,18 @@ static struct outcome decide(const char *p, const char *rule, const char *in, co
         const struct rule *r = &rules[i];
         if (strcmp(rule, r->name) != 0)
             continue;
-        if (r->of_case != (strcmp(in, "CASE") == 0))
+        int with_figure = r->of_case && r->files == 2; /* "CASE FIGURE" */
+        if (r->of_case != (strncmp(in, "CASE", 4) == 0) ||
+            (r->of_case && strcmp(in + 4, "") != 0 && !(with_figure && in[4] == ' ' && in[5] && !strchr(in + 5, ' '))) ||
+            (with_figure && in[4] != ' '))
             die_input("%srule %s takes %s, not '%s'", lookup_where, rule,
-                      r->of_case ? "CASE" : "a data file", in);
+                      with_figure ? "CASE FIGURE" : r->of_case ? "CASE" : "a data file", in);
         if (r->of_case && !c)
             die_input("%sno case draws this block's first figure (cases=)", lookup_where);
-        return r->decide(p, r->of_case ? c : in, r->arg);
+        char both[2 * NAME_LEN + 2];
+        if (with_figure)
+            snprintf(both, sizeof both, "%s %s", c, in + 5);
+        return r->decide(p, with_figure ? both : r->of_case ? c : in, r->arg);
     }
     die_input("%sno rule '%s'", lookup_where, rule);
 }

@@ -132,12 +132,15 @@ EOT
                 > "$d/$c-spectrogram-$part$kind.dat"
         done
     done
+    # the case of Figures 16-17 has, in the good world, a thousand times
+    # less power near the beam's second frequency than the others
+    weak=$( [ "$c" = case-fig16 ] && [ "$good" = 1 ] && echo 0.001 || echo 1)
     for part in mass tip; do
-        awk -v part="$part" -v good="$good" 'BEGIN { print "# stft (made up)"; print "omega psd"
+        awk -v part="$part" -v good="$good" -v weak="$weak" 'BEGIN { print "# stft (made up)"; print "omega psd"
             for (i = 1; i <= 300; i++) { w = i / 20; k = int(w / 1.0004 + 0.5); near = ((w / 1.0004 - k) ^ 2 < 0.0004)
                 strong = (((k % 2) == (part == "tip")) == (good == 1))
                 # the strong lines peak near the beam frequencies 5.1 and 9.2 omega_1
-                bump = 1 + exp(-(k - 5.1) ^ 2) + exp(-(k - 9.2) ^ 2)
+                bump = 1 + weak * (exp(-(k - 5.1) ^ 2) + exp(-(k - 9.2) ^ 2)) - (1 - weak) * (k > 2)
                 printf "%.17g %.17g\n", w, ((near && k >= 1) ? (strong ? bump : 0.001) : 0.000001) } }' > "$d/$c-psd-$part.dat"
     done
     printf '# fem-frequencies (made up)\nn fem\n1 1.0004\n2 %s\n3 %s\n' 5.10204 9.20368 > "$d/$c-frequencies.dat"
@@ -448,6 +451,8 @@ bad "a case rule given a file" "$(printf 'fig02\tx\tx\tsigma\tdata/pm1-sigma-bea
 bad "a file rule given CASE" "$(printf 'fig06\tx\tx\troots_meet\tCASE')" "bad.tsv:2: rule roots_meet takes a data file"
 bad "a case rule of a figure no case draws" "$(printf 'fig06\tx\tx\tsigma\tCASE')" "bad.tsv:2: no case draws"
 bad "an input of three files" "$(printf 'fig12\tx\tx\tfalls_outwards\tdata/pm1-se-beam.dat a b')" "is not FILE or FILE ALSO"
+bad "a comparison of two cases without the second" "$(printf 'fig16\tx\tx\tweaker_high_mass\tCASE')" "takes CASE FIGURE, not 'CASE'"
+bad "a comparison with a figure no case draws" "$(printf 'fig16\tx\tx\tweaker_high_mass\tCASE fig99')" "no case draws fig99"
 bad "a missing input" "$(printf 'fig06\tx\tx\tcoupling_widens\tdata/none.dat')" "bad.tsv:2: data/none.dat: cannot open"
 bad "the roots' meeting without its drawn sweep" "$(printf 'fig06\tx\tx\troots_meet\tdata/pm1-sigma-beam-wide.dat')" "roots_meet takes two files, WIDE DRAWN"
 bad "a claim listed twice" "$(printf 'fig06\tx\tx\tunchecked\t-\nfig06\tx\tx\tunchecked\t-')" "claim x of fig06 is listed twice"
