@@ -65,8 +65,9 @@ fill report/text/glossary.md
 echo
 echo "## Verdict table {#verdicts}"
 echo
-echo "Each published number, ours, the difference, the tolerance (half a unit"
-echo "of the last printed digit) and the status, as \`make check\` checks them."
+echo "Each published number with its status and what it is, then ours, the"
+echo "difference and the tolerance (half a unit of the last printed digit), as"
+echo "\`make check\` checks them."
 echo
 sh tests/check-published.sh -t > "$work/verdicts.md"
 echo "::: {#verdict-table}"

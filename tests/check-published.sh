@@ -27,8 +27,9 @@ if ! "${BIN:-bin}/report-facts" -q -o "$facts" claims=none published="$table" 2>
 fi
 fact() { "$DATUM" "$facts" "$1"; }
 if [ $mode = table ]; then
-    # the status beside the id, so that a narrow screen shows both
-    echo "| id | status | published | ours | difference | tolerance | source | quantity |"
+    # the status and what the id stands for beside it, so that a narrow
+    # screen shows them first
+    echo "| id | status | quantity | published | ours | difference | tolerance | source |"
     echo "|---|---|---|---|---|---|---|---|"
     words() { [ "$1" = reproduced ] && echo "$1" || echo "differs: $(fact "@kind_$1")"; }
 fi
@@ -41,7 +42,7 @@ while [ "$r" -lt "$rows" ]; do
     if [ $mode = table ]; then
         printed=$(cell printed)
         mark=$( [ "$status" = reproduced ] && echo '&#10004;' || echo '&#10008;')
-        echo "| $id | <span class=\"status-$status\">$mark $(words "$kind")</span> | $published${printed:+ (printed $printed)} | $ours | $diff | $tol | $(cell source) | $(cell quantity) |"
+        echo "| $id | <span class=\"status-$status\">$mark $(words "$kind")</span> | $(cell quantity) | $published${printed:+ (printed $printed)} | $ours | $diff | $tol | $(cell source) |"
         continue
     fi
     case "$status:$kind" in
