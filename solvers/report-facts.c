@@ -190,16 +190,28 @@ static double greatest(const double *x, long n)
 
 /* The largest |x - centre| of an envelope's band NAME_min .. NAME_max
  * (solvers/envelope.c): a history's largest amplitude about centre. */
-static double largest_amplitude(const char *path, const char *name, double centre)
+/* An envelope's largest |value - centre| in each bin of column name
+ * (its NAME_min and NAME_max), *n of them; the caller frees. */
+static double *bin_amplitudes(const char *path, const char *name, double centre, long *n)
 {
     char lo_name[NAME_LEN], hi_name[NAME_LEN];
     snprintf(lo_name, sizeof lo_name, "%s_min", name);
     snprintf(hi_name, sizeof hi_name, "%s_max", name);
-    long n, k;
-    double *lo = lookup_numbers(path, lo_name, &n), *hi = lookup_numbers(path, hi_name, &k), m = 0;
+    long k;
+    double *lo = lookup_numbers(path, lo_name, n), *hi = lookup_numbers(path, hi_name, &k);
+    for (long i = 0; i < *n; i++)
+        lo[i] = fmax(fabs(lo[i] - centre), fabs(hi[i] - centre));
+    free(hi);
+    return lo;
+}
+
+static double largest_amplitude(const char *path, const char *name, double centre)
+{
+    long n;
+    double *a = bin_amplitudes(path, name, centre, &n), m = 0;
     for (long i = 0; i < n; i++)
-        m = fmax(m, fmax(fabs(lo[i] - centre), fabs(hi[i] - centre)));
-    free(lo), free(hi);
+        m = fmax(m, a[i]);
+    free(a);
     return m;
 }
 
@@ -212,12 +224,8 @@ static double largest_amplitude(const char *path, const char *name, double centr
  * like. */
 static double exchange_depth(const char *path, const char *name, double centre, double period)
 {
-    char lo_name[NAME_LEN], hi_name[NAME_LEN];
-    snprintf(lo_name, sizeof lo_name, "%s_min", name);
-    snprintf(hi_name, sizeof hi_name, "%s_max", name);
     long n, k;
-    double *t = lookup_numbers(path, "t", &n), *lo = lookup_numbers(path, lo_name, &k),
-           *hi = lookup_numbers(path, hi_name, &k);
+    double *t = lookup_numbers(path, "t", &k), *amp = bin_amplitudes(path, name, centre, &n);
     long span = n > 1 ? (long)ceil(period / (t[1] - t[0])) + 1 : 1;
     if (n < 2 * span)
         die_input("%s: %ld rows of %s, fewer than two oscillation periods of %ld bins", path, n, name, span);
@@ -225,10 +233,10 @@ static double exchange_depth(const char *path, const char *name, double centre, 
     for (long i = 0; i + span <= n; i++) {
         double a = 0;
         for (long j = i; j < i + span; j++)
-            a = fmax(a, fmax(fabs(lo[j] - centre), fabs(hi[j] - centre)));
+            a = fmax(a, amp[j]);
         least = fmin(least, a), greatest = fmax(greatest, a);
     }
-    free(t), free(lo), free(hi);
+    free(t), free(amp);
     return greatest > 0 ? 1 - least / greatest : 0;
 }
 
@@ -334,9 +342,7 @@ static const char *two_digits(double x, char *buf, size_t size)
 
 static const char *outcome_word(struct outcome r)
 {
-    if (r.undecided)
-        return "not checked";
-    if (!r.checked)
+    if (!r.checked || r.undecided)
         return "not checked";
     return (r.above ? r.value > r.threshold : r.value <= r.threshold) ? "reproduced" : "differs";
 }
@@ -602,16 +608,31 @@ static double psd_lines(const char *psd, double w1, double *line, int last)
 }
 
 /* Whether a spectrum whose last omega is top holds the whole band of the
- * line at multiple j of w1 that psd_lines reads; if not, the qualifier
- * says so: a line past the spectrum's top (the output step's Nyquist
- * frequency) would read as no power, and a ratio against it as won. */
+ * line at multiple j of w1 that psd_lines reads: a line past the
+ * spectrum's top (the output step's Nyquist frequency) would read as no
+ * power, and a ratio against it as won. */
 static int line_in_spectrum(int j, double w1, double top)
 {
-    if ((j + 0.3) * w1 <= top)
-        return 1;
-    snprintf(qualifier, sizeof qualifier, "since the line at %d $\\omega_1$ it is judged against lies past the spectrum's top, %.3g $\\omega_1$, at the run's output step",
+    return (j + 0.3) * w1 <= top;
+}
+
+/* Why a line is not judged, as a headline's qualifier says it. */
+static void past_top(char *why, size_t size, int j, double w1, double top)
+{
+    snprintf(why, size, "since the line at %d $\\omega_1$ it is judged against lies past the spectrum's top, %.3g $\\omega_1$, at the run's output step",
              j, top / w1);
-    return 0;
+}
+
+/* The strongest line of a parity within two multiples of kn, a multiple
+ * of omega_1 (a beam's frequency), among line[3 .. last]: its multiple, or
+ * 0 where there is none. */
+static int strongest_near(const double *line, int last, double kn, int parity)
+{
+    int best = 0;
+    for (int j = (int)ceil(kn - 2); j <= (int)floor(kn + 2) && j <= last; j++)
+        if (j >= 3 && j % 2 == parity && (!best || line[j] > line[best]))
+            best = j;
+    return best;
 }
 
 static struct outcome rule_lines(const char *p, const char *c, int parity)
@@ -619,9 +640,10 @@ static struct outcome rule_lines(const char *p, const char *c, int parity)
     enum { K = 13 };
     const char *psd = case_file(c, parity ? "psd-tip" : "psd-mass");
     double w1 = lookup_number(case_file(c, "numerical"), "@omega", NULL) / 2;
-    double line[K + 2];
-    if (!line_in_spectrum(K + 1, w1, psd_lines(psd, w1, line, K + 1)))
-        die_input("%s%s: the odd and even lines up to %d omega_1 are judged, %s", lookup_where, psd, K, qualifier + strlen("since "));
+    double line[K + 2], top = psd_lines(psd, w1, line, K + 1);
+    if (!line_in_spectrum(K + 1, w1, top))
+        die_input("%s%s: the odd and even lines up to %d omega_1 are judged, and the line at %d omega_1 lies past the spectrum's top, %.3g omega_1",
+                  lookup_where, psd, K, K + 1, top / w1);
     double margin = INFINITY;
     for (int j = 1; j <= K; j++)
         if (j % 2 == parity) {
@@ -669,10 +691,7 @@ static struct outcome rule_lines_rise(const char *p, const char *c, int parity)
         double kn = lookup_number(case_file(c, "frequencies"), "fem", row) / w1;
         if (kn + 2 > K || kn * w1 > top)
             die_input("%s%s: the beam's frequency %d lies past the spectrum's lines", lookup_where, psd, m);
-        int best = 0;
-        for (int j = (int)ceil(kn - 2); j <= (int)floor(kn + 2); j++)
-            if (j >= 3 && j % 2 == parity && (!best || line[j] > line[best]))
-                best = j;
+        int best = strongest_near(line, K + 2, kn, parity);
         char name[NAME_LEN], text[TEXT_LEN], factor[32];
         snprintf(name, sizeof name, "mode%d_multiple", m);
         number(p, name, best);
@@ -680,7 +699,7 @@ static struct outcome rule_lines_rise(const char *p, const char *c, int parity)
         number(p, name, kn);
         snprintf(text, sizeof text, "Near the beam's frequency %d, at %.3g $\\omega_1$, the strongest %s line is at %d $\\omega_1$", m, kn, kind, best);
         if (!line_in_spectrum(best + 2, w1, top)) {
-            snprintf(why, sizeof why, "%s", qualifier);
+            past_top(why, sizeof why, best + 2, w1, top);
             snprintf(text + strlen(text), sizeof text - strlen(text), ": not judged, %s", why);
         } else {
             double ratio = line[best] / fmax(line[best - 2], line[best + 2]);
@@ -710,10 +729,7 @@ static double high_over_main(const char *c, int parity, int *at)
     double w1 = lookup_number(case_file(c, "numerical"), "@omega", NULL) / 2;
     double line[K + 3], top = psd_lines(psd, w1, line, K + 2);
     double kn = lookup_number(case_file(c, "frequencies"), "fem", "2") / w1;
-    int best = 0;
-    for (int j = (int)ceil(kn - 2); j <= (int)floor(kn + 2) && j <= K; j++)
-        if (j >= 3 && j % 2 == parity && (!best || line[j] > line[best]))
-            best = j;
+    int best = strongest_near(line, K, kn, parity);
     if (!best || !line_in_spectrum(best, w1, top))
         die_input("%s%s: no line of the parity near the beam's second frequency within the spectrum", lookup_where, psd);
     *at = best;
@@ -808,7 +824,8 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
     number(p, "fine_segments", lookup_number(fine, "@segments", NULL));
     number(p, "segments", lookup_number(window, "@segments", NULL));
     number(p, "segment", lookup_number(window, "@segment", NULL));
-    number(p, "case_ratio", line_spread(window, line));
+    double case_ratio = line_spread(window, line);
+    number(p, "case_ratio", case_ratio);
     /* The case's window of N segments is, column for column, the mean of
      * N consecutive columns of the finer one of one segment (stft's Welch
      * average; tests/test-stft.sh): the finer line so averaged should give
@@ -820,7 +837,7 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
         double averaged = line_series(fine, line, per, &power, &count);
         free(power);
         number(p, "averaged_ratio", averaged);
-        number(p, "averaged_difference", fabs(averaged / line_spread(window, line) - 1));
+        number(p, "averaged_difference", fabs(averaged / case_ratio - 1));
     }
     /* each window in time and in beat periods, at the run's output step:
      * a window spanning much of a beat averages its rise and fall */
@@ -831,11 +848,11 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
     number(p, "fine_window_beats", fine_span / tau);
     /* the paper's window's span in time is not known: a fading seen in
      * our finer window and not in the case's is not counted as either */
-    int only_fine = fine_ratio >= FADES && line_spread(window, line) < FADES;
+    int only_fine = fine_ratio >= FADES && case_ratio < FADES;
     if (only_fine) {
         char a[32], b[32];
         snprintf(qualifier, sizeof qualifier, "holding in our finer window only, by a factor of %s against the case's window's %s",
-                 two_digits(fine_ratio, a, sizeof a), two_digits(line_spread(window, line), b, sizeof b));
+                 two_digits(fine_ratio, a, sizeof a), two_digits(case_ratio, b, sizeof b));
     }
     return (struct outcome){fine_ratio, FADES, 1, 1, only_fine};
 }
@@ -949,7 +966,7 @@ static struct outcome rule_roots_meet(const char *p, const char *input, int unus
         end = fmax(end, fabs(x[i]));
     free(x);
     number(p, "drawn_end", end);
-    if (outcome_word(r)[0] == 'r' && meet > end) {
+    if (strcmp(outcome_word(r), "reproduced") == 0 && meet > end) {
         char where[TEXT_LEN];
         snprintf(where, sizeof where, "%s", qualifier);
         snprintf(qualifier, sizeof qualifier, "meeting only %.900s, beyond the range drawn, $|\\sigma|$ up to %.3g", where, end);
@@ -1286,9 +1303,9 @@ static struct outcome decide(const char *p, const char *rule, const char *in, co
         if (strcmp(rule, r->name) != 0)
             continue;
         int with_figure = r->of_case && r->files == 2; /* "CASE FIGURE" */
-        if (r->of_case != (strncmp(in, "CASE", 4) == 0) ||
-            (r->of_case && strcmp(in + 4, "") != 0 && !(with_figure && in[4] == ' ' && in[5] && !strchr(in + 5, ' '))) ||
-            (with_figure && in[4] != ' '))
+        int is_case = strcmp(in, "CASE") == 0,
+            is_case_figure = strncmp(in, "CASE ", 5) == 0 && in[5] && !strchr(in + 5, ' ');
+        if (with_figure ? !is_case_figure : r->of_case ? !is_case : is_case || is_case_figure)
             die_input("%srule %s takes %s, not '%s'", lookup_where, rule,
                       with_figure ? "CASE FIGURE" : r->of_case ? "CASE" : "a data file", in);
         if (r->of_case && !c)
@@ -1328,14 +1345,12 @@ static struct figure *figure_named(const char *name)
 /* A list built by append(, "; ", ) as prose, in place: "a, b and c". */
 static void prose_list(char *list)
 {
-    char out[TEXT_LEN] = "", *last = NULL;
-    for (char *at = strstr(list, "; "); at; at = strstr(at + 2, "; "))
-        last = at;
+    char out[TEXT_LEN] = "";
     for (char *item = list, *next; *item; item = next) {
         char *end = strstr(item, "; ");
         next = end ? end + 2 : item + strlen(item);
         size_t n = strlen(out);
-        snprintf(out + n, TEXT_LEN - n, "%s%.*s", n == 0 ? "" : end || !last ? ", " : " and ",
+        snprintf(out + n, TEXT_LEN - n, "%s%.*s", n == 0 ? "" : end ? ", " : " and ",
                  (int)(end ? (size_t)(end - item) : strlen(item)), item);
     }
     snprintf(list, TEXT_LEN, "%s", out);

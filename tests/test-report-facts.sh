@@ -295,7 +295,9 @@ cp "$dir/bad/data/case-fig02-spectrogram-mass.dat" "$dir/frame/data/case-fig02-s
 awk 'BEGIN { c = 0 } /^#/ { print; next } !c { for (i = 1; i <= NF; i++) if ($i == "sigma") c = i; print; next }
      { v = $c < 0 ? -$c : $c; if (v <= 0.05) print }' "$dir/good/data/pm1-sigma-beam.dat" > "$dir/frame/data/pm1-sigma-beam-cut.dat"
 printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig02\tfading\tthe fading\tfading_mass\tCASE\t-\nfig06\tmeet\tthe meeting\troots_meet\tdata/pm1-sigma-beam-wide.dat data/pm1-sigma-beam-cut.dat\t-\n' > "$dir/frame/frame.tsv"
-(cd "$dir/frame" && "$BIN/report-facts" -q -o frame.dat claims=frame.tsv cases="$cases" count_published=no) 2> "$dir/frame.err"
+# frame_facts NAME: the facts of claims $dir/frame/NAME.tsv, in NAME.dat
+frame_facts() { (cd "$dir/frame" && "$BIN/report-facts" -q -o "$1.dat" claims="$1.tsv" cases="$cases" count_published=no) 2> "$dir/$1.err"; }
+frame_facts frame
 fr() { "$BIN/datum" "$dir/frame/frame.dat" "$1" 2>&1; }
 [ "$(fr @fig02_fading_outcome)" = "not checked" ] && [ "$(fr @fig06_meet_outcome)" = "not checked" ] &&
     [ "$(fr '#claims_unchecked')" = 2 ] && [ "$(fr '#claims_reproduced')" = 0 ] && [ "$(fr '#figures_unchecked')" = 2 ] &&
@@ -312,7 +314,7 @@ fr() { "$BIN/datum" "$dir/frame/frame.dat" "$1" 2>&1; }
 # to stand above, and is not checked, saying why.
 awk '/^#/ || $1 == "omega" || $1 <= 10.5 * 1.0004' "$dir/good/data/case-fig14-psd-tip.dat" > "$dir/frame/data/case-fig14-psd-tip.dat"
 printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig15\trise\tthe rise\todd_lines_rise\tCASE\t-\n' > "$dir/frame/top.tsv"
-(cd "$dir/frame" && "$BIN/report-facts" -q -o top.dat claims=top.tsv cases="$cases" count_published=no) 2> "$dir/top.err"
+frame_facts top
 tp() { "$BIN/datum" "$dir/frame/top.dat" "$1" 2>&1; }
 [ "$(tp @fig15_rise_outcome)" = "not checked" ] && tp @fig15_headline | grep -qF 'the line at 11 $\omega_1$ it is judged against lies past the spectrum' &&
     tp @fig15_rise_detail | grep -qF 'the strongest odd line is at 5 $\omega_1$ and stands above' &&
@@ -347,7 +349,7 @@ awk 'BEGIN { print "# stft (made up)"; print "omega psd"
     for (i = 1; i <= 3000; i++) { w = i / 200; r = w / 1.0004; k = int(r + 0.5); d = r - 2; d = d < 0 ? -d : d
         printf "%.17g %.17g\n", w, ((r - k) ^ 2 < 0.0004 && k >= 1) ? (k % 2 ? 1e-12 : 1) : 1e-3 * d ^ -6 } }' > "$dir/frame/data/case-fig14-psd-mass.dat"
 printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig14\tlines\tthe lines\teven_lines\tCASE\t-\n' > "$dir/frame/leak.tsv"
-leak=$(cd "$dir/frame" && "$BIN/report-facts" -q -o leak.dat claims=leak.tsv cases="$cases" count_published=no && "$BIN/datum" leak.dat '#fig14_lines_leak_exponent')
+leak=$(frame_facts leak && "$BIN/datum" "$dir/frame/leak.dat" '#fig14_lines_leak_exponent')
 awk -v k="$leak" 'BEGIN { exit !(k > 5.99 && k < 6.01) }' &&
     pass "report-facts: power falling as the inverse sixth power of the distance from a line gives k = $leak" ||
     fail "report-facts: the leakage's exponent of a made-up inverse-sixth-power background: $leak, want 6"
