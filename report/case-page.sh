@@ -72,6 +72,9 @@ printf '| largest amplitude, numerical and PM1 at the matched sigma | mass %.4g 
 printf '| depth of the exchange (one less the least amplitude over a period over the greatest), numerical and PM1 | mass %.3g and %.3g, tip %.3g and %.3g |\n' \
     "$(value "$F" '#case_exchange_mass_depth_run')" "$(value "$F" '#case_exchange_mass_depth_pm1')" \
     "$(value "$F" '#case_exchange_tip_depth_run')" "$(value "$F" '#case_exchange_tip_depth_pm1')"
+printf '| floor a depth must pass (how far sampling at the output step reads a crest low), numerical and PM1 | mass %.2g and %.2g, tip %.2g and %.2g |\n' \
+    "$(value "$F" '#case_exchange_mass_floor_run')" "$(value "$F" '#case_exchange_mass_floor_pm1')" \
+    "$(value "$F" '#case_exchange_tip_floor_run')" "$(value "$F" '#case_exchange_tip_floor_pm1')"
 echo
 echo "## Conditioning"
 echo

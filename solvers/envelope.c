@@ -7,7 +7,10 @@
  * column, is the same picture.  Every extremum of the history is kept: each
  * sample lies inside its bin's band, and each band's ends are samples.
  * Columns: t (the bin's centre) and NAME_min NAME_max for each name of
- * `columns`.  The header names the history and the program that wrote it.
+ * `columns`.  The header names the history and the program that wrote it,
+ * and its sampling step (result step): a band's end is a sample, not the
+ * crest between two samples, so a reader of amplitudes needs the step to
+ * know how far below the crests of an oscillation the ends can lie.
  */
 #include <math.h>
 #include <stdio.h>
@@ -41,7 +44,7 @@ int main(int argc, char **argv)
     struct params *p = cli.par;
     struct table *t = table_read(par_word(p, "in"));
     int tc = table_column(t, par_word(p, "time"));
-    table_uniform_step(t, tc);
+    double step = table_uniform_step(t, tc);
     char *names = xstrdup(par_word(p, "columns"));
     int col[COLUMNS_MAX], nc = 0;
     char header[(2 * NAME_MAX_LEN + 10) * COLUMNS_MAX + 2] = "t";
@@ -68,6 +71,7 @@ int main(int argc, char **argv)
     struct out *o = out_open(cli.output);
     out_begin(o, "envelope", p);
     out_comment(o, "of %s, written by %s", t->path, t->origin);
+    out_result(o, "step", step);
     out_columns(o, header);
     double t0 = table_at(t, 0, tc), span = table_at(t, t->nrow - 1, tc) - t0;
     double row[1 + 2 * COLUMNS_MAX];

@@ -221,8 +221,15 @@ static double largest_amplitude(const char *path, const char *name, double centr
  * oscillation period from it (the envelope's bins are shorter than one).
  * A dip shorter than a period is not an amplitude's, so it is not seen;
  * the same reading of PM1's and the run's envelopes compares like with
- * like. */
-static double exchange_depth(const char *path, const char *name, double centre, double period)
+ * like.  A band's end is a sample, and a crest between two samples of the
+ * envelope's step h is read low by up to 1 - cos(omega h / 2) of it at the
+ * column's frequency omega: a constant amplitude reads as a depth up to
+ * that, its floor, which a reading must pass to be one. */
+struct depth {
+    double reading, floor;
+};
+
+static struct depth exchange_depth(const char *path, const char *name, double centre, double period, double omega)
 {
     long n, k;
     double *t = lookup_numbers(path, "t", &k), *amp = bin_amplitudes(path, name, centre, &n);
@@ -237,7 +244,22 @@ static double exchange_depth(const char *path, const char *name, double centre, 
         least = fmin(least, a), greatest = fmax(greatest, a);
     }
     free(t), free(amp);
-    return greatest > 0 ? 1 - least / greatest : 0;
+    return (struct depth){greatest > 0 ? 1 - least / greatest : 0,
+                          1 - cos(omega * lookup_number(path, "#step", NULL) / 2)};
+}
+
+/* A depth as the exchange rule compares it: none where the reading does
+ * not pass its floor. */
+static double seen_depth(struct depth d)
+{
+    return d.reading > d.floor ? d.reading : 0;
+}
+
+/* |ours / theirs - 1| of two depths as seen, 0 where neither is seen */
+static double depth_difference(struct depth ours, struct depth theirs)
+{
+    double a = seen_depth(ours), b = seen_depth(theirs);
+    return a == b ? 0 : b > 0 ? fabs(a / b - 1) : INFINITY;
 }
 
 /* How far the mass's amplitude falls over a beat in a PM1 summary, in
@@ -422,11 +444,15 @@ static double like_run_tau(const struct like_run *r, double sigma)
     return s.tau_b;
 }
 
+/* tau_b less the run's, for the bisection between two grid points where
+ * PM1 applies; where it does not, inside them, there is no root to find. */
 static double like_run_minus(double sigma, void *r)
 {
     const struct like_run *run = r;
     struct pm1 s;
-    pm1_solve(&run->coef, sigma, run->p10, run->p20, &s);
+    const char *why = pm1_solve(&run->coef, sigma, run->p10, run->p20, &s);
+    if (why)
+        die_runtime("PM1 at sigma = %.17g, between two detunings where it applies: %s", sigma, why);
     return s.tau_b - run->tau;
 }
 
@@ -560,17 +586,38 @@ static struct outcome rule_exchange(const char *p, const char *c, int unused)
     exchange_period(p, c, mass_run, tip_run);
     struct like_run r;
     case_pm1(c, &r);
-    double period = 2 * M_PI / r.coef.omega1; /* the tip's; the mass's is half */
-    double depth[2][2] = {{exchange_depth(run, "s", se, period), exchange_depth(run, "tip", 0, period)},
-                          {exchange_depth(pm1, "s1", 0, period), exchange_depth(pm1, "tip", 0, period)}};
-    number(p, "mass_depth_run", depth[0][0]);
-    number(p, "tip_depth_run", depth[0][1]);
-    number(p, "mass_depth_pm1", depth[1][0]);
-    number(p, "tip_depth_pm1", depth[1][1]);
+    /* the tip's period and frequency; the mass's frequency is about twice */
+    double w1 = r.coef.omega1, period = 2 * M_PI / w1;
+    struct depth depth[2][2] = {{exchange_depth(run, "s", se, period, 2 * w1), exchange_depth(run, "tip", 0, period, w1)},
+                                {exchange_depth(pm1, "s1", 0, period, 2 * w1), exchange_depth(pm1, "tip", 0, period, w1)}};
+    static const char *const part[2] = {"mass", "tip"}, *const model[2] = {"run", "pm1"};
+    char name[NAME_LEN], floors[TEXT_LEN] = "";
+    for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 2; j++) {
+            snprintf(name, sizeof name, "%s_depth_%s", part[j], model[i]);
+            number(p, name, depth[i][j].reading);
+            snprintf(name, sizeof name, "%s_floor_%s", part[j], model[i]);
+            number(p, name, depth[i][j].floor);
+            if (depth[i][j].reading <= depth[i][j].floor) {
+                size_t used = strlen(floors);
+                snprintf(floors + used, sizeof floors - used, "%s%s %s reading of %.2g does not pass its floor of %.2g",
+                         used ? "; " : "", i ? "PM1's" : "the run's", part[j], depth[i][j].reading, depth[i][j].floor);
+            }
+        }
+    char text[TEXT_LEN];
+    int n = snprintf(text, sizeof text, "for the mass %.3g in PM1 and %.3g in the run, for the tip %.3g and %.3g",
+                     depth[1][0].reading, depth[0][0].reading, depth[1][1].reading, depth[0][1].reading);
+    floors[0] = (char)toupper((unsigned char)floors[0]);
+    if (*floors)
+        snprintf(text + n, sizeof text - n,
+                 ". %s, how far a crest between two samples of the output step $h$ reads low at its frequency $\\omega$, $1 - \\cos(\\omega h / 2)$; "
+                 "a reading that does not pass it counts as no exchange",
+                 floors);
+    words(p, "depths_text", text);
     double amplitudes = fmax(fabs(mass_pm1 / mass_run - 1), fabs(tip_pm1 / tip_run - 1));
-    double depths = fmax(fabs(depth[1][0] / depth[0][0] - 1), fabs(depth[1][1] / depth[0][1] - 1));
+    double depths = fmax(depth_difference(depth[1][0], depth[0][0]), depth_difference(depth[1][1], depth[0][1]));
     number(p, "amplitudes", amplitudes);
-    number(p, "depths", isfinite(depths) ? depths : INFINITY);
+    number(p, "depths", depths);
     double worst = fmax(amplitudes, depths);
     return (struct outcome){isnan(worst) ? INFINITY : worst, SAME_EXCHANGE, 0, 1, 0};
 }

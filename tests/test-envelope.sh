@@ -30,6 +30,11 @@ read -r bins bad extremes < "$dir/verdict"
 cols=$(awk '/^t /' "$dir/e.dat")
 [ "$cols" = "t x_min x_max y_min y_max" ] && echo "PASS envelope: columns t NAME_min NAME_max" || echo "FAIL envelope columns: $cols"
 grep -q "^# of $dir/h.dat" "$dir/e.dat" && echo "PASS envelope: the header names the history it reduces" || echo "FAIL envelope header"
+# the step of the history, which a reader of amplitudes needs (0.05 exactly
+# to the 17 digits that round-trip the history's own times)
+step=$("$BIN/datum" "$dir/e.dat" '#step')
+awk -v s="$step" 'BEGIN { d = s - 0.05; exit !(d < 1e-15 && d > -1e-15) }' &&
+    echo "PASS envelope: the header gives the history's sampling step, $step" || echo "FAIL envelope step: '$step', want 0.05"
 "$BIN/envelope" -o "$dir/o" in="$dir/h.dat" columns="x" bins=30000 2>"$dir/err"; rc=$?
 [ $rc -eq 2 ] && grep -q "more bins than the 20001 rows" "$dir/err" && [ ! -e "$dir/o" ] &&
     echo "PASS envelope: more bins than rows refused" || echo "FAIL envelope bins > rows: $rc $(cat "$dir/err")"

@@ -79,16 +79,17 @@ sweep() { # FILE KIND GOOD [SIGMA]
 # times the published, tau_b 50% off, PM1's tip a thousandth of the
 # run's, the tip grows tenfold, the lines swapped, the spectrograms'
 # lines varying by half).
-# envelope FILE MASS_COLUMN CENTRE MASS TIP [DEPTH]: a made-up envelope of
-# one beat over 24 bins of one time unit (about ten periods of the tip at
-# omega_1 near 2.9): the tip's amplitude falls from TIP to TIP (1 - DEPTH)
-# and back as the mass's rises from MASS (1 - DEPTH) to MASS; DEPTH 0.9
-# unless given.
+# envelope FILE MASS_COLUMN CENTRE MASS TIP [DEPTH [TIP_DEPTH]]: a made-up
+# envelope of one beat over 24 bins of one time unit (about ten periods of
+# the tip at omega_1 near 2.9), of a history sampled at 0.02: the tip's
+# amplitude falls from TIP to TIP (1 - TIP_DEPTH) and back as the mass's
+# rises from MASS (1 - DEPTH) to MASS; DEPTH 0.9 unless given, TIP_DEPTH
+# DEPTH unless given.
 envelope() {
-    awk -v col="$2" -v c="$3" -v m="$4" -v tip="$5" -v depth="${6:-0.9}" 'BEGIN {
-        print "# envelope (made up)"; printf "t %s_min %s_max tip_min tip_max\n", col, col
+    awk -v col="$2" -v c="$3" -v m="$4" -v tip="$5" -v depth="${6:-0.9}" -v tip_depth="${7:-${6:-0.9}}" 'BEGIN {
+        print "# envelope (made up)"; print "# result step = 0.02"; printf "t %s_min %s_max tip_min tip_max\n", col, col
         for (i = 0; i < 24; i++) { f = (1 + cos(6.283185307179586 * i / 24)) / 2
-            a = m * (1 - depth * f); b = tip * (1 - depth * (1 - f))
+            a = m * (1 - depth * f); b = tip * (1 - tip_depth * (1 - f))
             printf "%d %.17g %.17g %.17g %.17g\n", i, c - a, c + a, -b, b } }' > "$1"
 }
 case_files() {
@@ -405,6 +406,24 @@ dipped=$(tip_depth)
     pass "report-facts: a one-bin dip of the tip to zero leaves its exchange's depth at $smooth, not 1" ||
     fail "report-facts: the tip's depth is $smooth without a one-bin dip and $dipped with it"
 
+# A depth reading below its floor, how far sampling at the output step h
+# reads a crest low, 1 - cos(omega h / 2), is no exchange: two such
+# readings agree whatever their ratio, 0.0003 against 0.0001 (the mass's
+# floor near omega = 5.8 at h = 0.02 is 1.7e-3, the tip's 4.2e-4), and
+# the page says why; one such against a seen 0.9 differs.
+exchange_at() { # RUN_DEPTH PM1_DEPTH: the exchange's outcome and depths text
+    envelope "$dir/amp/data/x-numerical-envelope.dat" s 0.5 0.05 0.1 "$1"
+    envelope "$dir/amp/data/x-perturbation-envelope.dat" s1 0 0.05 0.1 "$2"
+    (cd "$dir/amp" && "$BIN/report-facts" -q -o facts.dat claims="$OLDPWD/report/case-claims.tsv" cases=case=x count_published=no &&
+     "$BIN/datum" facts.dat @case_exchange_outcome && "$BIN/datum" facts.dat @case_exchange_depths_text)
+}
+exchange_at 0.0003 0.0001 > "$dir/amp/got"
+[ "$(sed -n 1p "$dir/amp/got")" = reproduced ] && [ "$(grep -o 'does not pass its floor' "$dir/amp/got" | wc -l)" = 4 ] &&
+    pass "report-facts: depths of 0.0003 and 0.0001, below their floors, are both no exchange, and the page says so" ||
+    fail "report-facts: depths below their floors: $(cat "$dir/amp/got")"
+[ "$(exchange_at 0.9 0.0001 | sed -n 1p)" = differs ] &&
+    pass "report-facts: a depth below its floor against a seen 0.9 differs" ||
+    fail "report-facts: a depth below its floor against 0.9: $(exchange_at 0.9 0.0001)"
 # Whether some detuning gives PM1 both the run's beat period and its
 # exchange, on Figures 16-17's parameters (m = 1, s_e = 0.9, the energy in
 # the mass), checked against perturb-elliptic's own tau_b.  A run that
@@ -444,6 +463,24 @@ like 373.47 0.00001
 lf @case_exchange_like_run | grep -q 'the matched $\\sigma$ itself' &&
     pass "report-facts: a run that keeps its energy in the mass is matched by PM1's orbit at the matched sigma $(lf '#case_exchange_like_run_sigma')" ||
     fail "report-facts: a run without exchange: '$(lf @case_exchange_like_run)'"
+# The floor bounds the reading of a constant amplitude: PM1's mass and tip
+# of constant amplitudes at 2 omega_1 and omega_1 (Figures 16-17's omega_1,
+# 1.7635424), sampled at 0.05 and reduced by envelope to bins of 3 as the
+# case's are, read as depths above 0 (the samples miss the crests) and at
+# most the floor, 1 - cos(omega_1 0.05) for the mass and
+# 1 - cos(omega_1 0.025) for the tip; each is no exchange.
+awk 'BEGIN { w = 1.7635424; print "t s1 tip"; for (i = 0; i <= 6000; i++) { t = 0.05 * i
+    printf "%.17g %.17g %.17g\n", t, 0.05 * cos(2 * w * t + 0.3), 1e-5 * cos(w * t + 0.1) } }' > "$dir/like/h.dat"
+"$BIN/envelope" -q -o "$dir/like/data/x-perturbation-envelope.dat" in="$dir/like/h.dat" columns='s1 tip' bins=100
+like 373.47 0.1
+awk -v r="$(lf '#case_exchange_mass_depth_pm1')" -v f="$(lf '#case_exchange_mass_floor_pm1')" \
+    -v tr="$(lf '#case_exchange_tip_depth_pm1')" -v tf="$(lf '#case_exchange_tip_floor_pm1')" 'BEGIN { w = 1.7635424
+    m = 1 - cos(w * 0.05); t = 1 - cos(w * 0.025)
+    exit !(r > 0 && r <= f && tr > 0 && tr <= tf && (f - m) ^ 2 <= (1e-6 * m) ^ 2 && (tf - t) ^ 2 <= (1e-6 * t) ^ 2) }' &&
+    [ "$(lf @case_exchange_depths_text | grep -o "PM1's [a-z]* reading of [^ ]* does not pass" | wc -l)" = 2 ] &&
+    pass "report-facts: constant amplitudes sampled at 0.05 read depths of $(lf '#case_exchange_mass_depth_pm1') and $(lf '#case_exchange_tip_depth_pm1'), above 0 and within their floors" ||
+    fail "report-facts: constant amplitudes: mass $(lf '#case_exchange_mass_depth_pm1') floor $(lf '#case_exchange_mass_floor_pm1'), tip $(lf '#case_exchange_tip_depth_pm1') floor $(lf '#case_exchange_tip_floor_pm1'); $(lf @case_exchange_depths_text)"
+
 
 # Bad claim tables: each refused with its file and line, no output left.
 cd "$dir/good"
