@@ -189,10 +189,20 @@ data/%-spectrogram-mass-fine.dat: $$(call case_par,$$*) data/%-numerical.dat $(B
 	$(call stft,column=s mode=spectrogram detrend=mean segments=$(FINE_SEGMENTS))
 data/%-spectrogram-tip-fine.dat: $$(call case_par,$$*) data/%-numerical.dat $(BIN)/stft $(call setting,FINE_SEGMENTS)
 	$(call stft,column=tip mode=spectrogram segments=$(FINE_SEGMENTS))
-data/%-psd-mass.dat: $$(call case_par,$$*) data/%-numerical.dat $(BIN)/stft $(call setting,PSD_SEGMENT)
-	$(call stft,column=s mode=psd detrend=mean segment=$(PSD_SEGMENT))
-data/%-psd-tip.dat: $$(call case_par,$$*) data/%-numerical.dat $(BIN)/stft $(call setting,PSD_SEGMENT)
-	$(call stft,column=tip mode=psd segment=$(PSD_SEGMENT))
+# The power spectra are taken from a run of their own, sampled finely
+# enough that none of the model's frequencies folds back onto their lines
+# (data/spectrum-step.sh), with Welch segments of PSD_SEGMENT points of
+# the case's own step: as many times more points as the step is finer.
+spectrum_step = BIN=$(BIN) sh data/spectrum-step.sh data/$*-numerical.dat data/$*-frequencies.dat
+SPECTRUM_INPUTS = data/%-numerical.dat data/%-frequencies.dat data/spectrum-step.sh $(BIN)/datum
+data/runs/%-spectrum.dat: $$(call case_par,$$*) $(SPECTRUM_INPUTS) $(BIN)/galerkin-integrate $(call setting,HISTORY_COLUMNS) | data/%-case.dat
+	$(call integrate,$<,columns='$(HISTORY_COLUMNS)' dt_out=$$($(spectrum_step) step))
+psd = $(call step,STFT,$(BIN)/stft -q -o $@ $< in=data/runs/$*-spectrum.dat mode=psd \
+    segment=$$(( $(PSD_SEGMENT) * $$($(spectrum_step)) )) $1)
+data/%-psd-mass.dat: $$(call case_par,$$*) data/runs/%-spectrum.dat $(SPECTRUM_INPUTS) $(BIN)/stft $(call setting,PSD_SEGMENT)
+	$(call psd,column=s detrend=mean)
+data/%-psd-tip.dat: $$(call case_par,$$*) data/runs/%-spectrum.dat $(SPECTRUM_INPUTS) $(BIN)/stft $(call setting,PSD_SEGMENT)
+	$(call psd,column=tip)
 
 # $(call case_data,CASE): the data of a case.  The published sigma's
 # solution where tests/published.tsv has one; the eq. (41) phases where

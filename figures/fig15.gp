@@ -3,9 +3,8 @@
 width = 16; height = 30
 part = "tip"; phases = 0; spectrum = 1; bands = "10:12 2:4 0:2"; fine = 1
 # the finer window's lines at 11, 3 and 1 omega_1 that the claims measure,
-# and the spectrum past the beam's third frequency (34.4 omega_1) and past
-# the spectrum's own top at the output step (35.7 omega_1), so that the
-# reader sees where it ends: the odd line at 37 omega_1 is not in it
+# and the spectrum past the beam's third frequency (34.4 omega_1) to the
+# odd line beyond it, at 37 omega_1, that the rise there is judged against
 fine_bands = "10:12 2:4 0:2"; spectrum_top = 38
 heading = "Figure 15. Tip deflection, 1:2 IR, m = 1, s_e = 0.9, s_0 = 0.90001, v_{t0} = 0.1"
 # the beam's higher frequencies that the lines' rise is judged near

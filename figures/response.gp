@@ -195,7 +195,7 @@ unset logscale cb; unset colorbox
 unset label 3
 if (spectrum) {
     eval place(1.4 * unit); eval letter(label = label + 1)
-    set label 2 sprintf("Welch, %d-point segments", header(psd, "segment")) at graph 0.98, 0.9 right front
+    set label 2 sprintf("Welch, %d-point segments, {/Symbol D}t = %g", header(psd, "segment"), result(psd, "dt")) at graph 0.98, 0.9 right front
     set xlabel "{/Symbol w} / {/Symbol w}_1"; set ylabel "PSD"
     # a tick every four decades
     set logscale y; set format y "10^{%T}"; set ytics 1e4; set mytics 4

@@ -9,7 +9,7 @@ SH_TESTS = test-datum test-report-text test-checks test-params test-tables test-
 # Tests of the pipeline's outputs in data/ and report/ (release build only;
 # test-browser loads the report in headless Chromium), and of the CVODE
 # build against Debian's library.
-PIPELINE_TESTS = check-published check-certificates test-browser test-sundials
+PIPELINE_TESTS = check-published check-certificates check-spectra test-browser test-sundials
 # A new user's first run, in clean trees of its own (release build only):
 # `make deps GOAL` installs before any step starts, and the cheap goals
 # the README names build alone (GOALS_CHEAP; make check-goals builds every
