@@ -13,8 +13,8 @@ CASES_TABLE_TEXT = report/text/cases-table.md data/settings.dat
 # Tables 2 and 4: the cases whose files name the table, in the
 # registry's order.
 CASES_TABLE_TITLE_2 = Comparison between perturbation and numerical solutions: parameter set 1
-CASES_TABLE_TITLE_4 = Comparison between perturbation and numerical solutions: parameter set 2
-report/table2.md report/table4.md: report/table%.md: report/cases-table.sh report/case-rows.sh report/lookup.sh $(BIN)/datum tests/published.tsv \
+CASES_TABLE_TITLE_4 = Comparison between perturbation and numerical solutions: parameter set 2 (ours: Table 4 of the paper is lost)
+report/table2.md report/table4.md: report/table%.md: report/report.mk report/cases-table.sh report/case-rows.sh report/lookup.sh $(BIN)/datum tests/published.tsv \
         $(CASES_TABLE_TEXT) $$(foreach c,$$(call cases_of_table,$$*),$$(call case_data,$$c))
 	$(call markdown,report/cases-table.sh $* '$(CASES_TABLE_TITLE_$*)' $(call cases_of_table,$*))
 table1: report/table1.md

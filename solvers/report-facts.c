@@ -512,7 +512,8 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
     number(p, "period_size_percent", 100 * fabs(tau / tau_pub - 1));
     words(p, "period_direction", tau < tau_pub ? "shorter" : "longer");
     number(p, "period_allowed_percent", 100 * allowed / tau_pub);
-    snprintf(qualifier, sizeof qualifier, "its printed digits leaving the beat period %.2g%% of room", 100 * allowed / tau_pub);
+    snprintf(qualifier, sizeof qualifier, "the run's beat period %.2g%% from PM1's at the published $\\sigma$, where its printed digits leave %.2g%% of room",
+             100 * fabs(tau / tau_pub - 1), 100 * allowed / tau_pub);
     words(p, "published_vs_natural", published_within(natural, pub, tol) ? "equals" : "differs from");
     return (struct outcome){fabs(ours - pub), tol, 0, 1, 0}; /* published_within(), as outcome_word decides it */
 }
@@ -556,8 +557,8 @@ static void exchange_period(const char *p, const char *c, double mass_run, doubl
             snprintf(where, sizeof where, ", at $\\sigma$ = %+.3g", at);
         snprintf(text, sizeof text, "On either side of exact tuning, wherever PM1 has %s, its beat period is never %s than %.4g%s, %.2g%% %s the run's %.5g: no detuning gives both the run's period and its exchange. The amplitudes alone are a weaker test than the exchange's, which also asks their depths",
                  rule, slower ? "shorter" : "longer", bound, where, off, slower ? "above" : "below", r.tau);
-        snprintf(brief, sizeof brief, "no detuning gives PM1 both the run's beat period and its amplitudes: wherever its amplitudes are the run's, its beat period is at least %.2g%% %s than the run's",
-                 off, slower ? "longer" : "shorter");
+        snprintf(brief, sizeof brief, "no detuning gives PM1 both the run's beat period and its amplitudes: wherever its amplitudes are within a fraction %g of the run's, its beat period is at least %.2g%% %s than the run's",
+                 SAME_EXCHANGE, off, slower ? "longer" : "shorter");
     } else {
         number(p, "like_run_sigma", root);
         int same = root >= lookup_number(m, "#sigma_low", NULL) && root <= lookup_number(m, "#sigma_high", NULL);
@@ -1889,7 +1890,7 @@ static void claims_decide(const char *claims)
             snprintf(f->headline, TEXT_LEN, "no claim checked by a number");
         else if (f->unlisted) {
             char more[NAME_LEN];
-            snprintf(more, sizeof more, "%d not checked", f->unlisted);
+            snprintf(more, sizeof more, "%d more claim%s not checked by a number", f->unlisted, f->unlisted > 1 ? "s" : "");
             append(f->headline, "; ", more);
         }
         words(f->name, "outcome", word);

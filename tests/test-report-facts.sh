@@ -355,14 +355,16 @@ awk -v k="$leak" 'BEGIN { exit !(k > 5.99 && k < 6.01) }' &&
     pass "report-facts: power falling as the inverse sixth power of the distance from a line gives k = $leak" ||
     fail "report-facts: the leakage's exponent of a made-up inverse-sixth-power background: $leak, want 6"
 
-# A headline says how much a reproduced claim tested: sigma with the room
-# its printed digits leave the beat period, the roots' meeting with where
-# it happens, each the number the claim's own facts give.
+# A headline says how much a reproduced claim tested: sigma with the beat
+# period's difference at the published sigma and the room its printed
+# digits leave it, the roots' meeting with where it happens, each the
+# number the claim's own facts give.
 room=$(printf '%.2g' "$("$BIN/datum" "$dir/good/facts.dat" '#fig02_sigma_period_allowed_percent' 2>&1)")
+off=$(printf '%.2g' "$("$BIN/datum" "$dir/good/facts.dat" '#fig02_sigma_period_size_percent' 2>&1)")
 at=$(printf '%.3g' "$(meet good meet_sigma)")
-"$BIN/datum" "$dir/good/facts.dat" @fig02_headline | grep -qF "reproduced, its printed digits leaving the beat period $room% of room" &&
+"$BIN/datum" "$dir/good/facts.dat" @fig02_headline | grep -qF "reproduced, the run's beat period $off% from PM1's at the published \$\\sigma\$, where its printed digits leave $room% of room" &&
     "$BIN/datum" "$dir/good/facts.dat" @fig06_headline | grep -qF "reproduced, at \$|\\sigma|\$ = $at," &&
-    pass "report-facts: the headlines qualify sigma by its room, $room%, and the roots' meeting by where, $at" ||
+    pass "report-facts: the headlines qualify sigma by the period's difference, $off%, and its room, $room%, and the roots' meeting by where, $at" ||
     fail "report-facts: the headlines '$("$BIN/datum" "$dir/good/facts.dat" @fig02_headline)' and '$("$BIN/datum" "$dir/good/facts.dat" @fig06_headline)' do not give room $room% and meeting $at"
 
 # A claim decided again at exact tuning (FILE ALSO) says so in its
