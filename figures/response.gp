@@ -20,6 +20,9 @@
 #   mode_marks  1 to mark on the power spectrum the beam's frequencies
 #            omega_n, n >= 2, of data/CASE-frequencies.dat (the FEM's),
 #            that the claims of the lines' rise refer to
+#   line_multiples  multiples j of omega_1 whose lines' power the claims
+#            follow in time: a last panel draws it against t in both
+#            windows (default none)
 load "figures/style.gp"
 # Histories are drawn from their envelopes (solvers/envelope.c): the band
 # between the least and greatest sample of each time bin, which is what a
@@ -34,6 +37,8 @@ if (!exists("fine")) fine = 0
 if (!exists("fine_bands")) fine_bands = "0:4"
 if (!exists("spectrum_top")) spectrum_top = 14
 if (!exists("mode_marks")) mode_marks = 0
+if (!exists("line_multiples")) line_multiples = ""
+nlines = words(line_multiples)
 fine_panels = fine ? words(fine_bands) : 0
 spec_fine = "data/".case."-spectrogram-".part."-fine.dat"
 psd = "data/".case."-psd-".part.".dat"
@@ -65,7 +70,7 @@ offset = (part eq "mass" ? se : 0)
 # axes line up, each with its letter (and key) in the gap above it and its
 # tick labels in the gap below; the power spectrum is taller, for its
 # decades.  Lengths in cm.
-rows = 2 + phases + (nb > 0 ? nb : 1) + fine_panels
+rows = 2 + phases + (nb > 0 ? nb : 1) + fine_panels + (nlines > 0)
 top = 1.6; bottom = 1.3; gap = 1.2
 weights = rows + 1.4 * spectrum
 unit = (height - top - bottom - gap * (rows + spectrum - 1)) / weights
@@ -213,5 +218,29 @@ if (spectrum) {
         }
     }
     plot psd using (column("omega") / w1):"psd" with lines ls 1
+    cursor = cursor + 1.4 * unit + gap + (nlines > 0 ? 0.5 : 0) # room for its axis's name
+    unset arrow; unset label 2; do for [n = 12 : 30] { unset label n }
+    unset logscale y; set ytics autofreq; set mytics default; unset xlabel
+}
+# The power of each line the claims follow, against t: in each window
+# the bin nearest j omega_1 (as report-facts reads it), our finer
+# window's solid, the case's dashed, in the line's colour.
+if (nlines > 0) {
+    eval time_range; set autoscale y
+    eval place(unit); eval letter(label = label + 1); eval time_label; eval above; set key width 1
+    set logscale y; set format y "10^{%T}"; set ytics autofreq
+    set ylabel "PSD at the line"
+    set label 4 "solid: our finer window; dashed: the case's" at graph 0, graph 1 left offset 3.5, character 0.6 front
+    nearest(file, j) = (res = result(file, "resolution_omega"), floor(j * w1 / res + 0.5) * res)
+    bin_of(file, j) = sprintf("abs(column(\"omega\") - %.17g) < %.17g", nearest(file, j), 1e-9 * nearest(file, j))
+    lines_plot = ""
+    do for [k = 1 : nlines] {
+        j = int(word(line_multiples, k))
+        name = (j == 1 ? "" : sprintf("%d", j))."{/Symbol w}_1"
+        eval sprintf("set table $fine%d; plot spec_fine using \"t\":\"psd\" with table if (%s); unset table", k, bin_of(spec_fine, j))
+        eval sprintf("set table $case%d; plot spec using \"t\":\"psd\" with table if (%s); unset table", k, bin_of(spec, j))
+        lines_plot = lines_plot.(k > 1 ? ", " : "").sprintf("$fine%d using 1:2 with lines ls %d lw 1.5 title \"%s\", $case%d using 1:2 with lines ls %d lw 1.5 dt 2", k, k + 1, name, k, k + 1)
+    }
+    eval "plot ".lines_plot
 }
 unset multiplot
