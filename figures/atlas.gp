@@ -14,7 +14,7 @@ xvar = datum(facts, "@sweep")
 masses = datum(facts, "@masses")
 models = datum(facts, "@models")
 family = datum(table, "@family")
-near = real(datum(facts, "#near_percent")); far = real(datum(facts, "#far_percent"))
+near = num(datum(facts, "#near_percent")); far = num(datum(facts, "#far_percent"))
 stats table using xvar nooutput
 xlo = STATS_min; xhi = STATS_max
 pad = (xhi > xlo ? xhi - xlo : 1) * 0.03
@@ -29,10 +29,10 @@ set key outside right top
 set logscale y
 set ylabel "{/Symbol t}_b"
 set label 1 "(a)" at graph -0.12, graph 1.06
-plot for [i = 1:N] curves using xvar:(pick("m", real(word(masses, i)), "tau_b")) \
+plot for [i = 1:N] curves using xvar:(pick("m", num(word(masses, i)), "tau_b")) \
          with lines lw 1.2 lc rgb ramp(i, N) title "PM1 m = ".word(masses, i), \
      for [j = 1:M] for [i = 1:N] table \
-         using xvar:(column("model") == j && ok(0) ? pick("m", real(word(masses, i)), "tau") : NaN) \
+         using xvar:(column("model") == j && ok(0) ? pick("m", num(word(masses, i)), "tau") : NaN) \
          with points pt (4 + 2 * (j - 1)) ps 0.9 lc rgb ramp(i, N) notitle, \
      for [j = 1:M] NaN with points pt (4 + 2 * (j - 1)) ps 0.9 lc rgb "#000000" title word(models, j)." (colour: m)"
 unset logscale y
@@ -41,7 +41,7 @@ set label 1 "(b)"
 set yrange [*:*]
 plot near with lines dt 2 lc rgb "#7a7a7a" title sprintf("±%g%%", near), -near with lines dt 2 lc rgb "#7a7a7a", \
      for [j = 1:M] for [i = 1:N] table \
-         using xvar:(column("model") == j ? pick("m", real(word(masses, i)), "tau_relative") * 100 : NaN) \
+         using xvar:(column("model") == j ? pick("m", num(word(masses, i)), "tau_relative") * 100 : NaN) \
          with points pt (4 + 2 * (j - 1)) ps 1.2 lc rgb ramp(i, N) \
          title (j == 1 ? "m = ".word(masses, i) : "")
 set label 1 "(c)"

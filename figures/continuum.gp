@@ -29,14 +29,14 @@ size(i) = (i == 2 ? 1.8 : 1)
 # and sigma's each its own).
 array L[n]; array S[n]
 do for [i = 1:n] {
-    L[i] = real(datum(table(i), "#asymptotic")) == 1 ? real(datum(table(i), "#tau_limit")) : NaN
-    S[i] = real(datum(table(i), "#sigma_asymptotic")) == 1 ? real(datum(table(i), "#sigma_limit")) : NaN
+    L[i] = num(datum(table(i), "#asymptotic")) == 1 ? num(datum(table(i), "#tau_limit")) : NaN
+    S[i] = num(datum(table(i), "#sigma_asymptotic")) == 1 ? num(datum(table(i), "#sigma_limit")) : NaN
 }
 limit_title(i) = (L[i] == L[i] ? word(models, i)." limit" : "")
-paper = real(datum(table(1), "#paper_modes"))
-modes_last = real(cell(table(1), "N", "last"))
+paper = num(datum(table(1), "#paper_modes"))
+modes_last = num(cell(table(1), "N", "last"))
 # The published sigma and its printed tolerance (tests/published.tsv).
-published(column) = real(published_sigma(case, column))
+published(column) = num(published_sigma(case, column))
 # (none for a case that tests/published.tsv does not list: has_published,
 # from make, is 0; its curves are drawn alone)
 has_published = int(has_published)

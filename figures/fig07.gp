@@ -9,12 +9,12 @@ eval stack(3, "Figure 7. Roots, mass-started (s_{10} = 0.03, v_{t0} = 10^{-5}, s
 # the key in the empty middle of (a), below the cusp at sigma = 0
 set key center bottom maxrows 5
 set ylabel "{/Symbol x}_1"; eval letter(1)
-plot for [i = 1:N] file using "sigma":(pick("m", real(word(masses, i)), "xi1")) \
+plot for [i = 1:N] file using "sigma":(pick("m", num(word(masses, i)), "xi1")) \
      @curve lc rgb ramp(i, N) title "m = ".word(masses, i)
 unset key
 set ylabel "{/Symbol x}_2"; eval letter(2)
-plot for [i = 1:N] file using "sigma":(pick("m", real(word(masses, i)), "xi2")) @curve lc rgb ramp(i, N)
+plot for [i = 1:N] file using "sigma":(pick("m", num(word(masses, i)), "xi2")) @curve lc rgb ramp(i, N)
 set ylabel "{/Symbol x}_3"; eval letter(3); set xlabel "{/Symbol s}"
 set format y "%g"
-plot for [i = 1:N] file using "sigma":(pick("m", real(word(masses, i)), "xi3")) @curve lc rgb ramp(i, N)
+plot for [i = 1:N] file using "sigma":(pick("m", num(word(masses, i)), "xi3")) @curve lc rgb ramp(i, N)
 unset multiplot

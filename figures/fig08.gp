@@ -10,9 +10,9 @@ eval stack(2, "Figure 8. Extreme amplitudes, beam-started ({/Symbol s} = -0.0002
 # the key in one row along the top of (a), above the curves
 set key left top horizontal maxrows 1
 set ylabel "p_{1 max}"; eval letter(1)
-plot for [i = 1:N] file using "se":(pick("m", real(word(masses, i)), "p1max")) \
+plot for [i = 1:N] file using "se":(pick("m", num(word(masses, i)), "p1max")) \
      @curve lc rgb ramp(i, N) title "m = ".word(masses, i)
 unset key
 set ylabel "p_{2 min}"; eval letter(2); set xlabel "s_e"
-plot for [i = 1:N] file using "se":(pick("m", real(word(masses, i)), "p2min")) @curve lc rgb ramp(i, N)
+plot for [i = 1:N] file using "se":(pick("m", num(word(masses, i)), "p2min")) @curve lc rgb ramp(i, N)
 unset multiplot

@@ -9,5 +9,5 @@ set title "Figure 10. Beat period, beam-started (s_{10} = 10^{-5}, v_{t0} = 0.1,
 set key right top
 set xlabel "{/Symbol s}"; set ylabel "{/Symbol t}_b (log scale)"
 set logscale y
-plot for [i = 1:N] file using "sigma":(pick("m", real(word(masses, i)), "tau_b")) \
+plot for [i = 1:N] file using "sigma":(pick("m", num(word(masses, i)), "tau_b")) \
      @curve lc rgb ramp(i, N) title "m = ".word(masses, i)

@@ -12,9 +12,9 @@ set ylabel tau_label; set logscale y; set yrange [* : tau_ceiling]
 # the keys below the curves' flat middles, where there are no data
 set key center bottom
 eval letter(1)
-plot for [i = 1:half] file using "sigma":(pick("m", real(word(masses, i)), "tau_b")) \
+plot for [i = 1:half] file using "sigma":(pick("m", num(word(masses, i)), "tau_b")) \
      @curve lc rgb ramp(i, N) title "m = ".word(masses, i)
 eval letter(2); set xlabel "{/Symbol s}"
-plot for [i = half + 1:N] file using "sigma":(pick("m", real(word(masses, i)), "tau_b")) \
+plot for [i = half + 1:N] file using "sigma":(pick("m", num(word(masses, i)), "tau_b")) \
      @curve lc rgb ramp(i, N) title "m = ".word(masses, i)
 unset multiplot

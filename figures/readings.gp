@@ -22,10 +22,10 @@ match(c, r) = (r eq native(c) ? "data/".c."-match.dat" : "data/".c."-reading-".r
 model(r) = (strstrt(r, "-") ? r[1:strstrt(r, "-") - 1] : r)
 # "Figures 2-3" from the paper's figures that draw a case, "fig02 fig03"
 # (its case file's @figures)
-figure_number(f) = int(real(f[4:]))
+figure_number(f) = int(num(f[4:]))
 figures_named(l) = (words(l) > 1 ? sprintf("Figures %d-%d", figure_number(word(l, 1)), figure_number(word(l, words(l)))) \
     : sprintf("Figure %d", figure_number(l)))
-modes(r) = (strstrt(r, "-") ? real(r[strstrt(r, "-") + 1:]) : 1)
+modes(r) = (strstrt(r, "-") ? num(r[strstrt(r, "-") + 1:]) : 1)
 # the models, in the order the readings first name them
 models = ""
 do for [i = 1 : words(readings)] {
@@ -61,21 +61,21 @@ do for [k = 1 : rows] {
     c = word(cases, k)
     # the readings' points, one block per model: N, sigma, its interval,
     # and |sigma - published| / tolerance
-    p = real(published_sigma(c, "published")); tol = real(published_sigma(c, "tolerance"))
+    p = num(published_sigma(c, "published")); tol = num(published_sigma(c, "tolerance"))
     set print $points
     do for [m = 1 : words(models)] {
         do for [i = 1 : words(readings)] {
             r = word(readings, i)
             if (model(r) eq word(models, m)) {
                 f = match(c, r)
-                s = real(datum(f, "#sigma"))
+                s = num(datum(f, "#sigma"))
                 print sprintf("%g %.17g %s %s %.17g", modes(r), s, datum(f, "#sigma_low"), datum(f, "#sigma_high"), abs(s - p) / tol)
             }
         }
         print ""; print ""
     }
     unset print
-    natural = real(datum("data/report-facts.dat", "#".c."_natural"))
+    natural = num(datum("data/report-facts.dat", "#".c."_natural"))
     y1 = 1 - (top + (k - 1) * (row_height + gap)) / height; y0 = y1 - row_height / height
     if (k == rows) { set xlabel "N (modes)" } else { unset xlabel }
     # left: sigma

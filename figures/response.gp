@@ -43,10 +43,10 @@ fine_panels = fine ? words(fine_bands) : 0
 spec_fine = "data/".case."-spectrogram-".part."-fine.dat"
 psd = "data/".case."-psd-".part.".dat"
 match = "data/".case."-match.dat"
-se = real(param(parfile, "se"))
+se = num(param(parfile, "se"))
 # a file's values by name, through the project's one reader
-header(file, key) = real(datum(file, "@".key))
-result(file, key) = real(datum(file, "#".key))
+header(file, key) = num(datum(file, "@".key))
+result(file, key) = num(datum(file, "#".key))
 w1 = header(run, "omega") / 2
 # our sigma, matched to the numerical beat period, and the paper's, as
 # tests/published.tsv lists it against the match file
@@ -181,8 +181,8 @@ window(file) = sprintf("window %d × %d points", header(file, "segments"), heade
 do for [b = 1 : panels] {
     file = b > (nb > 0 ? nb : 1) ? spec_fine : spec
     range = file eq spec_fine ? word(fine_bands, b - (nb > 0 ? nb : 1)) : (nb > 0 ? word(bands, b) : "0:4")
-    lo = real(substr(range, 1, strstrt(range, ":") - 1))
-    hi = real(substr(range, strstrt(range, ":") + 1, strlen(range)))
+    lo = num(substr(range, 1, strstrt(range, ":") - 1))
+    hi = num(substr(range, strstrt(range, ":") + 1, strlen(range)))
     set autoscale xy
     stats file using (in_band(lo, hi) ? column("psd") : NaN) name "BAND" nooutput
     stats file using (in_band(lo, hi) ? column("omega") / w1 : NaN) name "BIN" nooutput

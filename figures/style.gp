@@ -29,6 +29,11 @@ set palette gray negative
 # Curves of a sweep are selected by value, since gnuplot maps column names
 # only in the first data block: pick("m", 0.4, "tau_b").
 pick(key, value, name) = (column(key) == value ? column(name) : NaN)
+# A number from its text, as every script reads one: gnuplot's real()
+# refuses an exponent after a mantissa without a point ("5e-6", as %g and
+# a parameter file may write it), so one is put in.
+e_at(s) = strstrt(s, "e") ? strstrt(s, "e") : strstrt(s, "E")
+num(s) = (e_at(s) && !strstrt(s, ".")) ? real(substr(s, 1, e_at(s) - 1).".0".substr(s, e_at(s), strlen(s))) : real(s)
 # A value of one of the project's files (a data file's #result or @line, a
 # table's cell), as text, through its one reader; and the published value
 # or tolerance (COLUMN of tests/published.tsv) of a case's matched sigma.
