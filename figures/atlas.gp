@@ -52,9 +52,16 @@ category(c) = column("computed") != 1 ? 4 : column("measured") != 1 ? 3 : \
     abs(column("tau_relative")) < near / 100 ? 0 : abs(column("tau_relative")) < far / 100 ? 1 : 2
 first_model(v) = column("model") == 1 ? v : NaN
 set title "|{/Symbol t}_{NM} - {/Symbol t}_{PM1}| / {/Symbol t}_{PM1} for ".word(models, 1)
-plot table using xvar:(first_model(category(0) == 0 ? column("m") : NaN)) with points pt 5 ps 1.6 lc rgb "#2a8a3e" title sprintf("< %g%%", near), \
-     table using xvar:(first_model(category(0) == 1 ? column("m") : NaN)) with points pt 5 ps 1.6 lc rgb "#e0a020" title sprintf("%g-%g%%", near, far), \
-     table using xvar:(first_model(category(0) == 2 ? column("m") : NaN)) with points pt 5 ps 1.6 lc rgb "#b8321a" title sprintf("> %g%%", far), \
-     table using xvar:(first_model(category(0) == 3 ? column("m") : NaN)) with points pt 4 ps 1.6 lc rgb "#7a7a7a" title "no beat in run", \
-     table using xvar:(first_model(category(0) == 4 ? column("m") : NaN)) with points pt 2 ps 1.6 lc rgb "#000000" title "not computed"
+# one clause for every point, styled by its category, and the key drawn
+# apart (keyentry): a clause of its own for a category without points
+# would only warn that it has none
+category_pt(k) = k <= 2 ? 5 : k == 3 ? 4 : 2
+category_rgb(k) = k == 0 ? 0x2a8a3e : k == 1 ? 0xe0a020 : k == 2 ? 0xb8321a : k == 3 ? 0x7a7a7a : 0x000000
+plot table using xvar:(first_model(column("m"))):(category_pt(category(0))):(category_rgb(category(0))) \
+         with points pt variable ps 1.6 lc rgb variable notitle, \
+     keyentry with points pt 5 ps 1.6 lc rgb "#2a8a3e" title sprintf("< %g%%", near), \
+     keyentry with points pt 5 ps 1.6 lc rgb "#e0a020" title sprintf("%g-%g%%", near, far), \
+     keyentry with points pt 5 ps 1.6 lc rgb "#b8321a" title sprintf("> %g%%", far), \
+     keyentry with points pt 4 ps 1.6 lc rgb "#7a7a7a" title "no beat in run", \
+     keyentry with points pt 2 ps 1.6 lc rgb "#000000" title "not computed"
 unset multiplot
