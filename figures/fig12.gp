@@ -18,18 +18,20 @@ eval letter(1); set xlabel "s_e"; set xrange [0.01:0.3]
 plot for [i = 1:N] file using "se":(pick("m", num(word(masses, i)), "tau_b")) \
      @curve lc rgb ramp(i, N) title "m = ".word(masses, i)
 unset key
-eval letter(2); set xlabel "s_e"; set xrange [0.3:0.9]
+# (b) ends where the claim is judged (report/claims.tsv: its window)
+drawn_end = 0.9
+eval letter(2); set xlabel "s_e"; set xrange [0.3:drawn_end]
 plot for [i = 1:N] file using "se":(pick("m", num(word(masses, i)), "tau_b")) @curve lc rgb ramp(i, N)
-# each curve's least tau_b beyond zoom_from (a plotting choice, before
-# every least of the sweep's end), with the ranges free for stats
+# each curve's least tau_b from zoom_from (a plotting choice, before
+# every least) to the end of (b), with the ranges free for stats
 zoom_from = 0.6
 array least[N]
 set autoscale xy
 do for [i = 1:N] {
-    stats file using (column("se") >= zoom_from ? pick("m", num(word(masses, i)), "tau_b") : NaN) name "Z" nooutput
+    stats file using (column("se") >= zoom_from && column("se") <= drawn_end ? pick("m", num(word(masses, i)), "tau_b") : NaN) name "Z" nooutput
     least[i] = Z_min
 }
-eval letter(3); set xrange [zoom_from:0.9]; unset logscale y; set ytics autofreq
-set ylabel sprintf("{/Symbol t}_b over its least beyond s_e = %g", zoom_from)
+eval letter(3); set xrange [zoom_from:drawn_end]; unset logscale y; set ytics autofreq
+set ylabel sprintf("{/Symbol t}_b over its least on %g-%g", zoom_from, drawn_end)
 plot for [i = 1:N] file using "se":(pick("m", num(word(masses, i)), "tau_b") / least[i]) @curve lc rgb ramp(i, N)
 unset multiplot

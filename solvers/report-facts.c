@@ -512,7 +512,7 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
     number(p, "period_size_percent", 100 * fabs(tau / tau_pub - 1));
     words(p, "period_direction", tau < tau_pub ? "shorter" : "longer");
     number(p, "period_allowed_percent", 100 * allowed / tau_pub);
-    snprintf(qualifier, sizeof qualifier, "the run's beat period %.2g%% from PM1's at the published $\\sigma$, where its printed digits leave %.2g%% of room",
+    snprintf(qualifier, sizeof qualifier, "the run's beat period %.2g%% from PM1's at the published $\\sigma$, where its printed digits, with our match's tolerance, leave %.2g%% of room",
              100 * fabs(tau / tau_pub - 1), 100 * allowed / tau_pub);
     words(p, "published_vs_natural", published_within(natural, pub, tol) ? "equals" : "differs from");
     return (struct outcome){fabs(ours - pub), tol, 0, 1, 0}; /* published_within(), as outcome_word decides it */
@@ -541,7 +541,7 @@ static void exchange_period(const char *p, const char *c, double mass_run, doubl
     char rule[256], text[TEXT_LEN], brief[TEXT_LEN];
     snprintf(rule, sizeof rule, "its largest mass and tip amplitudes within a fraction %g of the run's", SAME_EXCHANGE);
     if (isnan(at)) {
-        snprintf(text, sizeof text, "At no detuning has PM1 %s. The amplitudes alone are a weaker test than the exchange's, which also asks their depths", rule);
+        snprintf(text, sizeof text, "At no detuning has PM1 %s. This scan asks the amplitudes only, a weaker test than the exchange claim's, which asks their depths as well", rule);
         snprintf(brief, sizeof brief, "at no detuning does PM1 move energy as far as the run does");
     } else if (isnan(root)) {
         /* every such period on one side of the run's: its nearest bound */
@@ -555,7 +555,7 @@ static void exchange_period(const char *p, const char *c, double mass_run, doubl
         char where[64] = "";
         if (slower)
             snprintf(where, sizeof where, ", at $\\sigma$ = %+.3g", at);
-        snprintf(text, sizeof text, "On either side of exact tuning, wherever PM1 has %s, its beat period is never %s than %.4g%s, %.2g%% %s the run's %.5g: no detuning gives both the run's period and its exchange. The amplitudes alone are a weaker test than the exchange's, which also asks their depths",
+        snprintf(text, sizeof text, "On either side of exact tuning, wherever PM1 has %s, its beat period is never %s than %.4g%s, %.2g%% %s the run's %.5g: no detuning gives both the run's period and its exchange. This scan asks the amplitudes only, a weaker test than the exchange claim's, which asks their depths as well",
                  rule, slower ? "shorter" : "longer", bound, where, off, slower ? "above" : "below", r.tau);
         snprintf(brief, sizeof brief, "no detuning gives PM1 both the run's beat period and its amplitudes: wherever its amplitudes are within a fraction %g of the run's, its beat period is at least %.2g%% %s than the run's",
                  SAME_EXCHANGE, off, slower ? "longer" : "shorter");
@@ -636,23 +636,42 @@ static struct outcome rule_tip_grows(const char *p, const char *c, int unused)
 }
 
 /* A power spectrum's lines: line[j], j = 1 .. last, the largest power
- * within 0.3 omega_1 of j omega_1 (line[0] = 0); returns the spectrum's
- * last omega. */
-static double psd_lines(const char *psd, double w1, double *line, int last)
+ * within 0.3 omega_1 of j omega_1 (line[0] = 0), and where flank is not
+ * NULL flank[j], the largest beside that band, from 0.3 to 0.5 omega_1 of
+ * it; returns the spectrum's last omega. */
+static double psd_lines(const char *psd, double w1, double *line, double *flank, int last)
 {
     long n, k;
     double *w = lookup_numbers(psd, "omega", &n), *s = lookup_numbers(psd, "psd", &k), top = 0;
-    for (int j = 0; j <= last; j++)
+    for (int j = 0; j <= last; j++) {
         line[j] = 0;
+        if (flank)
+            flank[j] = 0;
+    }
     for (long i = 0; i < n; i++) {
         double r = w[i] / w1;
         long j = lround(r);
         top = fmax(top, w[i]);
-        if (j >= 1 && j <= last && fabs(r - j) < 0.3)
+        if (j < 1 || j > last)
+            continue;
+        if (fabs(r - j) < 0.3)
             line[j] = fmax(line[j], s[i]);
+        else if (flank)
+            flank[j] = fmax(flank[j], s[i]);
     }
     free(w), free(s);
     return top;
+}
+
+/* A band holds a line where its largest power stands a decade (the
+ * fading claims' threshold) above the power beside it: else it is the
+ * background, or the skirt of a line next to it, and a ratio of such
+ * values compares nothing. */
+#define LINE_PROMINENCE 10
+
+static int line_seen(const double *line, const double *flank, int j)
+{
+    return line[j] >= LINE_PROMINENCE * flank[j];
 }
 
 /* Whether a spectrum whose last omega is top holds the whole band of the
@@ -688,17 +707,31 @@ static struct outcome rule_lines(const char *p, const char *c, int parity)
     enum { K = 13 };
     const char *psd = case_file(c, parity ? "psd-tip" : "psd-mass");
     double w1 = lookup_number(case_file(c, "numerical"), "@omega", NULL) / 2;
-    double line[K + 2], top = psd_lines(psd, w1, line, K + 1);
+    double line[K + 2], flank[K + 2], top = psd_lines(psd, w1, line, flank, K + 1);
     if (!line_in_spectrum(K + 1, w1, top))
         die_input("%s%s: the odd and even lines up to %d omega_1 are judged, and the line at %d omega_1 lies past the spectrum's top, %.3g omega_1",
                   lookup_where, psd, K, K + 1, top / w1);
     double margin = INFINITY;
+    int unseen = 0;
     for (int j = 1; j <= K; j++)
         if (j % 2 == parity) {
             double next = j > 1 ? fmax(line[j - 1], line[j + 1]) : line[j + 1];
             margin = fmin(margin, line[j] / next);
+            if (!line_seen(line, flank, j) && !unseen)
+                unseen = j;
         }
     number(p, "multiples", K);
+    const char *kind = parity ? "odd" : "even";
+    char text[TEXT_LEN], factor[32];
+    if (unseen) { /* a band without a line dominates nothing */
+        number(p, "unseen", unseen);
+        snprintf(text, sizeof text, "the band at %d $\\omega_1$ holds no line: its largest power is %s times the power beside it, where a line's is at least %d times",
+                 unseen, two_digits(line[unseen] / flank[unseen], factor, sizeof factor), LINE_PROMINENCE);
+        margin = 0;
+    } else
+        snprintf(text, sizeof text, "the %s multiples of $\\omega_1$ up to %d $\\omega_1$ are each a line, their band's largest power at least %d times the power beside it, and stand above their neighbours by a factor of %.3g or more, against more than 1",
+                 kind, K, LINE_PROMINENCE, margin);
+    words(p, "text", text);
     number(p, "line11", line[11] / line[1]);
     /* between the lines, how the power falls away from the strongest (at
      * omega_1 for the tip, twice it for the mass): the exponent of the
@@ -729,7 +762,7 @@ static struct outcome rule_lines_rise(const char *p, const char *c, int parity)
     int modes = parity ? 3 : 2;
     const char *psd = case_file(c, parity ? "psd-tip" : "psd-mass");
     double w1 = lookup_number(case_file(c, "numerical"), "@omega", NULL) / 2;
-    double line[K + 3], top = psd_lines(psd, w1, line, K + 2);
+    double line[K + 3], flank[K + 3], top = psd_lines(psd, w1, line, flank, K + 2);
     double weakest = INFINITY;
     char detail[TEXT_LEN] = "", why[TEXT_LEN] = "";
     const char *kind = parity ? "odd" : "even";
@@ -749,6 +782,13 @@ static struct outcome rule_lines_rise(const char *p, const char *c, int parity)
         if (!line_in_spectrum(best + 2, w1, top)) {
             past_top(why, sizeof why, best + 2, w1, top);
             snprintf(text + strlen(text), sizeof text - strlen(text), ": not judged, %s", why);
+        } else if (!line_seen(line, flank, best)) {
+            snprintf(name, sizeof name, "mode%d_prominence", m);
+            number(p, name, line[best] / flank[best]);
+            weakest = 0;
+            snprintf(text + strlen(text), sizeof text - strlen(text),
+                     ", but it is no line: its band's largest power is %s times the power beside it, where a line's is at least %d times, so no %s line rises there",
+                     two_digits(line[best] / flank[best], factor, sizeof factor), LINE_PROMINENCE, kind);
         } else {
             double ratio = line[best] / fmax(line[best - 2], line[best + 2]);
             snprintf(name, sizeof name, "mode%d_ratio", m);
@@ -775,7 +815,7 @@ static double high_over_main(const char *c, int parity, int *at)
     enum { K = 64 };
     const char *psd = case_file(c, parity ? "psd-tip" : "psd-mass");
     double w1 = lookup_number(case_file(c, "numerical"), "@omega", NULL) / 2;
-    double line[K + 3], top = psd_lines(psd, w1, line, K + 2);
+    double line[K + 3], top = psd_lines(psd, w1, line, NULL, K + 2);
     double kn = lookup_number(case_file(c, "frequencies"), "fem", "2") / w1;
     int best = strongest_near(line, K, kn, parity);
     if (!best || !line_in_spectrum(best, w1, top))
@@ -1234,6 +1274,9 @@ static struct outcome rule_exchange_follows_gap(const char *p, const char *path,
  * |p1max / p10 - 1| and |p2min / p20 - 1|, at most 0.01, relative to the
  * initial value as p2min_falls measures it; beside it, the same departures
  * on the figure's scale, over the largest p1max and p2max. */
+/* "keeps its initial value": within this fraction of it */
+#define KEEPS 0.01
+
 static struct outcome rule_keeps(const char *p, const char *path, int unused)
 {
     (void)unused; /* the table of rules gives every rule an argument */
@@ -1250,8 +1293,9 @@ static struct outcome rule_keeps(const char *p, const char *path, int unused)
     number(p, "p1max_percent", 100 * p1);
     number(p, "p2min_percent", 100 * p2);
     number(p, "scaled", scaled);
+    number(p, "threshold_percent", 100 * KEEPS);
     free(a), free(b), free(c);
-    return (struct outcome){fmax(p1, p2), 0.01, 0, 1, 0};
+    return (struct outcome){fmax(p1, p2), KEEPS, 0, 1, 0};
 }
 
 /* Per mass: tau_b's greatest value, and after it its least; a least value

@@ -322,6 +322,26 @@ tp() { "$BIN/datum" "$dir/frame/top.dat" "$1" 2>&1; }
     pass "report-facts: a line past the spectrum's top leaves the claim not checked, and says why" ||
     fail "report-facts: a line past the spectrum's top: $(tp @fig15_rise_outcome); '$(tp @fig15_headline)'; '$(tp @fig15_rise_detail)'; $(cat "$dir/top.err")"
 
+# A band without a line is not a line: the good world's tip spectrum with
+# the odd lines near the beam's third frequency (9.2 omega_1) gone, the
+# band at 9 omega_1 holding background at twice the level beside it, which
+# would stand above the bands at 7 and 11 by that factor: the rise there
+# differs, and says why; and the dominance of the odd lines, whose band
+# at 9 holds no line, differs too.
+cp "$dir/frame/data/case-fig14-psd-tip.dat" "$dir/frame/cut"
+awk '/^#/ || $1 == "omega" { print; next }
+     { r = $1 / 1.0004; k = int(r + 0.5); d = r - k; if (d < 0) d = -d
+       if (d < 0.3 && (k == 7 || k == 9 || k == 11)) $2 = k == 9 ? 2e-6 : 1e-6; print }' \
+    "$dir/good/data/case-fig14-psd-tip.dat" > "$dir/frame/data/case-fig14-psd-tip.dat"
+printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig15\trise\tthe rise\todd_lines_rise\tCASE\t-\nfig15\tlines\tthe lines\todd_lines\tCASE\t-\n' > "$dir/frame/noline.tsv"
+frame_facts noline
+nl() { "$BIN/datum" "$dir/frame/noline.dat" "$1" 2>&1; }
+[ "$(nl @fig15_rise_outcome)" = differs ] && nl @fig15_rise_detail | grep -qF 'the strongest odd line is at 9 $\omega_1$, but it is no line' &&
+    [ "$(nl @fig15_lines_outcome)" = differs ] && [ "$(nl '#fig15_lines_unseen')" = 7 ] &&
+    pass "report-facts: background bands twice the level beside them are no lines: the rise near the third frequency and the odd lines' dominance differ" ||
+    fail "report-facts: bands without lines: rise $(nl @fig15_rise_outcome), '$(nl @fig15_rise_detail)', dominance $(nl @fig15_lines_outcome), first unseen $(nl '#fig15_lines_unseen'); $(cat "$dir/noline.err")"
+mv "$dir/frame/cut" "$dir/frame/data/case-fig14-psd-tip.dat"
+
 # A spectrogram's line read past its top would read its last bin: refused.
 awk '/^#/ || $1 == "t" || $2 <= 2.5' "$dir/good/data/case-fig14-spectrogram-tip-fine.dat" > "$dir/frame/data/case-fig14-spectrogram-tip-fine.dat"
 printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig15\tsteady\tthe steady line\tsteady_tip11\tCASE\t-\n' > "$dir/frame/steady.tsv"
@@ -362,7 +382,7 @@ awk -v k="$leak" 'BEGIN { exit !(k > 5.99 && k < 6.01) }' &&
 room=$(printf '%.2g' "$("$BIN/datum" "$dir/good/facts.dat" '#fig02_sigma_period_allowed_percent' 2>&1)")
 off=$(printf '%.2g' "$("$BIN/datum" "$dir/good/facts.dat" '#fig02_sigma_period_size_percent' 2>&1)")
 at=$(printf '%.3g' "$(meet good meet_sigma)")
-"$BIN/datum" "$dir/good/facts.dat" @fig02_headline | grep -qF "reproduced, the run's beat period $off% from PM1's at the published \$\\sigma\$, where its printed digits leave $room% of room" &&
+"$BIN/datum" "$dir/good/facts.dat" @fig02_headline | grep -qF "reproduced, the run's beat period $off% from PM1's at the published \$\\sigma\$, where its printed digits, with our match's tolerance, leave $room% of room" &&
     "$BIN/datum" "$dir/good/facts.dat" @fig06_headline | grep -qF "reproduced, at \$|\\sigma|\$ = $at," &&
     pass "report-facts: the headlines qualify sigma by the period's difference, $off%, and its room, $room%, and the roots' meeting by where, $at" ||
     fail "report-facts: the headlines '$("$BIN/datum" "$dir/good/facts.dat" @fig02_headline)' and '$("$BIN/datum" "$dir/good/facts.dat" @fig06_headline)' do not give room $room% and meeting $at"
