@@ -895,10 +895,53 @@ static double line_spread(const char *path, double line)
     return ratio;
 }
 
+static int by_value(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* How far a line rises and falls in a typical beat: over every span of
+ * a spectrogram's columns that holds one beat period tau (one column
+ * more than tau spans, so that wherever it starts it holds a column of
+ * each of the beat's rise and fall), the greatest power over the least;
+ * the median of those.  The run's greatest over its least is set by its
+ * one deepest dip, which a column that happens to fall on a beat's
+ * minimum makes; a run shorter than one such span has the one. */
+static double typical_spread(const char *path, double line, double tau)
+{
+    double *power;
+    long count, k;
+    double whole = line_series(path, line, 1, &power, &count);
+    double *t = lookup_numbers(path, "t", &k), spacing = 0;
+    for (long i = 1; i < k && spacing == 0; i++)
+        spacing = t[i] - t[0];
+    free(t);
+    long span = spacing > 0 ? (long)ceil(tau / spacing) + 1 : count;
+    if (span >= count) {
+        free(power);
+        return whole;
+    }
+    long windows = count - span + 1;
+    double *ratio = xmalloc((size_t)windows * sizeof *ratio);
+    for (long i = 0; i < windows; i++) {
+        double hi = 0, lo = INFINITY;
+        for (long j = i; j < i + span; j++)
+            hi = fmax(hi, power[j]), lo = fmin(lo, power[j]);
+        ratio[i] = hi / lo;
+    }
+    qsort(ratio, (size_t)windows, sizeof *ratio, by_value);
+    double median = windows % 2 ? ratio[windows / 2] : 0.5 * (ratio[windows / 2 - 1] + ratio[windows / 2]);
+    free(ratio), free(power);
+    return median;
+}
+
 /* The beats in a spectrogram: the mass's line at omega (arg 0) or the
- * tip's at omega_1 (arg 1) rises and falls over the run by a factor of at
- * least 10 in our finer window (data/CASE-spectrogram-PART-fine.dat); the
- * case's window's factor beside it, the one its figure draws first. */
+ * tip's at omega_1 (arg 1) rises and falls in a typical beat
+ * (typical_spread) by a factor of at least 10 in our finer window
+ * (data/CASE-spectrogram-PART-fine.dat); the case's window's factor
+ * beside it, the one its figure draws first, and each window's deepest
+ * dip over the run. */
 #define FADES 10 /* a decade: a line that fades and returns with the beats */
 static struct outcome rule_fading(const char *p, const char *c, int multiple)
 {
@@ -908,12 +951,14 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
     const char *window = case_file(c, tip ? "spectrogram-tip" : "spectrogram-mass");
     double dt = lookup_number(case_file(c, "numerical"), "@dt_out", NULL);
     double tau = lookup_number(case_file(c, "match"), "#tau_measured", NULL);
-    double fine_ratio = line_spread(fine, line);
+    double fine_ratio = typical_spread(fine, line, tau), case_ratio = typical_spread(window, line, tau);
     number(p, "fine_segments", lookup_number(fine, "@segments", NULL));
     number(p, "segments", lookup_number(window, "@segments", NULL));
     number(p, "segment", lookup_number(window, "@segment", NULL));
-    double case_ratio = line_spread(window, line);
     number(p, "case_ratio", case_ratio);
+    double case_deepest = line_spread(window, line);
+    number(p, "deepest", line_spread(fine, line));
+    number(p, "case_deepest", case_deepest);
     /* The case's window of N segments is, column for column, the mean of
      * N consecutive columns of the finer one of one segment (stft's Welch
      * average; tests/test-stft.sh): the finer line so averaged should give
@@ -925,7 +970,7 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
         double averaged = line_series(fine, line, per, &power, &count);
         free(power);
         number(p, "averaged_ratio", averaged);
-        number(p, "averaged_difference", fabs(averaged / case_ratio - 1));
+        number(p, "averaged_difference", fabs(averaged / case_deepest - 1));
     }
     /* each window in time and in beat periods, at the run's output step:
      * a window spanning much of a beat averages its rise and fall */
@@ -937,11 +982,14 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
     /* the paper's window's span in time is not known: a fading seen in
      * our finer window and not in the case's is not counted as either */
     int only_fine = fine_ratio >= FADES && case_ratio < FADES;
-    if (only_fine) {
-        char a[32], b[32];
-        snprintf(qualifier, sizeof qualifier, "holding in our finer window only, by a factor of %s against the case's window's %s",
-                 two_digits(fine_ratio, a, sizeof a), two_digits(case_ratio, b, sizeof b));
-    }
+    char a[32], b[32];
+    two_digits(fine_ratio, a, sizeof a), two_digits(case_ratio, b, sizeof b);
+    if (only_fine)
+        snprintf(qualifier, sizeof qualifier, "holding in our finer window only, by a factor of %s in a typical beat against the case's window's %s", a, b);
+    else if (fine_ratio < FADES)
+        snprintf(qualifier, sizeof qualifier, "by a factor of %s in a typical beat in our finer window, against at least %d", a, FADES);
+    else
+        snprintf(qualifier, sizeof qualifier, "by a factor of %s in a typical beat in our finer window and %s in the case's", a, b);
     return (struct outcome){fine_ratio, FADES, 1, 1, only_fine};
 }
 

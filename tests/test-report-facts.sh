@@ -302,11 +302,28 @@ frame_facts frame
 fr() { "$BIN/datum" "$dir/frame/frame.dat" "$1" 2>&1; }
 [ "$(fr @fig02_fading_outcome)" = "not checked" ] && [ "$(fr @fig06_meet_outcome)" = "not checked" ] &&
     [ "$(fr '#claims_unchecked')" = 2 ] && [ "$(fr '#claims_reproduced')" = 0 ] && [ "$(fr '#figures_unchecked')" = 2 ] &&
-    fr @fig02_headline | grep -qF "The fading not checked, holding in our finer window only, by a factor of 1000 against the case's window's 2" &&
+    fr @fig02_headline | grep -qF "The fading not checked, holding in our finer window only, by a factor of 1000 in a typical beat against the case's window's 2" &&
     fr @fig06_headline | grep -qF 'The meeting not checked, meeting only at $|\sigma|$ = 0.1' && fr @fig06_headline | grep -qF 'beyond the range drawn, $|\sigma|$ up to 0.05' &&
     [ -n "$(fr '#fig02_fading_value')" ] &&
     pass "report-facts: a fading seen in our finer window only, and roots meeting beyond the drawn range, are not checked, and say why" ||
     fail "report-facts: claims held in a frame of ours: $(fr @fig02_fading_outcome), $(fr @fig06_meet_outcome); '$(fr @fig02_headline)'; '$(fr @fig06_headline)'; $(cat "$dir/frame.err")"
+
+# A fading is judged in a typical beat, not by the run's one deepest dip:
+# the good world's finer line with a beat period of 20 (two columns, so
+# that a span of three holds one), falling a hundredfold at every beat and
+# once, at t = 110, a millionfold: a factor of 100 in a typical beat and
+# 1e6 at the deepest dip.
+mkdir -p "$dir/typ" && cp -R "$dir/good/data" "$dir/good/tests" "$dir/typ/"
+sed 's/^# result tau_measured = .*/# result tau_measured = 20/' "$dir/good/data/case-fig02-match.dat" > "$dir/typ/data/case-fig02-match.dat"
+awk '/^#/ || $1 == "t" { print; next } { k = $1 / 10; if ($4 == 1 || $4 == 0.001) $4 = k == 11 ? 1e-6 : k % 2 ? 0.01 : 1; print }' \
+    "$dir/good/data/case-fig02-spectrogram-mass-fine.dat" > "$dir/typ/data/case-fig02-spectrogram-mass-fine.dat"
+printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig02\tfading\tthe fading\tfading_mass\tCASE\t-\n' > "$dir/typ/typ.tsv"
+(cd "$dir/typ" && "$BIN/report-facts" -q -o typ.dat claims=typ.tsv cases="$cases" count_published=no) 2> "$dir/typ.err"
+ty() { "$BIN/datum" "$dir/typ/typ.dat" "$1" 2>&1; }
+awk -v v="$(ty '#fig02_fading_value')" -v d="$(ty '#fig02_fading_deepest')" 'BEGIN { exit !(v == 100 && d == 1e6) }' &&
+    [ "$(ty @fig02_fading_outcome)" = reproduced ] &&
+    pass "report-facts: a line falling a hundredfold at each beat and once a millionfold fades by 100 in a typical beat, 1e6 at its deepest" ||
+    fail "report-facts: typical fading $(ty '#fig02_fading_value'), deepest $(ty '#fig02_fading_deepest'), $(ty @fig02_fading_outcome); $(cat "$dir/typ.err")"
 
 # A line that a rule rests on past the spectrum's top (the output step's
 # Nyquist frequency) is not read as no power: the good world's tip
