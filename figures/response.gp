@@ -225,12 +225,14 @@ if (spectrum) {
 # The power of each line the claims follow, against t: in each window
 # the bin nearest j omega_1 (as report-facts reads it), our finer
 # window's solid, the case's dashed, in the line's colour.
+# Where (a) shows only the first beats, so does this panel, whose dips
+# would otherwise be hairlines.
 if (nlines > 0) {
-    eval time_range; set autoscale y
+    eval a_range; set autoscale y
     eval place(unit); eval letter(label = label + 1); eval time_label; eval above; set key width 1
     set logscale y; set format y "10^{%T}"; set ytics autofreq
     set ylabel "PSD at the line"
-    set label 4 "solid: our finer window; dashed: the case's" at graph 0, graph 1 left offset 3.5, character 0.6 front
+    set label 4 "solid: our finer window; dashed: the case's".(zoom ? sprintf("; the first %d beats", shown) : "") at graph 0, graph 1 left offset 3.5, character 0.6 front
     nearest(file, j) = (res = result(file, "resolution_omega"), floor(j * w1 / res + 0.5) * res)
     bin_of(file, j) = sprintf("abs(column(\"omega\") - %.17g) < %.17g", nearest(file, j), 1e-9 * nearest(file, j))
     lines_plot = ""
