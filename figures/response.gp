@@ -71,7 +71,7 @@ offset = (part eq "mass" ? se : 0)
 # tick labels in the gap below; the power spectrum is taller, for its
 # decades.  Lengths in cm.
 rows = 2 + phases + (nb > 0 ? nb : 1) + fine_panels + (nlines > 0)
-top = 1.6; bottom = 1.3; gap = 1.2
+top = 1.6; bottom = 1.3 + 0.6 * (nlines > 0); gap = 1.2  # the lines panel names its curves below its axis
 weights = rows + 1.4 * spectrum
 unit = (height - top - bottom - gap * (rows + spectrum - 1)) / weights
 set lmargin at screen 2.3 / width; set rmargin at screen 1 - 2.9 / width
@@ -232,7 +232,7 @@ if (nlines > 0) {
     eval place(unit); eval letter(label = label + 1); eval time_label; eval above; set key width 1
     set logscale y; set format y "10^{%T}"; set ytics autofreq
     set ylabel "PSD at the line"
-    set label 4 "solid: our finer window; dashed: the case's".(zoom ? sprintf("; the first %d beats", shown) : "") at graph 0, graph 1 left offset 3.5, character 0.6 front
+    set xlabel "solid: our finer window; dashed: the case's".(zoom ? sprintf("; the first %d beats", shown) : "")
     nearest(file, j) = (res = result(file, "resolution_omega"), floor(j * w1 / res + 0.5) * res)
     bin_of(file, j) = sprintf("abs(column(\"omega\") - %.17g) < %.17g", nearest(file, j), 1e-9 * nearest(file, j))
     lines_plot = ""

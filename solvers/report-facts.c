@@ -601,7 +601,7 @@ static struct outcome rule_exchange(const char *p, const char *c, int unused)
             number(p, name, depth[i][j].floor);
             if (depth[i][j].reading <= depth[i][j].floor) {
                 size_t used = strlen(floors);
-                snprintf(floors + used, sizeof floors - used, "%s%s %s reading of %.2g does not pass its floor of %.2g",
+                snprintf(floors + used, sizeof floors - used, "%s%s %s reading, %.2g, lies below its floor, %.2g",
                          used ? "; " : "", i ? "PM1's" : "the run's", part[j], depth[i][j].reading, depth[i][j].floor);
             }
         }
@@ -611,8 +611,8 @@ static struct outcome rule_exchange(const char *p, const char *c, int unused)
     floors[0] = (char)toupper((unsigned char)floors[0]);
     if (*floors)
         snprintf(text + n, sizeof text - n,
-                 ". %s, how far a crest between two samples of the output step $h$ reads low at its frequency $\\omega$, $1 - \\cos(\\omega h / 2)$; "
-                 "a reading that does not pass it counts as no exchange",
+                 ". %s: the floor is the most by which sampling at the output step $h$ reads a constant amplitude low, $1 - \\cos(\\omega h / 2)$ at its frequency $\\omega$, "
+                 "so a reading below it counts as no exchange",
                  floors);
     words(p, "depths_text", text);
     double amplitudes = fmax(fabs(mass_pm1 / mass_run - 1), fabs(tip_pm1 / tip_run - 1));
@@ -787,8 +787,12 @@ static struct outcome rule_lines_rise(const char *p, const char *c, int parity)
             number(p, name, line[best] / flank[best]);
             weakest = 0;
             snprintf(text + strlen(text), sizeof text - strlen(text),
-                     ", but it is no line: its band's largest power is %s times the power beside it, where a line's is at least %d times, so no %s line rises there",
+                     ", but it is no line: its band's largest power is %s times the power beside it, the background or the skirt of a line next to it, where a line's is at least %d times, so no %s line rises there",
                      two_digits(line[best] / flank[best], factor, sizeof factor), LINE_PROMINENCE, kind);
+            int other = strongest_near(line, K + 2, kn, !parity);
+            if (other && line[other] > line[best])
+                snprintf(text + strlen(text), sizeof text - strlen(text), "; the power there is strongest in the band of the %s multiple %d $\\omega_1$",
+                         parity ? "even" : "odd", other);
         } else {
             double ratio = line[best] / fmax(line[best - 2], line[best + 2]);
             snprintf(name, sizeof name, "mode%d_ratio", m);
@@ -979,6 +983,9 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
     number(p, "window_time", span);
     number(p, "window_beats", span / tau);
     number(p, "fine_window_beats", fine_span / tau);
+    /* the output step at which the case's window of samples would span
+     * no more time than our finer one */
+    number(p, "step_for_fine", fine_span / (lookup_number(window, "@segments", NULL) * lookup_number(window, "@segment", NULL)));
     /* the paper's window's span in time is not known: a fading seen in
      * our finer window and not in the case's is not counted as either */
     int only_fine = fine_ratio >= FADES && case_ratio < FADES;

@@ -457,7 +457,7 @@ exchange_at() { # RUN_DEPTH PM1_DEPTH: the exchange's outcome and depths text
      "$BIN/datum" facts.dat @case_exchange_outcome && "$BIN/datum" facts.dat @case_exchange_depths_text)
 }
 exchange_at 0.0003 0.0001 > "$dir/amp/got"
-[ "$(sed -n 1p "$dir/amp/got")" = reproduced ] && [ "$(grep -o 'does not pass its floor' "$dir/amp/got" | wc -l)" = 4 ] &&
+[ "$(sed -n 1p "$dir/amp/got")" = reproduced ] && [ "$(grep -o 'lies below its floor' "$dir/amp/got" | wc -l)" = 4 ] &&
     pass "report-facts: depths of 0.0003 and 0.0001, below their floors, are both no exchange, and the page says so" ||
     fail "report-facts: depths below their floors: $(cat "$dir/amp/got")"
 [ "$(exchange_at 0.9 0.0001 | sed -n 1p)" = differs ] &&
@@ -516,7 +516,7 @@ awk -v r="$(lf '#case_exchange_mass_depth_pm1')" -v f="$(lf '#case_exchange_mass
     -v tr="$(lf '#case_exchange_tip_depth_pm1')" -v tf="$(lf '#case_exchange_tip_floor_pm1')" 'BEGIN { w = 1.7635424
     m = 1 - cos(w * 0.05); t = 1 - cos(w * 0.025)
     exit !(r > 0 && r <= f && tr > 0 && tr <= tf && (f - m) ^ 2 <= (1e-6 * m) ^ 2 && (tf - t) ^ 2 <= (1e-6 * t) ^ 2) }' &&
-    [ "$(lf @case_exchange_depths_text | grep -o "PM1's [a-z]* reading of [^ ]* does not pass" | wc -l)" = 2 ] &&
+    [ "$(lf @case_exchange_depths_text | grep -o "PM1's [a-z]* reading, [^ ]*, lies below its floor" | wc -l)" = 2 ] &&
     pass "report-facts: constant amplitudes sampled at 0.05 read depths of $(lf '#case_exchange_mass_depth_pm1') and $(lf '#case_exchange_tip_depth_pm1'), above 0 and within their floors" ||
     fail "report-facts: constant amplitudes: mass $(lf '#case_exchange_mass_depth_pm1') floor $(lf '#case_exchange_mass_floor_pm1'), tip $(lf '#case_exchange_tip_depth_pm1') floor $(lf '#case_exchange_tip_floor_pm1'); $(lf @case_exchange_depths_text)"
 
