@@ -1017,7 +1017,7 @@ static struct outcome rule_steady(const char *p, const char *c, int multiple)
  * largest |sigma| at which it first comes within ROOTS_MEET (NaN where on
  * some side it never does). */
 #define ROOTS_MEET 0.01
-static struct outcome coupling(const char *p, const char *path, int widens, double *meet_at)
+static struct outcome coupling(const char *p, const char *path, int widens, double *meet_at, double *meet_of_w1)
 {
     struct sweep s = sweep_blocks(path);
     long n;
@@ -1080,19 +1080,23 @@ static struct outcome coupling(const char *p, const char *path, int widens, doub
         snprintf(qualifier, sizeof qualifier, "at $|\\sigma|$ = %.3g, %.2g%% of $\\omega_1$", meet, 100 * meet / meet_w1);
     }
     number(p, "apart_steps", apart);
-    *meet_at = meet;
+    number(p, "meets_within", ROOTS_MEET);
+    *meet_at = meet, *meet_of_w1 = meet / meet_w1;
     return (struct outcome){gap_hi, ROOTS_MEET, 0, 1, 0};
 }
 
 static struct outcome rule_coupling(const char *p, const char *path, int widens)
 {
-    double meet;
-    return coupling(p, path, widens, &meet);
+    double meet, of_w1;
+    return coupling(p, path, widens, &meet, &of_w1);
 }
 
 /* "WIDE DRAWN": the roots meet over the wide sweep, and where they do
- * lies within the drawn sweep's range of sigma; meeting only beyond it,
- * far from small detuning, they are not counted as either. */
+ * lies within the drawn sweep's range of sigma.  The range drawn is ours:
+ * meeting beyond it but at small detuning, they are not counted as
+ * either; meeting only beyond small detuning, where the perturbation
+ * analysis (sigma = epsilon sigma-hat) no longer holds, they differ. */
+#define SMALL_DETUNING 0.1 /* of omega_1: a tenth, a round bound of ours */
 static struct outcome rule_roots_meet(const char *p, const char *input, int unused)
 {
     (void)unused; /* the table of rules gives every rule an argument */
@@ -1101,17 +1105,22 @@ static struct outcome rule_roots_meet(const char *p, const char *input, int unus
     if (!drawn || strchr(drawn + 1, ' '))
         die_input("%sroots_meet takes two files, WIDE DRAWN, not '%s'", lookup_where, input);
     snprintf(wide, sizeof wide, "%.*s", (int)(drawn++ - input), input);
-    double meet, end = 0;
-    struct outcome r = coupling(p, wide, 0, &meet);
+    double meet, of_w1, end = 0;
+    struct outcome r = coupling(p, wide, 0, &meet, &of_w1);
     long n;
     double *x = sweep_numbers(drawn, "sigma", &n);
     for (long i = 0; i < n; i++)
         end = fmax(end, fabs(x[i]));
     free(x);
     number(p, "drawn_end", end);
+    number(p, "small_detuning_percent", 100 * SMALL_DETUNING);
     if (strcmp(outcome_word(r), "reproduced") == 0 && meet > end) {
         char where[TEXT_LEN];
         snprintf(where, sizeof where, "%s", qualifier);
+        if (of_w1 > SMALL_DETUNING) {
+            snprintf(qualifier, sizeof qualifier, "meeting only %.900s, beyond small detuning, a tenth of $\\omega_1$", where);
+            return (struct outcome){of_w1, SMALL_DETUNING, 0, 1, 0};
+        }
         snprintf(qualifier, sizeof qualifier, "meeting only %.900s, beyond the range drawn, $|\\sigma|$ up to %.3g", where, end);
         r.undecided = 1;
     }

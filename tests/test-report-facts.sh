@@ -325,6 +325,18 @@ awk -v v="$(ty '#fig02_fading_value')" -v d="$(ty '#fig02_fading_deepest')" 'BEG
     pass "report-facts: a line falling a hundredfold at each beat and once a millionfold fades by 100 in a typical beat, 1e6 at its deepest" ||
     fail "report-facts: typical fading $(ty '#fig02_fading_value'), deepest $(ty '#fig02_fading_deepest'), $(ty @fig02_fading_outcome); $(cat "$dir/typ.err")"
 
+# Roots that meet only beyond small detuning, a tenth of omega_1, differ:
+# the good world's wide sweep stretched threefold in sigma meets at
+# |sigma| = 0.3, 15% of its omega_1 of 2, and the drawn one ends at 0.05.
+awk 'BEGIN { c = 0 } /^#/ { print; next } !c { for (i = 1; i <= NF; i++) if ($i == "sigma") c = i; print; next }
+     NF { $c = 3 * $c } 1' "$dir/good/data/pm1-sigma-beam-wide.dat" > "$dir/frame/data/pm1-sigma-beam-far.dat"
+printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig06\tmeet\tthe meeting\troots_meet\tdata/pm1-sigma-beam-far.dat data/pm1-sigma-beam-cut.dat\t-\n' > "$dir/frame/far.tsv"
+frame_facts far
+fa() { "$BIN/datum" "$dir/frame/far.dat" "$1" 2>&1; }
+[ "$(fa @fig06_meet_outcome)" = differs ] && fa @fig06_headline | grep -qF 'meeting only at $|\sigma|$ = 0.3, 15% of $\omega_1$, beyond small detuning' &&
+    pass "report-facts: roots meeting only at 15% of omega_1, beyond small detuning, differ" ||
+    fail "report-facts: roots meeting beyond small detuning: $(fa @fig06_meet_outcome), '$(fa @fig06_headline)'; $(cat "$dir/far.err")"
+
 # A line that a rule rests on past the spectrum's top (the output step's
 # Nyquist frequency) is not read as no power: the good world's tip
 # spectrum cut at 10.5 omega_1, the odd lines' rise near the beam's third
