@@ -338,6 +338,10 @@ struct outcome {
                       the drawn one: "not checked", its numbers given */
 };
 
+/* A checked claim whose deciding number lies this close to its threshold,
+ * relative to it, is marked as marginal. */
+#define MARGINAL 0.05
+
 /* What a claim's headline adds to its outcome, where a rule sets it: how
  * much its threshold allows, or where its deciding number was read, when
  * the outcome alone would say more than was tested.  decide() clears it. */
@@ -1936,6 +1940,12 @@ static void claims_decide(const char *claims)
             number(prefix, "value", res.value);
             number(prefix, "threshold", res.threshold);
             words(prefix, "test", res.above ? "above" : "at most");
+            /* an outcome a twentieth of its threshold away would be the
+             * other: the headline says so */
+            if (!res.undecided && res.threshold > 0 && fabs(res.value / res.threshold - 1) < MARGINAL) {
+                words(prefix, "marginal", "yes");
+                append(qualifier, ", ", "within a twentieth of its threshold");
+            }
         }
         int k = !res.checked || res.undecided ? 2 : word[0] == 'd';
         counts[k]++;

@@ -325,6 +325,16 @@ awk -v v="$(ty '#fig02_fading_value')" -v d="$(ty '#fig02_fading_deepest')" 'BEG
     pass "report-facts: a line falling a hundredfold at each beat and once a millionfold fades by 100 in a typical beat, 1e6 at its deepest" ||
     fail "report-facts: typical fading $(ty '#fig02_fading_value'), deepest $(ty '#fig02_fading_deepest'), $(ty @fig02_fading_outcome); $(cat "$dir/typ.err")"
 
+# An outcome within a twentieth of its threshold says so: the same line
+# falling 10.2-fold at every beat, against the decade asked.
+awk '/^#/ || $1 == "t" { print; next } { if ($4 == 1e-6 || $4 == 0.01) $4 = 1 / 10.2; print }' \
+    "$dir/typ/data/case-fig02-spectrogram-mass-fine.dat" > "$dir/typ/marginal" && mv "$dir/typ/marginal" "$dir/typ/data/case-fig02-spectrogram-mass-fine.dat"
+(cd "$dir/typ" && "$BIN/report-facts" -q -o typ.dat claims=typ.tsv cases="$cases" count_published=no) 2> "$dir/typ.err"
+[ "$(ty @fig02_fading_outcome)" = reproduced ] && [ "$(ty @fig02_fading_marginal)" = yes ] &&
+    ty @fig02_headline | grep -qF 'within a twentieth of its threshold' &&
+    pass "report-facts: a fading of 10.2 against 10 is reproduced and marked as within a twentieth of its threshold" ||
+    fail "report-facts: a marginal fading: $(ty @fig02_fading_outcome), marginal $(ty @fig02_fading_marginal), '$(ty @fig02_headline)'; $(cat "$dir/typ.err")"
+
 # Roots that meet only beyond small detuning, a tenth of omega_1, differ:
 # the good world's wide sweep stretched threefold in sigma meets at
 # |sigma| = 0.3, 15% of its omega_1 of 2, and the drawn one ends at 0.05.
