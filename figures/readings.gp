@@ -41,6 +41,12 @@ style(m) = (strstrt(" ".named." ", " ".word(models, m)." ") ? \
 # nm1 an open square, larger than the others' points, which sit on it at N = 1
 point(m) = (word(models, m) eq "nm1" ? 4 : 7)
 size(m) = (word(models, m) eq "nm1" ? 1.8 : 1)
+# where readings agree their curves lie on one another: each drawn wider
+# than the next, so that every one shows at its edges
+width_of(m) = (word(models, m) eq "nm1" ? 1 : 1 + 0.9 * (words(models) - m))
+# the reading the case's figures draw (its file's model and modes): a
+# large ring about its point
+ring = "with points pt 6 ps 3 lc rgb \"#000000\""
 left = 2.4; right = 0.3; top = 3.2; bottom = 1.3; gap = 1.4; middle = 2.3   # cm
 set multiplot title "Candidate readings: matched {/Symbol s} against the number of modes N"
 set logscale x 2; set xrange [0.8 : 11]; set xtics ("1" 1, "2" 2, "4" 4, "8" 8)
@@ -52,7 +58,8 @@ unset border; unset xtics; unset ytics
 set key center center horizontal maxrows 1 samplen 2 width 1
 unset logscale x; set xrange [0 : 1]; set yrange [0 : 1]
 plot 2 with lines lc rgb "#e07b00" lw 3 title "published", 2 with lines ls 5 title "natural detuning", \
-     for [m = 1 : words(models)] 2 with linespoints ls style(m) pt point(m) ps size(m) title word(models, m)
+     for [m = 1 : words(models)] 2 with linespoints ls style(m) lw width_of(m) pt point(m) ps size(m) title word(models, m), \
+     2 @ring title "the figures' run"
 unset key; set border; set ytics; set yrange [*:*]
 set logscale x 2; set xrange [0.8 : 11]; set xtics ("1" 1, "2" 2, "4" 4, "8" 8)
 row_height = (height - top - bottom - (rows - 1) * gap) / rows
@@ -76,6 +83,7 @@ do for [k = 1 : rows] {
     }
     unset print
     natural = num(datum("data/report-facts.dat", "#".c."_natural"))
+    own = native(c); own_sigma = num(datum(match(c, own), "#sigma")); own_n = modes(own)
     y1 = 1 - (top + (k - 1) * (row_height + gap)) / height; y0 = y1 - row_height / height
     if (k == rows) { set xlabel "N (modes)" } else { unset xlabel }
     # left: sigma
@@ -84,7 +92,8 @@ do for [k = 1 : rows] {
     unset logscale y; set ylabel "{/Symbol s}"; set format y "%g"
     set label 1 sprintf("(%s) %s", substr("abcdefgh", 2 * k - 1, 2 * k - 1), figures_named(datum("data/".c."-case.dat", "@figures"))) at graph 0, 1 left offset 0, character 0.6 front
     plot p with lines lc rgb "#e07b00" lw 3, natural with lines ls 5, \
-         for [m = 1 : words(models)] $points index (m - 1) using 1:2:3:4 with yerrorlines ls style(m) pt point(m) ps size(m)
+         for [m = 1 : words(models)] $points index (m - 1) using 1:2:3:4 with yerrorlines ls style(m) lw width_of(m) pt point(m) ps size(m), \
+         '+' using (own_n):(own_sigma) every ::0::0 @ring
     # right: the distance from the published sigma, in printed tolerances
     set lmargin at screen (left + column_width + middle) / width; set rmargin at screen 1 - right / width
     set logscale y; set ylabel "|{/Symbol s} - published| / tol."; set format y "10^{%T}"
@@ -93,7 +102,8 @@ do for [k = 1 : rows] {
     set object 1 rect from graph 0, graph 0 to graph 1, first 1 fc rgb "#fbd9b0" fs solid noborder behind
     plot 1 with lines lc rgb "#e07b00" lw 2 notitle, \
          max(abs(natural - p) / tol, 1e-2) with lines ls 5 notitle, \
-         for [m = 1 : words(models)] $points index (m - 1) using 1:(max($5, 1e-2)) with linespoints ls style(m) pt point(m) ps size(m) notitle
+         for [m = 1 : words(models)] $points index (m - 1) using 1:(max($5, 1e-2)) with linespoints ls style(m) lw width_of(m) pt point(m) ps size(m) notitle, \
+         '+' using (own_n):(max(abs(own_sigma - p) / tol, 1e-2)) every ::0::0 @ring notitle
     unset object 1; set yrange [*:*]
 }
 unset multiplot
