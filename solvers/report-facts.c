@@ -488,9 +488,10 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
     number(p, "natural_period_percent", natural_percent);
     number(p, "natural_period_size_percent", fabs(natural_percent));
     char natural_text[TEXT_LEN];
+    /* zero where the run is tuned to PM1's own omega_1, by construction */
     snprintf(natural_text, sizeof natural_text,
-             "At the run's own detuning, $\\omega - 2\\omega_1$ = %.6f, PM1 beats with $\\tau_b$ = %.5g, the run relative to it %+.2g%%",
-             natural, at_natural.tau_b, natural_percent);
+             "At the run's own detuning, $\\omega - 2\\omega_1$ = %.6f%s, PM1 beats with $\\tau_b$ = %.5g, the run relative to it %+.2g%%",
+             natural, fabs(natural) < 1e-12 ? ", zero since the run's $\\omega$ is twice PM1's $\\omega_1$" : "", at_natural.tau_b, natural_percent);
     if (!published_sigma(c, &pub, &tol)) {
         words(p, "natural_sentence", natural_text);
         return (struct outcome){0};
@@ -998,7 +999,7 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
     if (only_fine)
         snprintf(qualifier, sizeof qualifier, "holding in our finer window only, by a factor of %s in a typical beat against the case's window's %s", a, b);
     else if (fine_ratio < FADES)
-        snprintf(qualifier, sizeof qualifier, "by a factor of %s in a typical beat in our finer window, against at least %d", a, FADES);
+        snprintf(qualifier, sizeof qualifier, "by a factor of %.3g in a typical beat in our finer window, against at least %d", fine_ratio, FADES);
     else
         snprintf(qualifier, sizeof qualifier, "by a factor of %s in a typical beat in our finer window and %s in the case's", a, b);
     return (struct outcome){fine_ratio, FADES, 1, 1, only_fine};
