@@ -1211,6 +1211,8 @@ static struct outcome rule_single_peak(const char *p, const char *path, int unus
     struct sweep s = sweep_blocks(path);
     long n, away = 0, steps = 0;
     double *x = sweep_numbers(path, "sigma", &n), *t = sweep_numbers(path, "tau_b", &n), far = 0;
+    /* the sweep's step, which bounds how near its grid finds a peak */
+    number(p, "sweep_step", n > 1 ? fabs(x[1] - x[0]) : 0);
     for (long b = 0; b < s.nblock; b++) {
         long top = top_row(t, s.start[b], s.start[b + 1] - 1);
         far = fmax(far, fabs(x[top]));
