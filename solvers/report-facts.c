@@ -37,12 +37,14 @@
  *   even_lines, odd_lines  the weakest ratio by which the power at the
  *                     even (mass) or odd (tip) multiples k omega_1, k <=
  *                     13, stands above its neighbours' (the largest value
- *                     within 0.3 omega_1 of each multiple), above 1.
+ *                     within 0.3 omega_1 of each multiple), above 1; a
+ *                     band whose power is not a decade above the power
+ *                     beside it holds no line, and dominates nothing.
  *   fading_mass, fading_tip  the mass's line at omega or the tip's at
  *                     omega_1 in our finer spectrogram window: the ratio
- *                     of its greatest to its least power over the run, at
- *                     least 10, a decade (it fades and returns with the
- *                     beats).  The paper gives its windows in samples
+ *                     of its greatest to its least power in a typical
+ *                     beat (typical_spread), at least 10, a decade (it
+ *                     fades and returns with the beats).  The paper gives its windows in samples
  *                     and not its output step, so their span in time is
  *                     unknown where they are printed (Figures 2-5), and
  *                     lost with Table 4 (Figures 14-17): holding in our
@@ -52,8 +54,8 @@
  *                     time and in beat periods at
  *                     the run's output step, and the finer window's line
  *                     averaged over as many columns as the case's window
- *                     has segments: the case's factor again, since each
- *                     of its columns is that mean.
+ *                     has segments: the case's deepest dip again, since
+ *                     each of its columns is that mean.
  *   fading_tip3       as fading_tip, the tip's line at three times omega_1.
  *   steady_tip11      the tip's line at eleven times omega_1 in our finer
  *                     window: its greatest over its least power, at most
@@ -74,7 +76,8 @@
  *                     omega_1 / 2, the edge of the analysis
  *                     (data/pm1-sigma-*-wide.dat, data/cases.mk); where
  *                     they meet only beyond the range of sigma DRAWN
- *                     (ours, at small detuning), not checked (undecided).
+ *                     (ours, at small detuning), not checked (undecided);
+ *                     only beyond a tenth of omega_1, differs.
  *   p2min_falls       p2min's least value over p20, at most 0.1.
  *   p1max_falls_with_mass  the (s_e, next heavier m) pairs where p1max
  *                     does not fall: none.
@@ -188,8 +191,6 @@ static double greatest(const double *x, long n)
     return m;
 }
 
-/* The largest |x - centre| of an envelope's band NAME_min .. NAME_max
- * (solvers/envelope.c): a history's largest amplitude about centre. */
 /* An envelope's largest |value - centre| in each bin of column name
  * (its NAME_min and NAME_max), *n of them; the caller frees. */
 static double *bin_amplitudes(const char *path, const char *name, double centre, long *n)
@@ -205,6 +206,8 @@ static double *bin_amplitudes(const char *path, const char *name, double centre,
     return lo;
 }
 
+/* The largest |x - centre| of an envelope's band NAME_min .. NAME_max
+ * (solvers/envelope.c): a history's largest amplitude about centre. */
 static double largest_amplitude(const char *path, const char *name, double centre)
 {
     long n;
@@ -523,12 +526,11 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
     return (struct outcome){fabs(ours - pub), tol, 0, 1, 0}; /* published_within(), as outcome_word decides it */
 }
 
-static void exchange_period(const char *p, const char *c, double mass_run, double tip_run)
+/* r: the case's PM1 (case_pm1) and the run's amplitudes and period */
+static void exchange_period(const char *p, const char *c, struct like_run r)
 {
     const char *m = case_file(c, "match");
-    struct like_run r = {.mass = mass_run, .tip = tip_run, .tau = lookup_number(m, "#tau_measured", NULL)};
     double matched = lookup_number(m, "#sigma", NULL);
-    case_pm1(c, &r);
     double top = 0.5 * r.coef.omega1 * (1 - 1e-9), step = 2 * top / EXCHANGE_GRID;
     double shortest = INFINITY, at = NAN, longest = 0, root = NAN, prev = NAN;
     for (int j = 0; j <= EXCHANGE_GRID; j++) {
@@ -589,9 +591,9 @@ static struct outcome rule_exchange(const char *p, const char *c, int unused)
     number(p, "mass_pm1", mass_pm1);
     number(p, "tip_run", tip_run);
     number(p, "tip_pm1", tip_pm1);
-    exchange_period(p, c, mass_run, tip_run);
-    struct like_run r;
+    struct like_run r = {.mass = mass_run, .tip = tip_run, .tau = lookup_number(case_file(c, "match"), "#tau_measured", NULL)};
     case_pm1(c, &r);
+    exchange_period(p, c, r);
     /* the tip's period and frequency; the mass's frequency is about twice */
     double w1 = r.coef.omega1, period = 2 * M_PI / w1;
     struct depth depth[2][2] = {{exchange_depth(run, "s", se, period, 2 * w1), exchange_depth(run, "tip", 0, period, w1)},
@@ -855,9 +857,6 @@ static struct outcome rule_weaker_high(const char *p, const char *c, int parity)
     return (struct outcome){ratio / ref_ratio, 0.1, 0, 1, 0};
 }
 
-/* The spread over time of a spectrogram's power at one line: the ratio of
- * its greatest to its least value over the windows, at the bin nearest
- * the line. */
 /* A spectrogram's power at its frequency nearest line, one value a
  * window in time order, into *power (*count of them, the caller frees),
  * each averaged over `average` consecutive windows (1: as they are); the
@@ -895,6 +894,9 @@ static double line_series(const char *path, double line, long average, double **
     return hi / lo;
 }
 
+/* The spread over time of a spectrogram's power at one line: the ratio of
+ * its greatest to its least value over the windows, at the bin nearest
+ * the line. */
 static double line_spread(const char *path, double line)
 {
     double *power;
@@ -916,12 +918,13 @@ static int by_value(const void *a, const void *b)
  * each of the beat's rise and fall), the greatest power over the least;
  * the median of those.  The run's greatest over its least is set by its
  * one deepest dip, which a column that happens to fall on a beat's
- * minimum makes; a run shorter than one such span has the one. */
-static double typical_spread(const char *path, double line, double tau)
+ * minimum makes, and is *deepest; a run shorter than one such span has
+ * the one. */
+static double typical_spread(const char *path, double line, double tau, double *deepest)
 {
     double *power;
     long count, k;
-    double whole = line_series(path, line, 1, &power, &count);
+    double whole = *deepest = line_series(path, line, 1, &power, &count);
     double *t = lookup_numbers(path, "t", &k), spacing = 0;
     for (long i = 1; i < k && spacing == 0; i++)
         spacing = t[i] - t[0];
@@ -960,37 +963,38 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
     const char *window = case_file(c, tip ? "spectrogram-tip" : "spectrogram-mass");
     double dt = lookup_number(case_file(c, "numerical"), "@dt_out", NULL);
     double tau = lookup_number(case_file(c, "match"), "#tau_measured", NULL);
-    double fine_ratio = typical_spread(fine, line, tau), case_ratio = typical_spread(window, line, tau);
-    number(p, "fine_segments", lookup_number(fine, "@segments", NULL));
-    number(p, "segments", lookup_number(window, "@segments", NULL));
-    number(p, "segment", lookup_number(window, "@segment", NULL));
+    double fine_deepest, case_deepest;
+    double fine_ratio = typical_spread(fine, line, tau, &fine_deepest), case_ratio = typical_spread(window, line, tau, &case_deepest);
+    double segments = lookup_number(window, "@segments", NULL), segment = lookup_number(window, "@segment", NULL);
+    double fine_segments = lookup_number(fine, "@segments", NULL), fine_segment = lookup_number(fine, "@segment", NULL);
+    number(p, "fine_segments", fine_segments);
+    number(p, "segments", segments);
+    number(p, "segment", segment);
     number(p, "case_ratio", case_ratio);
-    double case_deepest = line_spread(window, line);
-    number(p, "deepest", line_spread(fine, line));
+    number(p, "deepest", fine_deepest);
     number(p, "case_deepest", case_deepest);
     /* The case's window of N segments is, column for column, the mean of
      * N consecutive columns of the finer one of one segment (stft's Welch
      * average; tests/test-stft.sh): the finer line so averaged should give
-     * the case's ratio, so that its weaker fading is the window's alone. */
-    long per = (long)lookup_number(window, "@segments", NULL), per_fine = (long)lookup_number(fine, "@segments", NULL);
-    if (per_fine == 1 && lookup_number(window, "@segment", NULL) == lookup_number(fine, "@segment", NULL)) {
+     * the case's deepest dip, so that its weaker fading is the window's
+     * alone. */
+    if (fine_segments == 1 && segment == fine_segment) {
         double *power;
         long count;
-        double averaged = line_series(fine, line, per, &power, &count);
+        double averaged = line_series(fine, line, (long)segments, &power, &count);
         free(power);
         number(p, "averaged_ratio", averaged);
         number(p, "averaged_difference", fabs(averaged / case_deepest - 1));
     }
     /* each window in time and in beat periods, at the run's output step:
      * a window spanning much of a beat averages its rise and fall */
-    double span = lookup_number(window, "@segments", NULL) * lookup_number(window, "@segment", NULL) * dt;
-    double fine_span = lookup_number(fine, "@segments", NULL) * lookup_number(fine, "@segment", NULL) * dt;
+    double span = segments * segment * dt, fine_span = fine_segments * fine_segment * dt;
     number(p, "window_time", span);
     number(p, "window_beats", span / tau);
     number(p, "fine_window_beats", fine_span / tau);
     /* the output step at which the case's window of samples would span
      * no more time than our finer one */
-    number(p, "step_for_fine", fine_span / (lookup_number(window, "@segments", NULL) * lookup_number(window, "@segment", NULL)));
+    number(p, "step_for_fine", fine_span / (segments * segment));
     /* the paper's window's span in time is not known: a fading seen in
      * our finer window and not in the case's is not counted as either */
     int only_fine = fine_ratio >= FADES && case_ratio < FADES;
@@ -1341,13 +1345,13 @@ static struct outcome rule_exchange_follows_gap(const char *p, const char *path,
     return (struct outcome){opposite, 0, 0, 1, 0};
 }
 
-/* p1max and p2min against their initial values p10 and p20: the largest
- * |p1max / p10 - 1| and |p2min / p20 - 1|, at most 0.01, relative to the
- * initial value as p2min_falls measures it; beside it, the same departures
- * on the figure's scale, over the largest p1max and p2max. */
 /* "keeps its initial value": within this fraction of it */
 #define KEEPS 0.01
 
+/* p1max and p2min against their initial values p10 and p20: the largest
+ * |p1max / p10 - 1| and |p2min / p20 - 1|, at most KEEPS, relative to the
+ * initial value as p2min_falls measures it; beside it, the same departures
+ * on the figure's scale, over the largest p1max and p2max. */
 static struct outcome rule_keeps(const char *p, const char *path, int unused)
 {
     (void)unused; /* the table of rules gives every rule an argument */
