@@ -66,15 +66,14 @@ pm1_row() { # LABEL SUMMARY
 pm1_row "perturbation solution at the matched sigma" "data/$c-matched-summary.dat"
 [ -z "$pub" ] || pm1_row "perturbation solution at the published sigma" "data/$c-published-summary.dat"
 F=data/$c-facts.dat
-printf '| largest amplitude, numerical and PM1 at the matched sigma | mass %.4g and %.4g, tip %.4g and %.4g |\n' \
-    "$(value "$F" '#case_exchange_mass_run')" "$(value "$F" '#case_exchange_mass_pm1')" \
-    "$(value "$F" '#case_exchange_tip_run')" "$(value "$F" '#case_exchange_tip_pm1')"
-printf '| depth of the exchange (one less the least amplitude over a period over the greatest), numerical and PM1 | mass %.3g and %.3g, tip %.3g and %.3g |\n' \
-    "$(value "$F" '#case_exchange_mass_depth_run')" "$(value "$F" '#case_exchange_mass_depth_pm1')" \
-    "$(value "$F" '#case_exchange_tip_depth_run')" "$(value "$F" '#case_exchange_tip_depth_pm1')"
-printf '| floor a depth must pass (how far sampling at the output step reads a crest low), numerical and PM1 | mass %.2g and %.2g, tip %.2g and %.2g |\n' \
-    "$(value "$F" '#case_exchange_mass_floor_run')" "$(value "$F" '#case_exchange_mass_floor_pm1')" \
-    "$(value "$F" '#case_exchange_tip_floor_run')" "$(value "$F" '#case_exchange_tip_floor_pm1')"
+exchange_row() { # LABEL FORMAT QUANTITY: the exchange rule's QUANTITY (mass_QUANTITYrun, ...) of the run and PM1
+    printf "| %s, numerical and PM1 | mass $2 and $2, tip $2 and $2 |\n" "$1" \
+        "$(value "$F" "#case_exchange_mass_$3run")" "$(value "$F" "#case_exchange_mass_$3pm1")" \
+        "$(value "$F" "#case_exchange_tip_$3run")" "$(value "$F" "#case_exchange_tip_$3pm1")"
+}
+exchange_row "largest amplitude at the matched sigma" %.4g ""
+exchange_row "depth of the exchange (one less the ratio of the least amplitude to the greatest, each over one period of omega_1)" %.3g depth_
+exchange_row "floor a depth must pass (how far sampling at the output step reads a crest low)" %.2g floor_
 echo
 echo "## Conditioning"
 echo
