@@ -1948,10 +1948,13 @@ static void claims_decide(const char *claims)
             number(prefix, "threshold", res.threshold);
             words(prefix, "test", res.above ? "above" : "at most");
             /* an outcome a twentieth of its threshold away would be the
-             * other: the headline says so */
-            if (!res.undecided && res.threshold > 0 && fabs(res.value / res.threshold - 1) < MARGINAL) {
+             * other: the headline says so, and by how much */
+            double off = fabs(res.value / res.threshold - 1);
+            if (!res.undecided && res.threshold > 0 && off < MARGINAL) {
+                char near[NAME_LEN];
+                snprintf(near, sizeof near, "marginal, %.2g%% from its threshold", 100 * off);
                 words(prefix, "marginal", "yes");
-                append(qualifier, ", ", "within a twentieth of its threshold");
+                append(qualifier, ", ", near);
             }
         }
         int k = !res.checked || res.undecided ? 2 : word[0] == 'd';

@@ -331,8 +331,8 @@ awk '/^#/ || $1 == "t" { print; next } { if ($4 == 1e-6 || $4 == 0.01) $4 = 1 / 
     "$dir/typ/data/case-fig02-spectrogram-mass-fine.dat" > "$dir/typ/marginal" && mv "$dir/typ/marginal" "$dir/typ/data/case-fig02-spectrogram-mass-fine.dat"
 (cd "$dir/typ" && "$BIN/report-facts" -q -o typ.dat claims=typ.tsv cases="$cases" count_published=no) 2> "$dir/typ.err"
 [ "$(ty @fig02_fading_outcome)" = reproduced ] && [ "$(ty @fig02_fading_marginal)" = yes ] &&
-    ty @fig02_headline | grep -qF 'within a twentieth of its threshold' &&
-    pass "report-facts: a fading of 10.2 against 10 is reproduced and marked as within a twentieth of its threshold" ||
+    ty @fig02_headline | grep -qF 'marginal, 2% from its threshold' &&
+    pass "report-facts: a fading of 10.2 against 10 is reproduced and marked as marginal, 2% from its threshold" ||
     fail "report-facts: a marginal fading: $(ty @fig02_fading_outcome), marginal $(ty @fig02_fading_marginal), '$(ty @fig02_headline)'; $(cat "$dir/typ.err")"
 
 # Roots that meet only beyond small detuning, a tenth of omega_1, differ:
