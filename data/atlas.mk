@@ -95,13 +95,17 @@ $(patsubst %,$(ATLAS_DIR)/%.dat,$(ATLAS_FAMILY_NAMES)): $(ATLAS_DIR)/%.dat: $(AT
                     $$(wildcard $(ATLAS_DIR)/points/%/*/*.dat $(ATLAS_DIR)/points/%/*/*.par)
 	$(call step,TABLE,$(LAUNCH) $(BIN)/atlas-collect -q -o $@ $(ATLAS_PAR) family=$*)
 
-# Each family's figure (PM1 curves, the numerical points, their relative
-# difference and PM1's validity map) and the atlas report.
+# Each family's figure as a PNG, a phone's narrower PNG and a PDF (PM1
+# curves, the numerical points, their relative difference and PM1's
+# validity map) and the atlas report.
 atlas_plot = $(call step,PLOT,sh figures/plot.sh $1 $@ figures/atlas.gp table=$(ATLAS_DIR)/$*.dat \
     curves=$(ATLAS_DIR)/curves/$*.dat facts=$(ATLAS_DIR)/facts/$*.dat)
-$(ATLAS_FIGURES)/%.png: figures/atlas.gp figures/style.gp $(ATLAS_DIR)/%.dat $(ATLAS_DIR)/curves/%.dat $(ATLAS_DIR)/facts/%.dat
+ATLAS_PLOT_INPUTS = figures/atlas.gp figures/style.gp figures/wrap.awk $(ATLAS_DIR)/%.dat $(ATLAS_DIR)/curves/%.dat $(ATLAS_DIR)/facts/%.dat
+$(ATLAS_FIGURES)/%.png: $(ATLAS_PLOT_INPUTS)
 	$(call atlas_plot,png)
-$(ATLAS_FIGURES)/%.pdf: figures/atlas.gp figures/style.gp $(ATLAS_DIR)/%.dat $(ATLAS_DIR)/curves/%.dat $(ATLAS_DIR)/facts/%.dat
+$(ATLAS_FIGURES)/%-narrow.png: $(ATLAS_PLOT_INPUTS)
+	$(call atlas_plot,narrow)
+$(ATLAS_FIGURES)/%.pdf: $(ATLAS_PLOT_INPUTS)
 	$(call atlas_plot,pdf)
 # The bands of the atlas's verdict: PM1's beat period within ATLAS_CLOSE,
 # within ATLAS_FAR, or further from the numerical one (relative).
@@ -117,7 +121,7 @@ $(ATLAS_DIR)/facts/%.dat: $(ATLAS_DIR)/%.dat $(BIN)/atlas-facts data/settings.da
 $(ATLAS_REPORT).md: report/make-atlas-report.sh report/lookup.sh $(BIN)/datum report/text/atlas-method.md \
                     report/atlas-findings.sh $(ATLAS_DIR)/plan.dat \
                     $(foreach f,$(ATLAS_FAMILY_NAMES),$(ATLAS_DIR)/$f.dat $(ATLAS_DIR)/facts/$f.dat \
-                        $(ATLAS_FIGURES)/$f.png $(ATLAS_FIGURES)/$f.pdf)
+                        $(ATLAS_FIGURES)/$f.png $(ATLAS_FIGURES)/$f.pdf $(ATLAS_FIGURES)/$f-narrow.png)
 	$(call markdown,report/make-atlas-report.sh $(ATLAS_PAR) $(ATLAS_DIR) $(ATLAS_FIGURES))
 $(ATLAS_REPORT).html: $(ATLAS_REPORT).md $(HTML_PAGE)
 	$(call html_page,Numerical atlas)
@@ -171,7 +175,7 @@ ifneq ($(ATLAS_NAME),quick)
 -include data/atlas/quick/plan.d
 QUICK_ATLAS_INPUTS = params/atlas-quick.par $(ATLAS_FAMILY_FILES.quick) \
     $(addprefix $(BIN)/,atlas-plan atlas-point atlas-collect atlas-facts galerkin-integrate datum) \
-    data/certified.sh report/make-atlas-report.sh report/atlas-findings.sh report/lookup.sh report/text/atlas-method.md figures/atlas.gp \
+    data/certified.sh report/make-atlas-report.sh report/atlas-findings.sh report/lookup.sh report/text/atlas-method.md figures/atlas.gp figures/wrap.awk \
     figures/style.gp $(HTML_PAGE) data/settings.dat
 # Its make decides what to remake, on inputs of its own; the pages are
 # then as new as what this make asks of them, or this make would ask again.

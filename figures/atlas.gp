@@ -18,14 +18,15 @@ near = num(datum(facts, "#near_percent")); far = num(datum(facts, "#far_percent"
 stats table using xvar nooutput
 xlo = STATS_min; xhi = STATS_max
 pad = (xhi > xlo ? xhi - xlo : 1) * 0.03
-set xrange [xlo - pad:xhi + pad]
+eval sprintf("set xrange [%.17g : %.17g]", xlo - pad, xhi + pad).narrow_xtics(xhi - xlo + 2 * pad)
 N = words(masses); M = words(models)
 xlabel = (xvar eq "se") ? "s_e" : "{/Symbol s}"
 ok(c) = column("computed") == 1 && column("measured") == 1
-set multiplot layout 3, 1 title "Atlas: ".family." (lines PM1, markers numerical)"
+set multiplot layout 3, 1 title wrapped("Atlas: ".family." (lines PM1, markers numerical)", 1)
 set lmargin 13
 set xlabel xlabel
-set key outside right top
+# each key right of its panel; in a phone's copy (figures/style.gp) below it
+if (terminal eq "narrow") { set key below } else { set key outside right top }
 set logscale y
 set ylabel "{/Symbol t}_b"
 set label 1 "(a)" at graph -0.12, graph 1.06

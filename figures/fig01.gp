@@ -1,7 +1,7 @@
 # Figure 1. System model: a cantilever beam (length l, EI, rho A) carrying a
 # mass m that slides along it, held by a virtual spring k about s_e; s is
 # the arclength position of the mass and v(x, t) the deflection.
-width = 14; height = 7.5
+width = 14; height = 7.5; narrow_height = 4.0
 load "figures/style.gp"
 unset border; unset tics
 set xrange [-0.25:1.2]; set yrange [-0.28:0.32]

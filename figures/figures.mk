@@ -1,6 +1,6 @@
-# The figures: every one drawn twice by the same gnuplot script, once per
-# terminal; the PDF's creation date is pinned so that reruns are
-# byte-identical.  What each figure plots is listed in report/figures.tsv,
+# The figures: every one drawn three times by the same gnuplot script, as a
+# PDF, a PNG and a phone's narrower PNG (figures/style.gp); the PDF's
+# creation date is pinned so that reruns are byte-identical.  What each figure plots is listed in report/figures.tsv,
 # read here for the dependencies (data/registry.awk) and by the report for
 # the provenance; CASE there stands for the case whose file lists the
 # figure (params/cases/), which make passes to the script.
@@ -13,12 +13,14 @@ figure_inputs = $(subst CASE,$(call case_of_figure,$1),$(subst $(comma), ,$(pats
 RESPONSE_INPUTS = figures/response.gp figures/envelope.awk tests/published.tsv bin/datum
 response_vars = case=$1 parfile=$(call case_par,$1) paper=$(if $(call case_fact,$1,published),1,0)
 figure_vars = $(if $(call case_of_figure,$1),$(call response_vars,$(call case_of_figure,$1)))
-figure_prerequisites = figures/$1.gp figures/style.gp report/figures.tsv $(call figure_inputs,$1) \
+figure_prerequisites = figures/$1.gp figures/style.gp figures/wrap.awk report/figures.tsv $(call figure_inputs,$1) \
     $(if $(call case_of_figure,$1),$(RESPONSE_INPUTS))
 figures/%.pdf: $$(call figure_prerequisites,$$*)
 	$(call step,PLOT,sh figures/plot.sh pdf $@ $< $(call figure_vars,$*))
 figures/%.png: $$(call figure_prerequisites,$$*)
 	$(call step,PLOT,sh figures/plot.sh png $@ $< $(call figure_vars,$*))
+figures/%-narrow.png: $$(call figure_prerequisites,$$*)
+	$(call step,PLOT,sh figures/plot.sh narrow $@ $< $(call figure_vars,$*))
 
 # A case's own mass and tip figures (make case; figures/case.gp).
 case_figure_inputs = figures/case.gp figures/style.gp $(RESPONSE_INPUTS) $(call case_data,$1)
@@ -29,7 +31,7 @@ figures/cases/%.png: $$(call case_figure_inputs,$$(call case_of_part,$$*))
 figures/cases/%.pdf: $$(call case_figure_inputs,$$(call case_of_part,$$*))
 	$(call step,PLOT,sh figures/plot.sh pdf $@ $< $(call response_vars,$(call case_of_part,$*)) part=$(call case_part,$*))
 
-$(FIGURES): %: figures/%.pdf figures/%.png
+$(FIGURES): %: figures/%.pdf figures/%.png figures/%-narrow.png
 # Every case of the registry is drawn: the paper's in their figures, any
 # other in its own.
 figures: $(FIGURES) table1 table2 table3 table4 $(foreach c,$(CASES),$(call case_figures,$c))

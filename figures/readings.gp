@@ -9,8 +9,11 @@
 # make passes
 #   cases     the cases with a published sigma
 #   readings  the readings (READINGS: MODEL or MODEL-N)
-width = 16; height = 4.5 + 4.5 * words(cases)
+# A phone's copy (figures/style.gp) draws the two panels of a row one
+# above the other, under a key of one entry a row.
+width = 16; height = 4.5 + 4.5 * words(cases); narrow_height = 6 + 9 * words(cases)
 load "figures/style.gp"
+narrow = terminal eq "narrow"
 # the natural detuning darker and wider-dashed than style.gp's, and drawn
 # after the published line: in Figures 16-17 the two coincide
 set style line 5 lc rgb "#202020" lw 1.5 dt (6, 6)
@@ -47,23 +50,33 @@ width_of(m) = (word(models, m) eq "nm1" ? 1 : 1 + 0.9 * (words(models) - m))
 # the reading the case's figures draw (its file's model and modes): a
 # large ring about its point
 ring = "with points pt 6 ps 3 lc rgb \"#000000\""
-left = 2.4; right = 0.3; top = 3.2; bottom = 1.3; gap = 1.4; middle = 2.3   # cm
-set multiplot title "Candidate readings: matched {/Symbol s} against the number of modes N"
+entries = 3 + words(models)
+left = 2.4; right = 0.3; bottom = 1.3; gap = 1.4; middle = 2.3   # cm
+title = wrapped("Candidate readings: matched {/Symbol s} against the number of modes N", 1)
+top = narrow ? 2.0 + title_line * (breaks(title) + entries) : 3.2
+set multiplot title title
 set logscale x 2; set xrange [0.8 : 11]; set xtics ("1" 1, "2" 2, "4" 4, "8" 8)
 rows = words(cases)
 # the key, the page's width above the panels: a plot of its entries alone
 set lmargin at screen left / width; set rmargin at screen 1 - right / width
 set tmargin at screen 1 - 1.2 / height; set bmargin at screen 1 - (top - 0.4) / height
 unset border; unset xtics; unset ytics
-set key center center horizontal maxrows 1 samplen 2 width 1
+set key center center horizontal maxrows (narrow ? entries : 1) samplen 2 width 1
 unset logscale x; set xrange [0 : 1]; set yrange [0 : 1]
 plot 2 with lines lc rgb "#e07b00" lw 3 title "published", 2 with lines ls 5 title "natural detuning", \
      for [m = 1 : words(models)] 2 with linespoints ls style(m) lw width_of(m) pt point(m) ps size(m) title word(models, m), \
      2 @ring title "the figures' run"
 unset key; set border; set ytics; set yrange [*:*]
 set logscale x 2; set xrange [0.8 : 11]; set xtics ("1" 1, "2" 2, "4" 4, "8" 8)
-row_height = (height - top - bottom - (rows - 1) * gap) / rows
-column_width = (width - left - right - middle) / 2
+# the panels' slots: a row of two, or on a phone two rows of one
+slots = narrow ? 2 * rows : rows
+row_height = (height - top - bottom - (slots - 1) * gap) / slots
+column_width = narrow ? width - left - right : (width - left - right - middle) / 2
+# "eval panel(k, side)": the margins of row k's left (0) or right (1) panel
+slot_top(n) = 1 - (top + (n - 1) * (row_height + gap)) / height
+panel(k, side) = (n = narrow ? 2 * k - 1 + side : k, x0 = narrow ? left : left + side * (column_width + middle), \
+    sprintf("set lmargin at screen %.5f; set rmargin at screen %.5f; set tmargin at screen %.5f; set bmargin at screen %.5f", \
+    x0 / width, (x0 + column_width) / width, slot_top(n), slot_top(n) - row_height / height))
 do for [k = 1 : rows] {
     c = word(cases, k)
     # the readings' points, one block per model: N, sigma, its interval,
@@ -84,21 +97,19 @@ do for [k = 1 : rows] {
     unset print
     natural = num(datum("data/report-facts.dat", "#".c."_natural"))
     own = native(c); own_sigma = num(datum(match(c, own), "#sigma")); own_n = modes(own)
-    y1 = 1 - (top + (k - 1) * (row_height + gap)) / height; y0 = y1 - row_height / height
-    if (k == rows) { set xlabel "N (modes)" } else { unset xlabel }
+    if (k == rows || narrow) { set xlabel "N (modes)" } else { unset xlabel }
     # left: sigma
-    set lmargin at screen left / width; set rmargin at screen (left + column_width) / width
-    set tmargin at screen y1; set bmargin at screen y0
+    eval panel(k, 0)
     unset logscale y; set ylabel "{/Symbol s}"; set format y "%g"
     set label 1 sprintf("(%s) %s", substr("abcdefgh", 2 * k - 1, 2 * k - 1), figures_named(datum("data/".c."-case.dat", "@figures"))) at graph 0, 1 left offset 0, character 0.6 front
     plot p with lines lc rgb "#e07b00" lw 3, natural with lines ls 5, \
          for [m = 1 : words(models)] $points index (m - 1) using 1:2:3:4 with yerrorlines ls style(m) lw width_of(m) pt point(m) ps size(m), \
          '+' using (own_n):(own_sigma) every ::0::0 @ring
     # right: the distance from the published sigma, in printed tolerances
-    set lmargin at screen (left + column_width + middle) / width; set rmargin at screen 1 - right / width
+    eval panel(k, 1)
     set logscale y; set ylabel "|{/Symbol s} - published| / tol."; set format y "10^{%T}"
     set yrange [0.1 : *]
-    set label 1 sprintf("(%s) in printed tolerances: below 1 fits", substr("abcdefgh", 2 * k, 2 * k))
+    set label 1 sprintf("(%s) %sbelow 1 fits", substr("abcdefgh", 2 * k, 2 * k), narrow ? "" : "in printed tolerances: ")
     set object 1 rect from graph 0, graph 0 to graph 1, first 1 fc rgb "#fbd9b0" fs solid noborder behind
     plot 1 with lines lc rgb "#e07b00" lw 2 notitle, \
          max(abs(natural - p) / tol, 1e-2) with lines ls 5 notitle, \

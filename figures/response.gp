@@ -66,37 +66,57 @@ pband = (part eq "mass" ? "s1" : "tip")   # the perturbation files' column
 nband = (part eq "mass" ? "s" : "tip")    # the numerical file's, less s_e
 offset = (part eq "mass" ? se : 0)
 
-# Layout: panels one above the other on fixed margins, so that their time
-# axes line up, each with its letter (and key) in the gap above it and its
-# tick labels in the gap below; the power spectrum is taller, for its
-# decades.  Lengths in cm.
-rows = 2 + phases + (nb > 0 ? nb : 1) + fine_panels + (nlines > 0)
-top = 1.6; bottom = 1.3 + 0.6 * (nlines > 0); gap = 1.2  # the lines panel names its curves below its axis
-weights = rows + 1.4 * spectrum
-unit = (height - top - bottom - gap * (rows + spectrum - 1)) / weights
-set lmargin at screen 2.3 / width; set rmargin at screen 1 - 2.9 / width
-cursor = top
-# "eval place(h)": the next panel, h cm tall; then "cursor = cursor + h + gap"
-place(h) = sprintf("set tmargin at screen %.5f; set bmargin at screen %.5f", 1 - cursor / height, 1 - (cursor + h) / height)
-# the key of a panel in the gap above its frame, its right end at the
-# frame's
-above = "set key at graph 1, screen 1 - (cursor - 0.08) / height right bottom vertical maxrows 1 samplen 2 width -1"
-# the time axis's name, right of its last tick label, where no panel has
-# anything (the colour bars stand above the axis)
-time_label = "set label 3 \"t\" at graph 1, graph 0 offset 3, -1 left front"
 # stats keeps only the points inside the current ranges: it runs with
 # both autoscaled, before each panel sets its own.
 # All time panels span the time bins of the numerical run.
 stats num using "t" name "T" nooutput
 dt = (T_max - T_min) / (T_records - 1)
-time_range = sprintf("set xrange [%.17g : %.17g]", T_min - dt / 2, T_max + dt / 2)
+time_range = sprintf("set xrange [%.17g : %.17g]", T_min - dt / 2, T_max + dt / 2).narrow_xtics(T_max - T_min)
 # (a) compares beat periods: where the run holds many beats it shows only
 # the first few, so that the beats stay apart (a plotting choice)
 shown = 6
 tau = result(match, "tau_measured")
 zoom = (T_max - T_min) > 2 * shown * tau
-a_range = zoom ? sprintf("set xrange [%.17g : %.17g]", T_min - dt / 2, T_min + shown * tau) : time_range
-set multiplot title heading."\n{/*0.85 (a) perturbation solution at ".(paper ? "two {/Symbol s}" : "the matched {/Symbol s}")." (lines) over the numerical band".(zoom ? sprintf(", its first %d beats", shown) : "")."; ".(phases ? "(b) its phases at the matched {/Symbol s}; " : "")."{/Symbol w}_1 = ".sprintf("%.6f", w1)."}"
+a_range = zoom ? sprintf("set xrange [%.17g : %.17g]", T_min - dt / 2, T_min + shown * tau).narrow_xtics(shown * tau) : time_range
+
+# Layout: panels one above the other on fixed margins, so that their time
+# axes line up, each with its letter (and key) in the gap above it and its
+# tick labels in the gap below; the power spectrum is taller, for its
+# decades.  Lengths in cm.
+# A phone's copy (figures/style.gp) wraps the titles, stacks each key's
+# entries, with room above the panel for them, gives the colour bars no
+# name (the panel's label gives it) and has fewer time ticks.
+narrow = terminal eq "narrow"
+rows = 2 + phases + (nb > 0 ? nb : 1) + fine_panels + (nlines > 0)
+# the lines panel names its curves below its axis
+lines_label = "solid: our finer window; dashed: the case's".(zoom ? sprintf("; the first %d beats", shown) : "")
+lines_label = wrapped(lines_label, 1)
+title = wrapped(heading, 1)."\n".wrapped("(a) perturbation solution at ".(paper ? "two {/Symbol s}" : "the matched {/Symbol s}")." (lines) over the numerical band".(zoom ? sprintf(", its first %d beats", shown) : "")."; ".(phases ? "(b) its phases at the matched {/Symbol s}; " : "")."{/Symbol w}_1 = ".sprintf("%.6f", w1), 0.85)
+# the power spectrum's axis names its method, in the gap below it, where
+# the marks of the beam's frequencies cross no text
+spectrum_label = spectrum ? wrapped(sprintf("{/Symbol w} / {/Symbol w}_1 (Welch, %d-point segments, {/Symbol D}t = %g)", \
+    header(psd, "segment"), result(psd, "dt")), 1) : ""
+# the rows of the keys of (a), (b) and the lines panel, and the room that
+# a phone's take above each panel: its rows, above the letter's row
+a_keys = paper ? 3 : 2; phase_keys = 4; line_keys = 1
+key_room(rows) = narrow ? title_line * rows : 0
+top = 1.6 + title_line * (breaks(title) - 1) + key_room(a_keys)
+bottom = 1.3 + (nlines > 0 ? 0.6 + title_line * breaks(lines_label) : title_line * breaks(spectrum_label))
+gap = narrow ? 1.7 : 1.2
+weights = rows + 1.4 * spectrum
+unit = (height - top - bottom - gap * (rows + spectrum - 1) - phases * key_room(phase_keys) - (nlines > 0) * key_room(line_keys)) / weights
+set lmargin at screen 2.3 / width; set rmargin at screen 1 - (narrow ? 1.9 : 2.9) / width
+cursor = top
+# "eval place(h)": the next panel, h cm tall; then "cursor = cursor + h + gap"
+place(h) = sprintf("set tmargin at screen %.5f; set bmargin at screen %.5f", 1 - cursor / height, 1 - (cursor + h) / height)
+# "eval above(rows)": the key of a panel in the gap above its frame, its
+# right end at the frame's, in one row (a phone's: in ROWS)
+above(rows) = sprintf("set key at graph 1, screen 1 - (cursor - 0.08 - key_room(1)) / height right bottom vertical maxrows %d samplen 2 width -1", \
+    narrow ? rows : 1)
+# the time axis's name, right of its last tick label, where no panel has
+# anything (the colour bars stand above the axis)
+time_label = "set label 3 \"t\" at graph 1, graph 0 offset 3, -1 left front"
+set multiplot title title
 label = 0
 
 # (a) The perturbation solution at our matched sigma and at the published
@@ -116,7 +136,7 @@ if (phases) {
     stats pert using "phi2_min" name "P2" nooutput
 }
 eval a_range; set yrange [-amp : amp]
-eval place(unit); eval letter(label = label + 1); eval above; eval time_label
+eval place(unit); eval letter(label = label + 1); eval above(a_keys); eval time_label
 set ylabel (part eq "mass" ? "s_1, s - s_e" : "v(1,t)")
 if (paper) {
 plot band(num, nband, offset) using 1:2:3 with filledcurves fc rgb "#c4c4c4" fs solid noborder title "numerical", \
@@ -134,13 +154,14 @@ cursor = cursor + unit + gap
 
 if (phases) {
     eval time_range
+    cursor = cursor + key_room(phase_keys)
     eval place(unit); eval letter(label = label + 1)
     # scaled to the exact phases; eq. (41) is singular where xi = 2/3
     # and its spikes are clipped
     plo = P1_min < P2_min ? P1_min : P2_min
     phi = P1_max > P2_max ? P1_max : P2_max
     set yrange [plo - 0.2 * (phi - plo) - 0.1 : phi + 0.4 * (phi - plo) + 0.1]
-    set ylabel "phase (rad)"; eval above
+    set ylabel "phase (rad)"; eval above(phase_keys)
     # a phase is slow beside a bin except at the spikes of (41): its band
     # is a line, drawn as its two edges
     plot pert using "t":"phi1_min" with lines ls 2 title "{/Symbol j}_1 exact", \
@@ -170,14 +191,16 @@ cursor = cursor + unit + gap
 set palette positive defined (0 "#e2e2e2", 1 "#000000")
 set colorbox vertical user origin graph 1.02, 0 size character 1.5, graph 1
 set logscale cb; set format cb "10^{%T}"
-set cblabel "PSD (4 decades)" offset 1.5, 0
+if (!narrow) set cblabel "PSD (4 decades)" offset 1.5, 0
 in_band(lo, hi) = (column("omega") / w1 >= lo && column("omega") / w1 <= hi)
 half_bin = result(spec, "resolution_omega") / w1 / 2
 set ylabel "{/Symbol w} / {/Symbol w}_1"; set ytics 0.5
 # the panels: each band of the case's window, then our finer window's
 panels = (nb > 0 ? nb : 1) + fine_panels
 # each window's name above its panel's right end
-window(file) = sprintf("window %d × %d points", header(file, "segments"), header(file, "segment"))
+window(file) = sprintf("%s %d × %d", file eq spec_fine && narrow ? "ours" : "window", header(file, "segments"), header(file, "segment")). \
+    (narrow ? "; PSD, 4 decades" : " points".(file eq spec_fine ? ", ours" : ""))
+window_at = narrow ? "graph 0, graph 1 left offset 2.6, character 0.6" : "graph 1, graph 1 right offset 0, character 0.6"
 do for [b = 1 : panels] {
     file = b > (nb > 0 ? nb : 1) ? spec_fine : spec
     range = file eq spec_fine ? word(fine_bands, b - (nb > 0 ? nb : 1)) : (nb > 0 ? word(bands, b) : "0:4")
@@ -190,7 +213,7 @@ do for [b = 1 : panels] {
     eval time_range
     set yrange [big(0, BIN_min - half_bin) : BIN_max + half_bin]
     eval place(unit); eval letter(label = label + 1)
-    set label 4 window(file).(file eq spec_fine ? ", ours" : "") at graph 1, graph 1 right offset 0, character 0.6 front
+    eval "set label 4 window(file) at ".window_at." front"
     plot file using "t":(column("omega") / w1):"psd" with image
     cursor = cursor + unit + gap
 }
@@ -200,11 +223,10 @@ unset logscale cb; unset colorbox
 unset label 3
 if (spectrum) {
     eval place(1.4 * unit); eval letter(label = label + 1)
-    set label 2 sprintf("Welch, %d-point segments, {/Symbol D}t = %g", header(psd, "segment"), result(psd, "dt")) at graph 0.98, 0.9 right front
-    set xlabel "{/Symbol w} / {/Symbol w}_1"; set ylabel "PSD"
+    set xlabel spectrum_label; set ylabel "PSD"
     # a tick every four decades
     set logscale y; set format y "10^{%T}"; set ytics 1e4; set mytics 4
-    set xrange [0 : spectrum_top]
+    set xrange [0 : spectrum_top]; set xtics autofreq
     if (mode_marks) {
         freqs = "data/".case."-frequencies.dat"
         stats freqs using "fem" nooutput
@@ -218,8 +240,8 @@ if (spectrum) {
         }
     }
     plot psd using (column("omega") / w1):"psd" with lines ls 1
-    cursor = cursor + 1.4 * unit + gap + (nlines > 0 ? 0.5 : 0) # room for its axis's name
-    unset arrow; unset label 2; do for [n = 12 : 30] { unset label n }
+    cursor = cursor + 1.4 * unit + gap + (nlines > 0 ? 0.5 + title_line * breaks(spectrum_label) : 0) # room for its axis's name
+    unset arrow; do for [n = 12 : 30] { unset label n }
     unset logscale y; set ytics autofreq; set mytics default; unset xlabel
 }
 # The power of each line the claims follow, against t: in each window
@@ -229,10 +251,11 @@ if (spectrum) {
 # would otherwise be hairlines.
 if (nlines > 0) {
     eval a_range; set autoscale y
-    eval place(unit); eval letter(label = label + 1); eval time_label; eval above; set key width 1
+    cursor = cursor + key_room(line_keys)
+    eval place(unit); eval letter(label = label + 1); eval time_label; eval above(line_keys); set key width 1
     set logscale y; set format y "10^{%T}"; set ytics autofreq
     set ylabel "PSD at the line"
-    set xlabel "solid: our finer window; dashed: the case's".(zoom ? sprintf("; the first %d beats", shown) : "")
+    set xlabel lines_label
     nearest(file, j) = (res = result(file, "resolution_omega"), floor(j * w1 / res + 0.5) * res)
     bin_of(file, j) = sprintf("abs(column(\"omega\") - %.17g) < %.17g", nearest(file, j), 1e-9 * nearest(file, j))
     lines_plot = ""

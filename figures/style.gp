@@ -4,6 +4,12 @@
 if (!exists("width")) width = 16
 if (!exists("height")) height = 10
 font = "DejaVu Sans,11"
+# A phone's copy ('narrow'): the same figure 7.5 cm wide, with the same
+# text size, which a phone shows at its own width with the text still of
+# readable height (tests/test-browser.sh checks it).
+# Its panels, narrower, are drawn taller, for their tick labels, unless the
+# script gives its own narrow_height (a drawing, to keep its proportions).
+if (terminal eq "narrow") { width = 7.5; height = exists("narrow_height") ? narrow_height : height * 1.3 }
 if (terminal eq "pdf") {
     set terminal pdfcairo enhanced color font font size width cm, height cm \
         linewidth 1
@@ -53,9 +59,27 @@ ramp(n, N) = hsv2rgb(0.75 * (n - 1) / (N > 1 ? N - 1 : 1), 0.85, 0.75)
 # panels for the x tick labels and the next panel's letter.
 stack_left = 2.5; stack_right = 0.6   # cm
 stack_top = 1.0; stack_bottom = 1.3; stack_gap = 1.3
-stack(n, heading) = sprintf("set multiplot layout %d, 1 margins %.4f, %.4f, %.4f, %.4f spacing 0, %.4f title \"%s\"", \
+stack(n, heading) = (stack_title = wrapped(heading, 1), \
+    sprintf("set multiplot layout %d, 1 margins %.4f, %.4f, %.4f, %.4f spacing 0, %.4f title stack_title", \
     n, stack_left / width, 1 - stack_right / width, stack_bottom / height, \
-    1 - stack_top / height, stack_gap / height, heading)
+    1 - (stack_top + title_line * breaks(stack_title)) / height, stack_gap / height))
+# A title, in a phone's copy broken into lines of at most title_chars
+# characters (figures/wrap.awk); at a SCALE other than 1 each line in a
+# font group of that scale.  A stack's panels start lower by a line for
+# each break.
+title_line = 0.3  # cm, a line of text
+title_chars = 50  # of the title font, in the phone copy's width
+font_group(scale) = scale == 1 ? "" : sprintf("{/*%g ", scale)
+wrapped(s, scale) = terminal ne "narrow" ? font_group(scale).s.(scale == 1 ? "" : "}") : \
+    system(sprintf("printf '%%s\\n' '%s' | awk -v width=%d -v open='%s' -v shut='%s' -f figures/wrap.awk", \
+    quoted(s), int(title_chars / scale), font_group(scale), scale == 1 ? "" : "}"))
+quoted(s) = strstrt(s, "'") == 0 ? s : substr(s, 1, strstrt(s, "'") - 1)."'\\''".quoted(substr(s, strstrt(s, "'") + 1, strlen(s)))
+breaks(s) = strstrt(s, "\n") == 0 ? 0 : 1 + breaks(substr(s, strstrt(s, "\n") + 1, strlen(s)))
+# A phone's copy's x ticks on an axis spanning SPAN: a step of 1, 2 or 5
+# times a power of ten that leaves at most four intervals, as a command
+# appended to the axis's range; none where the axis keeps gnuplot's own.
+tic_step(span, p) = span / p <= 4 ? p : span / (2 * p) <= 4 ? 2 * p : span / (5 * p) <= 4 ? 5 * p : tic_step(span, 10 * p)
+narrow_xtics(span) = terminal ne "narrow" ? "" : sprintf("; set xtics %g", tic_step(span, 10 ** floor(log10(span / 4))))
 # "eval letter(k)": the k-th panel's letter above its frame's top-left
 # corner, where it hides no data.
 letter(k) = sprintf("set label 1 \"(%s)\" at graph 0, 1 left offset 0, character 0.6 front", substr("abcdefghijkl", k, k))

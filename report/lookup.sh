@@ -4,6 +4,13 @@ DATUM=${BIN:-bin}/datum
 # say TEXT...: a line of text as it is; dash's echo would read backslash
 # escapes in it ($\tau_b$ became a TAB).
 say() { printf '%s\n' "$*"; }
+# picture PATH ALT: the figure PATH.png at the column's width, linked to
+# itself; on a narrow screen its phone copy PATH-narrow.png
+# (figures/style.gp), whose text stays readable at that width.
+picture() {
+    say "<div class=\"figure\"><a href=\"$1.png\"><picture><source media=\"(max-width: 40rem)\"" \
+        "srcset=\"$1-narrow.png\"><img src=\"$1.png\" alt=\"$2\"></picture></a></div>"
+}
 # value FILE KEY [ROW]: a quantity of a data file (KEY "#name" for its
 # "# result name = value" line, or a column with ROW).
 value() { "$DATUM" "$@"; }

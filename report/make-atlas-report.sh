@@ -65,8 +65,8 @@ for file in $files; do
 Family `{{{facts}:@family_file}}`: energy starting in the {{{facts}:@start}} (p10 = {{{facts}:#p10 | %g}}, p20 = {{{facts}:#p20 | %g}}), swept over {{{facts}:@sweep}}.
 EOF2
     echo
-    say "![$f]($page_figs/$f.png)"
+    picture "$page_figs/$f" "$f"
     echo
-    say "[PDF]($page_figs/$f.pdf). What the family shows is summed up under *What this atlas shows*. Every point, with its beat periods, their relative difference, its amplitudes and certificate, is a row of [\`$dir/$f.dat\`](../$dir/$f.dat), its columns named in its header."
+    say "[PDF]($page_figs/$f.pdf), [PNG for a phone]($page_figs/$f-narrow.png). What the family shows is summed up under *What this atlas shows*. Every point, with its beat periods, their relative difference, its amplitudes and certificate, is a row of [\`$dir/$f.dat\`](../$dir/$f.dat), its columns named in its header."
     echo
 done

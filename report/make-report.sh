@@ -100,12 +100,9 @@ for r in $(rows report/figures.tsv); do
     echo
     say "**$(headline "$fig").**"
     echo
-    # on a phone the figure keeps a readable size and scrolls sideways
-    echo "::: figure-scroll"
-    say "[![Figure $n](../figures/$fig.png)](../figures/$fig.png)"
-    echo ":::"
+    picture "../figures/$fig" "Figure $n"
     echo
-    say "Larger: [PNG](../figures/$fig.png), [PDF](../figures/$fig.pdf)."
+    say "Larger: [PNG](../figures/$fig.png), [PDF](../figures/$fig.pdf); for a phone: [PNG](../figures/$fig-narrow.png)."
     echo
     say "**The paper's caption** (our notes in square brackets): *$caption*"
     echo
@@ -167,9 +164,7 @@ echo "### Candidate readings of the matched sigma"
 echo
 fill report/text/readings.md
 echo
-echo "::: figure-scroll"
-echo "[![Candidate readings](../figures/readings.png)](../figures/readings.png)"
-echo ":::"
+picture ../figures/readings "Candidate readings"
 echo
 echo "The table's matched sigma drawn against the number of modes, each with its interval, one curve a model, each drawn wider than the next so that readings that agree all show, a ring about the reading the case's figures draw, with the published value and the run's natural detuning (left); and each one's distance from the published value in units of its printed tolerance, on a log scale (right), where the tolerance's band, far thinner than a line on the left, is everything below 1: a reading there fits (\`figures/readings.gp\`; [PDF](../figures/readings.pdf))."
 echo

@@ -40,12 +40,13 @@ data/report-facts.dat: report/claims.tsv tests/published.tsv $(BIN)/report-facts
 # with a published sigma, its readings' matched sigma against the number
 # of modes.
 PUBLISHED_CASES = $(foreach c,$(CASES),$(if $(call case_fact,$c,published),$c))
-READINGS_FIGURE_INPUTS = figures/readings.gp figures/style.gp tests/published.tsv bin/datum data/report-facts.dat \
+READINGS_FIGURE_INPUTS = figures/readings.gp figures/style.gp figures/wrap.awk tests/published.tsv bin/datum data/report-facts.dat \
     $(filter $(foreach c,$(PUBLISHED_CASES),data/$c-%),$(READING_DATA)) \
     $(foreach c,$(PUBLISHED_CASES),data/$c-match.dat data/$c-numerical.dat data/$c-case.dat)
-figures/readings.png figures/readings.pdf: figures/readings.%: $(READINGS_FIGURE_INPUTS) $(call setting,READINGS)
-	$(call step,PLOT,sh figures/plot.sh $* $@ $< cases='$(PUBLISHED_CASES)' readings='$(READINGS)')
-readings: figures/readings.png figures/readings.pdf
+figures/readings.png figures/readings.pdf figures/readings-narrow.png: figures/readings%: $(READINGS_FIGURE_INPUTS) $(call setting,READINGS)
+	$(call step,PLOT,sh figures/plot.sh $(if $(filter -narrow.png,$*),narrow,$(patsubst .%,%,$*)) $@ $< \
+	    cases='$(PUBLISHED_CASES)' readings='$(READINGS)')
+readings: figures/readings.png figures/readings.pdf figures/readings-narrow.png
 
 # The continuum study where make continuum has built it (all of its
 # tables and figures), else none: the report then says it is not built.
@@ -80,8 +81,8 @@ report/report.md: report/make-report.sh report/lookup.sh report/figures.tsv repo
                   $(wildcard report/text/*.md) $(foreach f,$(FIGURES),report/judgements/$f.md) \
                   report/table1.md report/table2.md report/table3.md report/table4.md data/settings.dat \
                   data/report-facts.dat data/atlas-summary.dat \
-                  $(foreach f,$(FIGURES),figures/$f.png figures/$f.pdf) $(READING_DATA) \
-                  figures/readings.png figures/readings.pdf \
+                  $(foreach f,$(FIGURES),figures/$f.png figures/$f.pdf figures/$f-narrow.png) $(READING_DATA) \
+                  figures/readings.png figures/readings.pdf figures/readings-narrow.png \
                   $(foreach c,$(CASES),$(call case_data,$c)) $(REPORT_ATLAS).md $(REPORT_ATLAS).html \
                   report/continuum-section.sh report/continuum-verdict.sh $(REPORT_CONTINUUM) \
                   $(call setting,READINGS) $(call setting,CONTINUUM_MODELS)

@@ -61,7 +61,7 @@ sleep 1
 touch params/pm1-se-beam.par
 make -j2 figures report >"$dir/log" 2>&1
 rebuilt=$(find data figures report -type f -newer "$dir/marker" | sort | tr '\n' ' ')
-expected="data/pm1-se-beam.dat figures/fig08.pdf figures/fig08.png figures/fig12.pdf figures/fig12.png report/report.html report/report.md "
+expected="data/pm1-se-beam.dat figures/fig08-narrow.png figures/fig08.pdf figures/fig08.png figures/fig12-narrow.png figures/fig12.pdf figures/fig12.png report/report.html report/report.md "
 if [ "$rebuilt" = "$expected" ]; then
     echo "pipeline: touching params/pm1-se-beam.par rebuilt exactly its dependents: $rebuilt"
 else

@@ -17,12 +17,12 @@ mkdir -p "$out"
 controls=$(grep -lP '[\x00-\x09\x0b-\x1f\x7f]' report/*.md report/cases/*.md 2>/dev/null)
 [ -z "$controls" ] && echo "PASS report pages: no control characters in their Markdown" ||
     echo "FAIL report pages: control characters in $controls"
-# The text height of the figures' PNGs, in pixels (figures/style.gp).
+# The text height of the figures' PNGs, wide and narrow, in pixels (figures/style.gp).
 text_px=$(sed -n 's/.*pngcairo.*font "DejaVu Sans,\([0-9.]*\)".*/\1/p' figures/style.gp)
-frame() { # width height: a probe page framing the report
+frame() { # width height [page]: a probe page framing the report
     cat <<EOT
 <!DOCTYPE html><html><body style="margin:0">
-<iframe id="page" src="file://$page" style="width:$1px;height:$2px;border:0"></iframe>
+<iframe id="page" src="file://${3:-$page}" style="width:$1px;height:$2px;border:0"></iframe>
 <script>var TEXT_PX = $text_px;
 document.getElementById("page").addEventListener("load", function () {
   var d = this.contentDocument, p = document.createElement("pre");
@@ -47,10 +47,15 @@ document.getElementById("page").addEventListener("load", function () {
       }
     }
     // The figures' text at its displayed size: the PNG's text height
-    // (TEXT_PX, figures/style.gp's) scaled as the page scales the figure.
-    var figs = d.querySelectorAll(".figure-scroll img"), small = 1e9;
-    for (var f = 0; f < figs.length; f++)
-      if (figs[f].naturalWidth) small = Math.min(small, TEXT_PX * figs[f].getBoundingClientRect().width / figs[f].naturalWidth);
+    // (TEXT_PX, figures/style.gp's) scaled as the page scales the figure
+    // (the copy the page chose for this width); and the figures that a
+    // reader would have to scroll sideways to see whole.
+    var figs = d.querySelectorAll(".figure img"), small = 1e9, wide = 0;
+    for (var f = 0; f < figs.length; f++) {
+      var box = figs[f].getBoundingClientRect();
+      if (figs[f].naturalWidth) small = Math.min(small, TEXT_PX * box.width / figs[f].naturalWidth);
+      if (box.left < 0 || box.right > this.contentWindow.innerWidth) wide++;
+    }
     // The right edge of a table's column n, the furthest of its cells.
     function right(id, n) {
       var cells = d.querySelectorAll("#" + id + " tr > :nth-child(" + n + ")"), r = 0;
@@ -70,7 +75,7 @@ document.getElementById("page").addEventListener("load", function () {
       var b = maths[mm].getBoundingClientRect();
       if (b.width === 0 || b.height === 0) unrendered++;
     }
-    p.textContent = "probe figtext=" + small.toFixed(1) + " status=" + right("verdict-table", 2) +
+    p.textContent = "probe figtext=" + small.toFixed(1) + " figures=" + figs.length + " wide=" + wide + " status=" + right("verdict-table", 2) +
       " readings=" + right("readings-table", 4) + " repeated=" + repeated + " again=" + again +
       " math=" + maths.length + " unrendered=" + unrendered + " images=" + im.length + " broken=" + broken +
       " width=" + d.documentElement.scrollWidth + " viewport=" + this.contentWindow.innerWidth +
@@ -93,14 +98,14 @@ browse() { # window-width window-height args...: headless, a fresh profile
 for w in 1280 390; do
     frame $w 900 > "$out/probe-$w.html"
     line=$(browse 1400 1000 --dump-dom "file://$PWD/$out/probe-$w.html" |
-           grep -o 'probe figtext=[0-9.]* status=[0-9]* readings=[0-9]* repeated=[0-9]* again=[^ ]* math=[0-9]* unrendered=[0-9]* images=[0-9]* broken=[0-9]* width=[0-9]* viewport=[0-9]* numbers=[0-9]* split=[0-9]* example=[^ <]*')
+           grep -o 'probe figtext=[0-9.]* figures=[0-9]* wide=[0-9]* status=[0-9]* readings=[0-9]* repeated=[0-9]* again=[^ ]* math=[0-9]* unrendered=[0-9]* images=[0-9]* broken=[0-9]* width=[0-9]* viewport=[0-9]* numbers=[0-9]* split=[0-9]* example=[^ <]*')
     if [ -z "$line" ]; then
         echo "FAIL browser at $w px: the page did not load or the probe did not run"
         continue
     fi
-    set -- $(echo "$line" | sed 's/[a-z]*=//g') # probe figtext status readings repeated again math unrendered, then:
-    figtext=$2 status=$3 readings=$4 repeated=$5 again=$6 math=$7 unrendered=$8
-    shift 8
+    set -- $(echo "$line" | sed 's/[a-z]*=//g') # probe figtext figures wide status readings repeated again math unrendered, then:
+    figtext=$2 figures=$3 wide=$4 status=$5 readings=$6 repeated=$7 again=$8 math=$9 unrendered=${10}
+    shift 10
     set -- probe "$@" # images broken width viewport numbers split example
     [ "$5" -eq "$w" ] && [ "$2" -ge 17 ] && [ "$3" -eq 0 ] &&
         echo "PASS browser at $w px: all $2 images load" ||
@@ -115,6 +120,8 @@ for w in 1280 390; do
     awk -v t="$figtext" 'BEGIN { exit !(t >= 9) }' &&
         echo "PASS browser at $w px: the figures' text is $figtext px or taller" ||
         echo "FAIL browser at $w px: the figures' text is $figtext px, under 9"
+    [ "$figures" -ge 18 ] && [ "$wide" -eq 0 ] && echo "PASS browser at $w px: all $figures figures lie whole in the view" ||
+        echo "FAIL browser at $w px: $wide of $figures figures reach past the view"
     [ "$status" -gt 0 ] && [ "$status" -le "$w" ] && [ "$readings" -gt 0 ] && [ "$readings" -le "$w" ] &&
         echo "PASS browser at $w px: the verdict table's status (to $status px) and the readings' fits (to $readings px) are in view" ||
         echo "FAIL browser at $w px: the verdict table's status ends at $status px, the readings' fits at $readings px, in a $w px view"
@@ -128,11 +135,22 @@ for w in 1280 390; do
         echo "FAIL browser at $w px: no screenshot"
 done
 
+# The atlas page's figures by the same rules, at a phone's width.
+atlas=$(ls report/atlas.html report/atlas-quick.html 2>/dev/null | head -n 1)
+if [ -n "$atlas" ]; then
+    frame 390 900 "$PWD/$atlas" > "$out/probe-atlas-390.html"
+    set -- $(browse 1400 1000 --dump-dom "file://$PWD/$out/probe-atlas-390.html" |
+             grep -o 'probe figtext=[0-9.]* figures=[0-9]* wide=[0-9]*' | sed 's/[a-z]*=//g')
+    [ $# -eq 4 ] && [ "$3" -ge 1 ] && [ "$4" -eq 0 ] && awk -v t="$2" 'BEGIN { exit !(t >= 9) }' &&
+        echo "PASS browser at 390 px: $atlas's $3 figures lie whole in the view, their text $2 px or taller" ||
+        echo "FAIL browser at 390 px: $atlas's figures: text ${2:-?} px, ${4:-?} of ${3:-?} reach past the view"
+fi
+
 # Every link and image of the pages names a file that exists, and every
 # #anchor an id of its page.
 for html in report/report.html report/atlas.html report/atlas-quick.html; do
     [ -f "$html" ] || continue
-    bad=$(grep -o '\(href\|src\)="[^"]*"' "$html" | sed 's/^[a-z]*="//; s/"$//' | sort -u | while read -r link; do
+    bad=$(grep -o '\(href\|src\|srcset\)="[^"]*"' "$html" | sed 's/^[a-z]*="//; s/"$//' | sort -u | while read -r link; do
         case $link in
         http://*|https://*|mailto:*) ;;
         \#*) grep -q "id=\"${link#\#}\"" "$html" || echo "$link" ;;
