@@ -62,6 +62,17 @@ document.getElementById("page").addEventListener("load", function () {
       for (var k = 0; k < cells.length; k++) r = Math.max(r, cells[k].getBoundingClientRect().right);
       return Math.round(r);
     }
+    // The tables whose outcome column (the second) is still in view once
+    // the table is scrolled sideways to its end.
+    function kept(id) {
+      var t = d.querySelector("#" + id + " table"), c = d.querySelector("#" + id + " tr > :nth-child(2)");
+      if (!t || !c) return 0;
+      t.scrollLeft = t.scrollWidth;
+      var tb = t.getBoundingClientRect(), cb = c.getBoundingClientRect(), seen = cb.left >= tb.left - 1 && cb.right <= tb.right + 1;
+      t.scrollLeft = 0;
+      return seen ? 1 : 0;
+    }
+    var kept_columns = kept("verdict-table") + kept("readings-table");
     // A paragraph of some length that the page says twice.
     var ps = d.querySelectorAll("p"), seen = {}, repeated = 0, again = "-";
     for (var q = 0; q < ps.length; q++) {
@@ -75,7 +86,7 @@ document.getElementById("page").addEventListener("load", function () {
       var b = maths[mm].getBoundingClientRect();
       if (b.width === 0 || b.height === 0) unrendered++;
     }
-    p.textContent = "probe figtext=" + small.toFixed(1) + " figures=" + figs.length + " wide=" + wide + " status=" + right("verdict-table", 2) +
+    p.textContent = "probe figtext=" + small.toFixed(1) + " figures=" + figs.length + " wide=" + wide + " kept=" + kept_columns + " status=" + right("verdict-table", 2) +
       " readings=" + right("readings-table", 4) + " repeated=" + repeated + " again=" + again +
       " math=" + maths.length + " unrendered=" + unrendered + " images=" + im.length + " broken=" + broken +
       " width=" + d.documentElement.scrollWidth + " viewport=" + this.contentWindow.innerWidth +
@@ -98,14 +109,14 @@ browse() { # window-width window-height args...: headless, a fresh profile
 for w in 1280 390; do
     frame $w 900 > "$out/probe-$w.html"
     line=$(browse 1400 1000 --dump-dom "file://$PWD/$out/probe-$w.html" |
-           grep -o 'probe figtext=[0-9.]* figures=[0-9]* wide=[0-9]* status=[0-9]* readings=[0-9]* repeated=[0-9]* again=[^ ]* math=[0-9]* unrendered=[0-9]* images=[0-9]* broken=[0-9]* width=[0-9]* viewport=[0-9]* numbers=[0-9]* split=[0-9]* example=[^ <]*')
+           grep -o 'probe figtext=[0-9.]* figures=[0-9]* wide=[0-9]* kept=[0-9]* status=[0-9]* readings=[0-9]* repeated=[0-9]* again=[^ ]* math=[0-9]* unrendered=[0-9]* images=[0-9]* broken=[0-9]* width=[0-9]* viewport=[0-9]* numbers=[0-9]* split=[0-9]* example=[^ <]*')
     if [ -z "$line" ]; then
         echo "FAIL browser at $w px: the page did not load or the probe did not run"
         continue
     fi
-    set -- $(echo "$line" | sed 's/[a-z]*=//g') # probe figtext figures wide status readings repeated again math unrendered, then:
-    figtext=$2 figures=$3 wide=$4 status=$5 readings=$6 repeated=$7 again=$8 math=$9 unrendered=${10}
-    shift 10
+    set -- $(echo "$line" | sed 's/[a-z_]*=//g') # probe figtext figures wide kept status readings repeated again math unrendered, then:
+    figtext=$2 figures=$3 wide=$4 kept=$5 status=$6 readings=$7 repeated=$8 again=$9 math=${10} unrendered=${11}
+    shift 11
     set -- probe "$@" # images broken width viewport numbers split example
     [ "$5" -eq "$w" ] && [ "$2" -ge 17 ] && [ "$3" -eq 0 ] &&
         echo "PASS browser at $w px: all $2 images load" ||
@@ -125,6 +136,8 @@ for w in 1280 390; do
     [ "$status" -gt 0 ] && [ "$status" -le "$w" ] && [ "$readings" -gt 0 ] && [ "$readings" -le "$w" ] &&
         echo "PASS browser at $w px: the verdict table's status (to $status px) and the readings' fits (to $readings px) are in view" ||
         echo "FAIL browser at $w px: the verdict table's status ends at $status px, the readings' fits at $readings px, in a $w px view"
+    [ "$kept" -eq 2 ] && echo "PASS browser at $w px: the verdict table's status and the readings' reading stay in view when the tables scroll sideways" ||
+        echo "FAIL browser at $w px: $((2 - kept)) of the two tables lose their outcome column when scrolled sideways"
     [ "$repeated" -eq 0 ] && echo "PASS browser at $w px: no paragraph is said twice" ||
         echo "FAIL browser at $w px: $repeated paragraphs are said twice (e.g. $again)"
     [ "$math" -gt 0 ] && [ "$unrendered" -eq 0 ] && echo "PASS browser at $w px: all $math formulas are rendered (MathML)" ||
