@@ -100,7 +100,8 @@
  *                     apart: none.
  *   falls_outwards    the masses whose tau_b, after its greatest value,
  *                     has a least value before the sweep's end: none.
- *   peak_moves        |s_e of tau_b's peak, heaviest - lightest| above 0.
+ *   peak_moves        |s_e of tau_b's peak, heaviest - lightest|, in steps
+ *                     of the sweep: above one.
  *   weaker_high_mass, weaker_high_tip  CASE FIGURE: the power of the
  *                     strongest even (mass) or odd (tip) line within two
  *                     multiples of the beam's second frequency, over the
@@ -736,8 +737,8 @@ static struct outcome rule_lines(const char *p, const char *c, int parity)
                  unseen, two_digits(line[unseen] / flank[unseen], factor, sizeof factor), LINE_PROMINENCE);
         margin = 0;
     } else
-        snprintf(text, sizeof text, "the %s multiples of $\\omega_1$ up to %d $\\omega_1$ are each a line, their band's largest power at least %d times the power beside it, and stand above their neighbours by a factor of %.3g or more, against more than 1",
-                 kind, K, LINE_PROMINENCE, margin);
+        snprintf(text, sizeof text, "the %s multiples of $\\omega_1$ up to %d $\\omega_1$ are each a line, their band's largest power at least %d times the power beside it, and stand above their neighbours by a factor of %.3g or more, against more than %d, as a line above its sides",
+                 kind, K, LINE_PROMINENCE, margin, LINE_PROMINENCE);
     words(p, "text", text);
     number(p, "line11", line[11] / line[1]);
     /* between the lines, how the power falls away from the strongest (at
@@ -754,7 +755,7 @@ static struct outcome rule_lines(const char *p, const char *c, int parity)
                 gap[h] = fabs(w[i] - strongest - (h + 2) * w1 / 4), near[h] = s[i];
     free(w), free(s);
     number(p, "leak_exponent", log(near[0] / near[1]) / log(1.5));
-    return (struct outcome){margin, 1, 1, 1, 0};
+    return (struct outcome){margin, LINE_PROMINENCE, 1, 1, 0};
 }
 
 /* The lines of one parity peaking at the beam's higher frequencies: for
@@ -1396,12 +1397,17 @@ static struct outcome rule_falls_outwards(const char *p, const char *path, int m
             peak_first = se[top];
         peak_last = se[top];
     }
-    double end = se[n - 1];
+    /* each grid peak lies within half a step of its mass's own peak, so a
+     * move is seen only when it exceeds one step: counted in steps */
+    double end = se[n - 1], step = n > 1 ? fabs(se[1] - se[0]) : 0;
     free(se), free(t), free(s.start);
     if (moves) {
+        double move = fabs(peak_last - peak_first);
         number(p, "first", peak_first);
         number(p, "last", peak_last);
-        return (struct outcome){fabs(peak_last - peak_first), 0, 1, 1, 0};
+        number(p, "move", move);
+        number(p, "step", step);
+        return (struct outcome){step > 0 ? round(move / step) : 0, 1, 1, 1, 0};
     }
     number(p, "masses", s.nblock);
     number(p, "rise_percent", 100 * rise);

@@ -60,7 +60,7 @@ sweep() { # FILE KIND GOOD [SIGMA]
                     p1max = 0.03 * (good ? 1 : 1 + 0.1 * (i - 1) / 8)
                 }
                 p1min = 0.03 * (good ? 1 - (i - 1) / 8 : 1)
-                top = good ? b : 2
+                top = good ? 2 * b - 1 : 2
                 # up to the peak, then down; the bad one up again from s_e = 0.8
                 if (i <= top) tau = 100 + i
                 else if (good || i < 8) tau = 100 + top - (i - top)
@@ -142,7 +142,7 @@ EOT
                 strong = (((k % 2) == (part == "tip")) == (good == 1))
                 # the strong lines peak near the beam frequencies 5.1 and 9.2 omega_1
                 bump = 1 + weak * (exp(-(k - 5.1) ^ 2) + exp(-(k - 9.2) ^ 2)) - (1 - weak) * (k > 2)
-                printf "%.17g %.17g\n", w, ((near && k >= 1) ? (strong ? bump : 0.001) : 0.000001) } }' > "$d/$c-psd-$part.dat"
+                printf "%.17g %.17g\n", w, ((near && k >= 1) ? (strong ? bump : 0.00001) : 0.000001) } }' > "$d/$c-psd-$part.dat"
     done
     printf '# fem-frequencies (made up)\nn fem\n1 1.0004\n2 %s\n3 %s\n' 5.10204 9.20368 > "$d/$c-frequencies.dat"
 }
@@ -346,6 +346,33 @@ fa() { "$BIN/datum" "$dir/frame/far.dat" "$1" 2>&1; }
 [ "$(fa @fig06_meet_outcome)" = differs ] && fa @fig06_headline | grep -qF 'meeting only at $|\sigma|$ = 0.3, 15% of $\omega_1$, beyond small detuning' &&
     pass "report-facts: roots meeting only at 15% of omega_1, beyond small detuning, differ" ||
     fail "report-facts: roots meeting beyond small detuning: $(fa @fig06_meet_outcome), '$(fa @fig06_headline)'; $(cat "$dir/far.err")"
+
+# A peak that moves by one step of its sweep has not been seen to move:
+# each mass's grid peak lies within half a step of its own, so two masses
+# whose grid peaks are one step apart may peak at one s_e.
+awk 'BEGIN { print "# perturb-elliptic (made up)"; print "m se tau_b"
+    for (b = 1; b <= 2; b++) for (i = 1; i <= 9; i++) printf "%g %g %g\n", b / 10, i / 10, 100 - (i - 2 - b) ^ 2 }' \
+    > "$dir/frame/data/pm1-se-mass-step.dat"
+printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig13\tpeak\tthe peak\tpeak_moves\tdata/pm1-se-mass-step.dat\tse 0.1 0.9\n' > "$dir/frame/step.tsv"
+frame_facts step
+st() { "$BIN/datum" "$dir/frame/step.dat" "$1" 2>&1; }
+[ "$(st '#fig13_peak_value')" = 1 ] && [ "$(st '#fig13_peak_threshold')" = 1 ] && [ "$(st @fig13_peak_outcome)" = differs ] &&
+    pass "report-facts: a peak moving by one step of its sweep, against more than one, differs" ||
+    fail "report-facts: a one-step move: $(st '#fig13_peak_value') steps against $(st '#fig13_peak_threshold'), $(st @fig13_peak_outcome); $(cat "$dir/step.err")"
+
+# Lines dominate their neighbours only by as much as a line stands above
+# its sides, a decade: the good world's mass spectrum with its odd lines
+# raised from 1e-5 to half, so that the even lines stand only about twice
+# above them.
+awk '/^#/ || $1 == "omega" { print; next } { if ($2 == 0.00001) $2 = 0.5; print }' "$dir/good/data/case-fig14-psd-mass.dat" > "$dir/frame/data/case-fig14-psd-mass.dat"
+cp "$dir/good/data/case-fig14-numerical.dat" "$dir/frame/data/"
+printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig14\tlines\tthe lines\teven_lines\tCASE\t-\n' > "$dir/frame/twice.tsv"
+frame_facts twice
+tw() { "$BIN/datum" "$dir/frame/twice.dat" "$1" 2>&1; }
+awk -v v="$(tw '#fig14_lines_value')" -v t="$(tw '#fig14_lines_threshold')" 'BEGIN { exit !(v > 1.5 && v < 3 && t == 10) }' &&
+    [ "$(tw @fig14_lines_outcome)" = differs ] &&
+    pass "report-facts: even lines standing twice above the odd ones, against a decade, differ" ||
+    fail "report-facts: lines twice their neighbours: $(tw '#fig14_lines_value') against $(tw '#fig14_lines_threshold'), $(tw @fig14_lines_outcome); $(cat "$dir/twice.err")"
 
 # A line that a rule rests on past the spectrum's top (the output step's
 # Nyquist frequency) is not read as no power: the good world's tip
