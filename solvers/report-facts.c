@@ -895,17 +895,37 @@ static double line_series(const char *path, double line, long average, double **
     return hi / lo;
 }
 
+/* Every stride-th of count values, in place; their number. */
+static long every(double *v, long count, long stride)
+{
+    long m = 0;
+    for (long i = 0; i < count; i += stride)
+        v[m++] = v[i];
+    return m;
+}
+
 /* The spread over time of a spectrogram's power at one line: the ratio of
  * its greatest to its least value over the windows, at the bin nearest
- * the line. */
-static double line_spread(const char *path, double line)
+ * the line, from every stride-th window. */
+static double line_spread(const char *path, double line, long stride)
 {
     double *power;
     long count;
-    double ratio = line_series(path, line, 1, &power, &count);
+    line_series(path, line, 1, &power, &count);
+    count = every(power, count, stride);
+    double hi = 0, lo = INFINITY;
+    for (long i = 0; i < count; i++)
+        hi = fmax(hi, power[i]), lo = fmin(lo, power[i]);
     free(power);
-    return ratio;
+    return hi / lo;
 }
+
+/* A spread read from a spectrogram's columns is a lower bound of the
+ * line's own: more columns can only widen a span's extremes.  A reading
+ * that decides a claim in the direction the columns could overturn must
+ * be converged in their spacing: within a tenth of the reading from every
+ * other column (twice the spacing), or the claim is not checked. */
+#define CONVERGED 0.1
 
 static int by_value(const void *a, const void *b)
 {
@@ -920,15 +940,20 @@ static int by_value(const void *a, const void *b)
  * the median of those.  The run's greatest over its least is set by its
  * one deepest dip, which a column that happens to fall on a beat's
  * minimum makes, and is *deepest; a run shorter than one such span has
- * the one. */
-static double typical_spread(const char *path, double line, double tau, double *deepest)
+ * the one.  Read from every stride-th column (1: all of them). */
+static double typical_spread(const char *path, double line, double tau, long stride, double *deepest)
 {
     double *power;
     long count, k;
-    double whole = *deepest = line_series(path, line, 1, &power, &count);
+    line_series(path, line, 1, &power, &count);
+    count = every(power, count, stride);
+    double hi = 0, lo = INFINITY;
+    for (long i = 0; i < count; i++)
+        hi = fmax(hi, power[i]), lo = fmin(lo, power[i]);
+    double whole = *deepest = hi / lo;
     double *t = lookup_numbers(path, "t", &k), spacing = 0;
     for (long i = 1; i < k && spacing == 0; i++)
-        spacing = t[i] - t[0];
+        spacing = stride * (t[i] - t[0]);
     free(t);
     long span = spacing > 0 ? (long)ceil(tau / spacing) + 1 : count;
     if (span >= count) {
@@ -965,7 +990,7 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
     double dt = lookup_number(case_file(c, "numerical"), "@dt_out", NULL);
     double tau = lookup_number(case_file(c, "match"), "#tau_measured", NULL);
     double fine_deepest, case_deepest;
-    double fine_ratio = typical_spread(fine, line, tau, &fine_deepest), case_ratio = typical_spread(window, line, tau, &case_deepest);
+    double fine_ratio = typical_spread(fine, line, tau, 1, &fine_deepest), case_ratio = typical_spread(window, line, tau, 1, &case_deepest);
     double segments = lookup_number(window, "@segments", NULL), segment = lookup_number(window, "@segment", NULL);
     double fine_segments = lookup_number(fine, "@segments", NULL), fine_segment = lookup_number(fine, "@segment", NULL);
     number(p, "fine_segments", fine_segments);
@@ -999,25 +1024,48 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
     /* the paper's window's span in time is not known: a fading seen in
      * our finer window and not in the case's is not counted as either */
     int only_fine = fine_ratio >= FADES && case_ratio < FADES;
-    char a[32], b[32];
+    char a[32], b[32], c2[32];
     two_digits(fine_ratio, a, sizeof a), two_digits(case_ratio, b, sizeof b);
+    /* a factor short of the decade may be the columns' spacing's */
+    double unused, coarse = fine_ratio < FADES ? typical_spread(fine, line, tau, 2, &unused) : fine_ratio;
+    int unconverged = fabs(fine_ratio / coarse - 1) > CONVERGED;
+    two_digits(coarse, c2, sizeof c2);
+    char columns[TEXT_LEN];
+    if (fine_ratio >= FADES)
+        snprintf(columns, sizeof columns, "a lower bound, which more columns could only raise");
+    else
+        snprintf(columns, sizeof columns, "%s from every other column: %s in the columns' spacing", c2,
+                 unconverged ? "not converged" : "converged, within a tenth,");
+    words(p, "columns", columns);
+    if (fine_ratio < FADES)
+        number(p, "every_other", coarse);
     if (only_fine)
         snprintf(qualifier, sizeof qualifier, "holding in our finer window only, by a factor of %s in a typical beat against the case's window's %s", a, b);
+    else if (unconverged)
+        snprintf(qualifier, sizeof qualifier, "by a factor of %.3g in a typical beat in our finer window, against at least %d, but every other column of it gives %s: a reading not converged in the columns' spacing, which more columns can only raise",
+                 fine_ratio, FADES, c2);
     else if (fine_ratio < FADES)
-        snprintf(qualifier, sizeof qualifier, "by a factor of %.3g in a typical beat in our finer window, against at least %d", fine_ratio, FADES);
+        snprintf(qualifier, sizeof qualifier, "by a factor of %.3g in a typical beat in our finer window, against at least %d, and %s from every other column", fine_ratio, FADES, c2);
     else
         snprintf(qualifier, sizeof qualifier, "by a factor of %s in a typical beat in our finer window and %s in the case's", a, b);
-    return (struct outcome){fine_ratio, FADES, 1, 1, only_fine};
+    return (struct outcome){fine_ratio, FADES, 1, 1, only_fine || unconverged};
 }
 
 /* A tip line that does not beat: its spread over time in our finer
  * window, the tip's at `multiple` omega_1, at most 2 (well short of the
- * decade by which a beating line rises and falls). */
+ * decade by which a beating line rises and falls), converged in the
+ * columns' spacing, which could only raise it. */
 static struct outcome rule_steady(const char *p, const char *c, int multiple)
 {
     double line = multiple * lookup_number(case_file(c, "numerical"), "@omega", NULL) / 2;
+    const char *fine = case_file(c, "spectrogram-tip-fine");
+    double spread = line_spread(fine, line, 1), coarse = line_spread(fine, line, 2);
+    int unconverged = spread <= 2 && fabs(spread / coarse - 1) > CONVERGED;
     number(p, "multiple", multiple);
-    return (struct outcome){line_spread(case_file(c, "spectrogram-tip-fine"), line), 2, 0, 1, 0};
+    number(p, "every_other", coarse);
+    if (unconverged)
+        snprintf(qualifier, sizeof qualifier, "by a factor of %.3g over the run, but %.3g from every other column: a reading not converged in the columns' spacing", spread, coarse);
+    return (struct outcome){spread, 2, 0, 1, unconverged};
 }
 
 /* The width of the sigma range where xi3 - xi2 > 1/2, per mass; the gaps at

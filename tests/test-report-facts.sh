@@ -123,13 +123,15 @@ EOT
                 print "# stft (made up)"; print "# segment = 256  (made up)"
                 printf "# segments = %d  (made up)\n", fine ? 1 : 16; print "t omega f psd"
                 line = part == "tip" ? 1.0004 : 2.0008
-                # the finer window has 15 windows more, as one of 16 segments has
+                # the finer window has 15 windows more, as one of 16 segments has;
+                # its line dips in two columns of every four, which every other
+                # column sees too
                 for (k = 0; k < (fine ? 23 : 8); k++) for (j = 0; j <= 120; j++) { w = j / 10
                     near = (w - line) ^ 2 < 0.0025 || (part == "tip" && (w - 3.0012) ^ 2 < 0.0025)
                     eleven = part == "tip" && (w - 11.0044) ^ 2 < 0.0025
                     deep = good == 1 ? 0.001 : 0.5
                     # the tip line at 11 omega_1 stays (good) or beats (bad)
-                    printf "%g %g %g %g\n", 10 * k, w, w / 6.283, near ? (k % 2 ? deep : 1) : eleven ? (good == 1 || k % 2 ? 0.5 : 0.0005) : 0.0001 } }' \
+                    printf "%g %g %g %g\n", 10 * k, w, w / 6.283, near ? ((fine ? k % 4 < 2 : k % 2 == 0) ? 1 : deep) : eleven ? (good == 1 || k % 2 ? 0.5 : 0.0005) : 0.0001 } }' \
                 > "$d/$c-spectrogram-$part$kind.dat"
         done
     done
@@ -334,6 +336,27 @@ awk '/^#/ || $1 == "t" { print; next } { if ($4 == 1e-6 || $4 == 0.01) $4 = 1 / 
     ty @fig02_headline | grep -qF 'marginal, 2% from its threshold' &&
     pass "report-facts: a fading of 10.2 against 10 is reproduced and marked as marginal, 2% from its threshold" ||
     fail "report-facts: a marginal fading: $(ty @fig02_fading_outcome), marginal $(ty @fig02_fading_marginal), '$(ty @fig02_headline)'; $(cat "$dir/typ.err")"
+
+# A factor short of the decade that its columns' spacing may have set is
+# not a difference: a line falling eightfold at every odd column, which
+# every other column never sees, is not checked; one that falls fivefold
+# over two columns in every four, which every other column sees as well,
+# differs.  (A factor that reaches the decade needs no such check: more
+# columns can only raise it.)
+fine_typ() { # AWK-EXPRESSION of k, the column: the line's power there
+    awk '/^#/ || $1 == "t" { print; next } { k = $1 / 10; if ($4 == 1 || $4 == 0.001) $4 = '"$1"'; print }' \
+        "$dir/good/data/case-fig02-spectrogram-mass-fine.dat" > "$dir/typ/data/case-fig02-spectrogram-mass-fine.dat"
+    (cd "$dir/typ" && "$BIN/report-facts" -q -o typ.dat claims=typ.tsv cases="$cases" count_published=no) 2> "$dir/typ.err"
+}
+fine_typ 'k % 2 ? 1 / 8 : 1'
+[ "$(ty @fig02_fading_outcome)" = "not checked" ] && [ "$(ty '#fig02_fading_every_other')" = 1 ] &&
+    ty @fig02_headline | grep -qF 'every other column of it gives 1: a reading not converged' &&
+    pass "report-facts: a fading of 8 that every other column does not see is not checked, as not converged in the columns' spacing" ||
+    fail "report-facts: an unconverged fading: $(ty @fig02_fading_outcome), every other $(ty '#fig02_fading_every_other'), '$(ty @fig02_headline)'; $(cat "$dir/typ.err")"
+fine_typ 'k % 4 < 2 ? 1 : 0.2'
+[ "$(ty @fig02_fading_outcome)" = differs ] && [ "$(ty '#fig02_fading_value')" = 5 ] && [ "$(ty '#fig02_fading_every_other')" = 5 ] &&
+    pass "report-facts: a fading of 5 that every other column reads alike differs" ||
+    fail "report-facts: a converged fading of 5: $(ty @fig02_fading_outcome), $(ty '#fig02_fading_value'), every other $(ty '#fig02_fading_every_other'); $(cat "$dir/typ.err")"
 
 # Roots that meet only beyond small detuning, a tenth of omega_1, differ:
 # the good world's wide sweep stretched threefold in sigma meets at
