@@ -1,11 +1,14 @@
 # Figure 6. Roots, 1:2 IR, s_e = 0.5, s10 = 0.00001, vt0 = 0.1:
-# (a) xi1, (b) xi2, (c) xi3 against sigma, one curve per m.
-width = 16; height = 15
+# (a) xi1, (b) xi2, (c) xi3 against sigma, one curve per m; and ours, (d),
+# xi3 - xi2 over the sweep that decides the claim of their meeting
+# (report-facts' rule roots_meet), out to where the analysis ends, with
+# the gap at which they meet and the bound of small detuning.
+width = 16; height = 20
 load "figures/style.gp"
 file = "data/pm1-sigma-beam.dat"
 masses = param("params/pm1-sigma-beam.par", "m_list")
 N = words(masses)
-eval stack(3, "Figure 6. Roots, beam-started (s_{10} = 10^{-5}, v_{t0} = 0.1, s_e = 0.5)")
+eval stack(4, "Figure 6. Roots, beam-started (s_{10} = 10^{-5}, v_{t0} = 0.1, s_e = 0.5)")
 # the key in the empty middle of (a), below the cusp at sigma = 0
 set key center bottom
 set ylabel "{/Symbol x}_1"; eval letter(1)
@@ -18,4 +21,17 @@ plot for [i = 1:N] file using "sigma":(pick("m", num(word(masses, i)), "xi2")) @
 set ylabel "1 - {/Symbol x}_3"; eval letter(3); set xlabel "{/Symbol s}"
 set format y "%.1t×10^{%T}"
 plot for [i = 1:N] file using "sigma":(1 - pick("m", num(word(masses, i)), "xi3")) @curve lc rgb ramp(i, N)
+wide = "data/pm1-sigma-beam-wide.dat"
+facts = "data/report-facts.dat"
+meets = num(datum(facts, "#fig06_meet_meets_within"))
+small = num(datum(facts, "#fig06_meet_small_detuning_percent")) / 100
+stats wide using "omega1" name "W" nooutput
+set format y "10^{%T}"; set logscale y; set ylabel "{/Symbol x}_3 - {/Symbol x}_2 (log scale)"; eval letter(4)
+set arrow 1 from graph 0, first meets to graph 1, first meets nohead dt 3 lc rgb "#000000"
+set label 2 sprintf("they meet: %g", meets) at graph 0.02, first meets offset 0, 0.6 front
+set arrow 2 from -small * W_mean, graph 0 to -small * W_mean, graph 1 nohead dt 2 lc rgb "#7a7a7a"
+set arrow 3 from small * W_mean, graph 0 to small * W_mean, graph 1 nohead dt 2 lc rgb "#7a7a7a"
+set label 3 sprintf("small detuning: |{/Symbol s}| < %g {/Symbol w}_1", small) at small * W_mean, graph 0.92 offset 0.5, 0 front
+set autoscale x
+plot for [i = 1:N] wide using "sigma":(pick("m", num(word(masses, i)), "xi3") - pick("m", num(word(masses, i)), "xi2")) @curve lc rgb ramp(i, N)
 unset multiplot

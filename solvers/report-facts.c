@@ -1274,6 +1274,12 @@ static struct outcome rule_single_peak(const char *p, const char *path, int unus
     }
     free(x), free(t), free(s.start);
     number(p, "peak_sigma", far);
+    char where[TEXT_LEN];
+    if (far == 0)
+        snprintf(where, sizeof where, "Every mass's $\\tau_b$ peaks at exact tuning, $\\sigma$ = 0, itself a point of the sweep");
+    else
+        snprintf(where, sizeof where, "Every mass's $\\tau_b$ peaks within $|\\sigma|$ = %.3g of exact tuning", far);
+    words(p, "where", where);
     number(p, "steps", steps);
     return (struct outcome){away, 0, 0, 1, 0};
 }
