@@ -22,9 +22,9 @@ set ylabel "1 - {/Symbol x}_3"; eval letter(3); set xlabel "{/Symbol s}"
 set format y "%.1t×10^{%T}"
 plot for [i = 1:N] file using "sigma":(1 - pick("m", num(word(masses, i)), "xi3")) @curve lc rgb ramp(i, N)
 wide = "data/pm1-sigma-beam-wide.dat"
-facts = "data/report-facts.dat"
-meets = num(datum(facts, "#fig06_meet_meets_within"))
-small = num(datum(facts, "#fig06_meet_small_detuning_percent")) / 100
+bounds = "data/report-bounds.dat"
+meets = num(datum(bounds, "#roots_meet"))
+small = num(datum(bounds, "#small_detuning"))
 stats wide using "omega1" name "W" nooutput
 set format y "10^{%T}"; set logscale y; set ylabel "{/Symbol x}_3 - {/Symbol x}_2 (log scale)"; eval letter(4)
 set arrow 1 from graph 0, first meets to graph 1, first meets nohead dt 3 lc rgb "#000000"

@@ -13,7 +13,7 @@ figure_inputs = $(subst CASE,$(call case_of_figure,$1),$(subst $(comma), ,$(pats
 RESPONSE_INPUTS = figures/response.gp figures/envelope.awk tests/published.tsv bin/datum
 response_vars = case=$1 parfile=$(call case_par,$1) paper=$(if $(call case_fact,$1,published),1,0)
 figure_vars = $(if $(call case_of_figure,$1),$(call response_vars,$(call case_of_figure,$1)))
-figure_prerequisites = figures/$1.gp figures/style.gp figures/wrap.awk report/figures.tsv $(call figure_inputs,$1) \
+figure_prerequisites = figures/$1.gp figures/style.gp figures/wrap.awk bin/datum report/figures.tsv $(call figure_inputs,$1) \
     $(if $(call case_of_figure,$1),$(RESPONSE_INPUTS))
 figures/%.pdf: $$(call figure_prerequisites,$$*)
 	$(call step,PLOT,sh figures/plot.sh pdf $@ $< $(call figure_vars,$*))

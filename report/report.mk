@@ -30,6 +30,10 @@ FIGURE_CASES = $(patsubst figure:%,%,$(filter figure:%,$(CASE_FACTS)))
 PUBLISHED_DATA = $(sort $(patsubst published-file:%,%,$(filter published-file:%,$(CASE_FACTS))))
 FACTS_DATA = $(foreach f,sigma-beam sigma-mass se-beam se-mass sigma-beam-wide sigma-mass-wide se-beam-exact,data/pm1-$f.dat) \
     $(foreach c,$(CASES),$(call case_data,$c)) $(PUBLISHED_DATA)
+# The bounds of its rules alone, which a figure draws without waiting for
+# every run that the facts read.
+data/report-bounds.dat: $(BIN)/report-facts
+	$(call step,FACTS,$(BIN)/report-facts -q -o $@ claims=none count_published=no)
 data/report-facts.dat: report/claims.tsv tests/published.tsv $(BIN)/report-facts $(FACTS_DATA) \
                       $(READING_DATA) $(TABLE3_DATA) data/settings.dat
 	$(call step,FACTS,$(BIN)/report-facts -q -o $@ claims=report/claims.tsv published=tests/published.tsv \

@@ -123,7 +123,10 @@
  * beat periods and how far PM1's mass amplitude falls; for Table 3
  * (table3_files), the largest |FEM - exact|; the settings' fractions in
  * percent (settings_file); where a sigma sweep's xi2 steps, and whether at
- * the zero of eq. (28)'s factor (root_steps_file).  Output: "# result NAME = NUMBER" and "# NAME:
+ * the zero of eq. (28)'s factor (root_steps_file); and always the bounds
+ * roots_meet and small_detuning of the roots' rules, which Figure 6 draws
+ * (claims=none count_published=no: these alone, data/report-bounds.dat).
+ * Output: "# result NAME = NUMBER" and "# NAME:
  * TEXT" lines, for bin/datum (#NAME and @NAME).
  */
 #include <ctype.h>
@@ -2120,6 +2123,9 @@ int main(int argc, char **argv)
         cases_read(par_word(p, "cases"));
     o = out_open(cli.output);
     out_begin(o, "report-facts", p);
+    /* the bounds its rules hold the roots to, which a figure draws */
+    out_result(o, "roots_meet", ROOTS_MEET);
+    out_result(o, "small_detuning", SMALL_DETUNING);
     if (strcmp(par_word(p, "claims"), "none") != 0)
         claims_decide(par_word(p, "claims"));
     if (strcmp(par_word(p, "count_published"), "yes") == 0)
