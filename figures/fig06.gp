@@ -27,11 +27,14 @@ meets = num(datum(bounds, "#roots_meet"))
 small = num(datum(bounds, "#small_detuning"))
 stats wide using "omega1" name "W" nooutput
 set format y "10^{%T}"; set logscale y; set ylabel "{/Symbol x}_3 - {/Symbol x}_2 (log scale)"; eval letter(4)
+# the bounds named in a key at the bottom centre, where no curve is
 set arrow 1 from graph 0, first meets to graph 1, first meets nohead dt 3 lc rgb "#000000"
-set label 2 sprintf("they meet: %g", meets) at graph 0.02, first meets offset 0, 0.6 front
 set arrow 2 from -small * W_mean, graph 0 to -small * W_mean, graph 1 nohead dt 2 lc rgb "#7a7a7a"
 set arrow 3 from small * W_mean, graph 0 to small * W_mean, graph 1 nohead dt 2 lc rgb "#7a7a7a"
-set label 3 sprintf("small detuning: |{/Symbol s}| < %g {/Symbol w}_1", small) at small * W_mean, graph 0.92 offset 0.5, 0 front
-set autoscale x
-plot for [i = 1:N] wide using "sigma":(pick("m", num(word(masses, i)), "xi3") - pick("m", num(word(masses, i)), "xi2")) @curve lc rgb ramp(i, N)
+stats wide using "sigma" name "S" nooutput
+set xrange [S_min : S_max]; eval few_xtics(S_min, S_max)
+set key center bottom Left reverse samplen 2 opaque
+plot for [i = 1:N] wide using "sigma":(pick("m", num(word(masses, i)), "xi3") - pick("m", num(word(masses, i)), "xi2")) @curve lc rgb ramp(i, N), \
+     keyentry with lines dt 3 lc rgb "#000000" title sprintf("they meet: %g", meets), \
+     keyentry with lines dt 2 lc rgb "#7a7a7a" title sprintf("small detuning: |{/Symbol s}| < %g {/Symbol w}_1", small)
 unset multiplot

@@ -8,6 +8,7 @@ load "figures/style.gp"
 file = "data/pm1-se-mass.dat"
 masses = param("params/pm1-se-mass.par", "m_list")
 N = words(masses)
+eval few_xtics(0, 1)
 eval stack(3, "Figure 9. Extreme amplitudes, mass-started ({/Symbol s} = -0.0085, p_{10} = 0.03, p_{20} = 5×10^{-6})")
 # the key at the bottom left of (a), below the curves' plateau
 set key left bottom

@@ -5,7 +5,7 @@ load "figures/style.gp"
 file = "data/pm1-sigma-beam.dat"
 masses = param("params/pm1-sigma-beam.par", "m_list")
 N = words(masses)
-set title "Figure 10. Beat period, beam-started (s_{10} = 10^{-5}, v_{t0} = 0.1, s_e = 0.5)"
+set title wrapped("Figure 10. Beat period, beam-started (s_{10} = 10^{-5}, v_{t0} = 0.1, s_e = 0.5)", 1)
 set key right top
 set xlabel "{/Symbol s}"; set ylabel "{/Symbol t}_b (log scale)"
 set logscale y

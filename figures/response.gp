@@ -235,7 +235,7 @@ if (spectrum) {
             at = STATS_min / w1
             if (at < spectrum_top) {
                 set arrow n from at, graph 0 to at, graph 1 nohead dt 2 lc rgb "#3366cc" back
-                set label 10 + n sprintf("{/Symbol w}_%d", n) at at, graph 1.04 center textcolor rgb "#3366cc"
+                set label 10 + n sprintf("{/Symbol w}_%d", n) at at, graph 1 center offset 0, 0.7 textcolor rgb "#3366cc"
             }
         }
     }

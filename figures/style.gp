@@ -79,7 +79,10 @@ breaks(s) = strstrt(s, "\n") == 0 ? 0 : 1 + breaks(substr(s, strstrt(s, "\n") + 
 # times a power of ten that leaves at most four intervals, as a command
 # appended to the axis's range; none where the axis keeps gnuplot's own.
 tic_step(span, p) = span / p <= 4 ? p : span / (2 * p) <= 4 ? 2 * p : span / (5 * p) <= 4 ? 5 * p : tic_step(span, 10 * p)
-narrow_xtics(span) = terminal ne "narrow" ? "" : sprintf("; set xtics %g", tic_step(span, 10 ** floor(log10(span / 4))))
+narrow_xtics(span) = terminal ne "narrow" ? "" : "; ".few_xtics(0, span)
+# the same as a command of its own, "eval few_xtics(lo, hi)", for an axis
+# from lo to hi
+few_xtics(lo, hi) = terminal ne "narrow" ? "" : sprintf("set xtics %g", tic_step(hi - lo, 10 ** floor(log10((hi - lo) / 4.0))))
 # "eval letter(k)": the k-th panel's letter above its frame's top-left
 # corner, where it hides no data.
 letter(k) = sprintf("set label 1 \"(%s)\" at graph 0, 1 left offset 0, character 0.6 front", substr("abcdefghijkl", k, k))

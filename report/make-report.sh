@@ -166,7 +166,7 @@ fill report/text/readings.md
 echo
 picture ../figures/readings "Candidate readings"
 echo
-echo "The table's matched sigma drawn against the number of modes, each with its interval, one curve a model, each drawn wider than the next so that readings that agree all show, a ring about the reading the case's figures draw, with the published value and the run's natural detuning (left); and each one's distance from the published value in units of its printed tolerance, on a log scale (right), where the tolerance's band, far thinner than a line on the left, is everything below 1: a reading there fits (\`figures/readings.gp\`; [PDF](../figures/readings.pdf))."
+echo "The table's matched sigma drawn against the number of modes, each with its interval, one curve a model, each drawn wider than the next so that readings that agree all show, a ring about the reading the case's figures draw, with the published value and the run's natural detuning (panels (a), (c), (e), (g)); and each one's distance from the published value in units of its printed tolerance, on a log scale (panels (b), (d), (f), (h)), where the tolerance's band, far thinner than a line on the left, is everything below 1: a reading there fits (\`figures/readings.gp\`; [PDF](../figures/readings.pdf))."
 echo
 # The decisive columns first, so that a narrow screen shows them; whether
 # each fits is bin/report-facts' (data/report-facts.dat).

@@ -42,7 +42,7 @@ while [ "$r" -lt "$rows" ]; do
     if [ $mode = table ]; then
         printed=$(cell printed)
         mark=$( [ "$status" = reproduced ] && echo '&#10004;' || echo '&#10008;')
-        echo "| $id | <span class=\"status-$status\">$mark $(words "$kind")</span> | $(cell quantity) | $published${printed:+ (printed $printed)} | $ours | $diff | $tol | $(cell source) |"
+        echo "| $id | <span class=\"status-$status\">$mark $(words "$kind")${printed:+, once a garbled digit is read}</span> | $(cell quantity) | $published${printed:+ (printed $printed)} | $ours | $diff | $tol | $(cell source) |"
         continue
     fi
     case "$status:$kind" in
