@@ -11,7 +11,7 @@ echo
 for f in "$@"; do
     m=$(value "$f" @m) se=$(value "$f" @se) modes=$(value "$f" @modes)
     echo
-    say "## m = $m, s_e = $se ($f)"
+    say "## m = $m, \$s_e\$ = $se ($f)"
     echo
     say "| n | FEM | exact | Galerkin ($modes modes) | published | FEM - published |"
     echo "|---|---|---|---|---|---|"
@@ -28,5 +28,5 @@ for f in "$@"; do
     p=$(published "$f" '#omega1_onemode' -)
     d=$(awk -v a="$w" -v b="$p" 'BEGIN { printf "%+.1e", a - b }')
     echo
-    printf 'One-mode omega_1, eq. (10): %.6f (published %s, difference %s).\n' "$w" "$p" "$d"
+    printf 'One-mode $\\omega_1$, eq. (10): %.6f (published %s, difference %s).\n' "$w" "$p" "$d"
 done
