@@ -85,7 +85,7 @@ a_range = zoom ? sprintf("set xrange [%.17g : %.17g]", T_min - dt / 2, T_min + s
 # decades.  Lengths in cm.
 # A phone's copy (figures/style.gp) wraps the titles, stacks each key's
 # entries, with room above the panel for them, gives the colour bars no
-# name (the panel's label gives it) and has fewer time ticks.
+# name (their tick labels give the scale) and has fewer time ticks.
 narrow = terminal eq "narrow"
 rows = 2 + phases + (nb > 0 ? nb : 1) + fine_panels + (nlines > 0)
 # the lines panel names its curves below its axis
@@ -199,7 +199,7 @@ set ylabel "{/Symbol w} / {/Symbol w}_1"; set ytics 0.5
 panels = (nb > 0 ? nb : 1) + fine_panels
 # each window's name above its panel's right end
 window(file) = sprintf("%s %d × %d", file eq spec_fine && narrow ? "ours" : "window", header(file, "segments"), header(file, "segment")). \
-    (narrow ? "; PSD, 4 decades" : " points".(file eq spec_fine ? ", ours" : ""))
+    (narrow ? "" : " points".(file eq spec_fine ? ", ours" : ""))
 window_at = narrow ? "graph 0, graph 1 left offset 2.6, character 0.6" : "graph 1, graph 1 right offset 0, character 0.6"
 do for [b = 1 : panels] {
     file = b > (nb > 0 ? nb : 1) ? spec_fine : spec
@@ -239,6 +239,9 @@ if (spectrum) {
             }
         }
     }
+    # a decade of room above the strongest line
+    stats psd using (column("omega") / w1):"psd" name "PSD" nooutput
+    set yrange [* : 10 * PSD_max_y]
     plot psd using (column("omega") / w1):"psd" with lines ls 1
     cursor = cursor + 1.4 * unit + gap + (nlines > 0 ? 0.5 + title_line * breaks(spectrum_label) : 0) # room for its axis's name
     unset arrow; do for [n = 12 : 30] { unset label n }

@@ -1179,10 +1179,10 @@ static struct outcome rule_roots_meet(const char *p, const char *input, int unus
         char where[TEXT_LEN];
         snprintf(where, sizeof where, "%s", qualifier);
         if (of_w1 > SMALL_DETUNING) {
-            snprintf(qualifier, sizeof qualifier, "meeting only %.900s, beyond small detuning, a tenth of $\\omega_1$", where);
+            snprintf(qualifier, sizeof qualifier, "the last of the masses meeting only %.900s, beyond small detuning, a tenth of $\\omega_1$", where);
             return (struct outcome){of_w1, SMALL_DETUNING, 0, 1, 0};
         }
-        snprintf(qualifier, sizeof qualifier, "meeting only %.900s, beyond the range drawn, $|\\sigma|$ up to %.3g", where, end);
+        snprintf(qualifier, sizeof qualifier, "the last of the masses meeting only %.900s, beyond the range drawn, $|\\sigma|$ up to %.3g", where, end);
         r.undecided = 1;
     }
     return r;

@@ -305,7 +305,7 @@ fr() { "$BIN/datum" "$dir/frame/frame.dat" "$1" 2>&1; }
 [ "$(fr @fig02_fading_outcome)" = "not checked" ] && [ "$(fr @fig06_meet_outcome)" = "not checked" ] &&
     [ "$(fr '#claims_unchecked')" = 2 ] && [ "$(fr '#claims_reproduced')" = 0 ] && [ "$(fr '#figures_unchecked')" = 2 ] &&
     fr @fig02_headline | grep -qF "The fading not checked, holding in our finer window only, by a factor of 1000 in a typical beat against the case's window's 2" &&
-    fr @fig06_headline | grep -qF 'The meeting not checked, meeting only at $|\sigma|$ = 0.1' && fr @fig06_headline | grep -qF 'beyond the range drawn, $|\sigma|$ up to 0.05' &&
+    fr @fig06_headline | grep -qF 'The meeting not checked, the last of the masses meeting only at $|\sigma|$ = 0.1' && fr @fig06_headline | grep -qF 'beyond the range drawn, $|\sigma|$ up to 0.05' &&
     [ -n "$(fr '#fig02_fading_value')" ] &&
     pass "report-facts: a fading seen in our finer window only, and roots meeting beyond the drawn range, are not checked, and say why" ||
     fail "report-facts: claims held in a frame of ours: $(fr @fig02_fading_outcome), $(fr @fig06_meet_outcome); '$(fr @fig02_headline)'; '$(fr @fig06_headline)'; $(cat "$dir/frame.err")"
@@ -366,7 +366,7 @@ awk 'BEGIN { c = 0 } /^#/ { print; next } !c { for (i = 1; i <= NF; i++) if ($i 
 printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig06\tmeet\tthe meeting\troots_meet\tdata/pm1-sigma-beam-far.dat data/pm1-sigma-beam-cut.dat\t-\n' > "$dir/frame/far.tsv"
 frame_facts far
 fa() { "$BIN/datum" "$dir/frame/far.dat" "$1" 2>&1; }
-[ "$(fa @fig06_meet_outcome)" = differs ] && fa @fig06_headline | grep -qF 'meeting only at $|\sigma|$ = 0.3, 15% of $\omega_1$, beyond small detuning' &&
+[ "$(fa @fig06_meet_outcome)" = differs ] && fa @fig06_headline | grep -qF 'the last of the masses meeting only at $|\sigma|$ = 0.3, 15% of $\omega_1$, beyond small detuning' &&
     pass "report-facts: roots meeting only at 15% of omega_1, beyond small detuning, differ" ||
     fail "report-facts: roots meeting beyond small detuning: $(fa @fig06_meet_outcome), '$(fa @fig06_headline)'; $(cat "$dir/far.err")"
 
