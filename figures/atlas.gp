@@ -26,7 +26,7 @@ set multiplot layout 3, 1 title wrapped("Atlas: ".family." (lines PM1, markers n
 set lmargin 13
 set xlabel xlabel
 # each key right of its panel; in a phone's copy (figures/style.gp) below it
-if (terminal eq "narrow") { set key below } else { set key outside right top }
+if (narrow) { set key below } else { set key outside right top }
 set logscale y
 set ylabel "{/Symbol t}_b"
 set label 1 "(a)" at graph -0.12, graph 1.06

@@ -34,7 +34,7 @@ set arrow 3 from small * W_mean, graph 0 to small * W_mean, graph 1 nohead dt 2 
 stats wide using "sigma" name "S" nooutput
 set xrange [S_min : S_max]; eval few_xtics(S_min, S_max)
 # (a phone's copy, narrower, below the panel)
-if (terminal eq "narrow") { set key below Left reverse samplen 2 } else { set key center bottom Left reverse samplen 2 opaque }
+if (narrow) { set key below Left reverse samplen 2 } else { set key center bottom Left reverse samplen 2 opaque }
 plot for [i = 1:N] wide using "sigma":(pick("m", num(word(masses, i)), "xi3") - pick("m", num(word(masses, i)), "xi2")) @curve lc rgb ramp(i, N), \
      keyentry with lines dt 3 lc rgb "#000000" title sprintf("they meet: %g", meets), \
      keyentry with lines dt 2 lc rgb "#7a7a7a" title sprintf("small detuning: |{/Symbol s}| < %g {/Symbol w}_1", small)

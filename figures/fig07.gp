@@ -12,7 +12,7 @@ eval stack(3, "Figure 7. Roots, mass-started (s_{10} = 0.03, v_{t0} = 10^{-5}, s
 # its least, so that its fall towards zero near exact tuning shows; the
 # masses' colours named above its frame, since no part of it is free for
 # a key
-set label 2 sprintf((terminal eq "narrow" ? "" : "colour: ")."m = %s (red) to %s (violet)", word(masses, 1), word(masses, N)) at graph 1, graph 1 right offset 0, character 0.6 front
+set label 2 sprintf((narrow ? "" : "colour: ")."m = %s (red) to %s (violet)", word(masses, 1), word(masses, N)) at graph 1, graph 1 right offset 0, character 0.6 front
 set ylabel "-{/Symbol x}_1 (log scale)"; eval letter(1)
 set logscale y; set yrange [*:100]; set ytics 1e3; set format y "10^{%T}"
 plot for [i = 1:N] file using "sigma":(-pick("m", num(word(masses, i)), "xi1")) \

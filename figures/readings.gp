@@ -13,7 +13,6 @@
 # above the other, under a key of one entry a row.
 width = 16; height = 4.5 + 4.5 * words(cases); narrow_height = 6 + 9 * words(cases)
 load "figures/style.gp"
-narrow = terminal eq "narrow"
 # the natural detuning darker and wider-dashed than style.gp's, and drawn
 # after the published line: in Figures 16-17 the two coincide
 set style line 5 lc rgb "#202020" lw 1.5 dt (6, 6)

@@ -86,7 +86,6 @@ a_range = zoom ? sprintf("set xrange [%.17g : %.17g]", T_min - dt / 2, T_min + s
 # A phone's copy (figures/style.gp) wraps the titles, stacks each key's
 # entries, with room above the panel for them, gives the colour bars no
 # name (their tick labels give the scale) and has fewer time ticks.
-narrow = terminal eq "narrow"
 rows = 2 + phases + (nb > 0 ? nb : 1) + fine_panels + (nlines > 0)
 # the lines panel names its curves below its axis
 lines_label = "solid: our finer window; dashed: the case's".(zoom ? sprintf("; the first %d beats", shown) : "")

@@ -9,7 +9,8 @@ font = "DejaVu Sans,11"
 # readable height (tests/test-browser.sh checks it).
 # Its panels, narrower, are drawn taller, for their tick labels, unless the
 # script gives its own narrow_height (a drawing, to keep its proportions).
-if (terminal eq "narrow") { width = 7.5; height = exists("narrow_height") ? narrow_height : height * 1.3 }
+narrow = terminal eq "narrow"
+if (narrow) { width = 7.5; height = exists("narrow_height") ? narrow_height : height * 1.3 }
 if (terminal eq "pdf") {
     set terminal pdfcairo enhanced color font font size width cm, height cm \
         linewidth 1
@@ -70,7 +71,7 @@ stack(n, heading) = (stack_title = wrapped(heading, 1), \
 title_line = 0.3  # cm, a line of text
 title_chars = 50  # of the title font, in the phone copy's width
 font_group(scale) = scale == 1 ? "" : sprintf("{/*%g ", scale)
-wrapped(s, scale) = terminal ne "narrow" ? font_group(scale).s.(scale == 1 ? "" : "}") : \
+wrapped(s, scale) = !narrow ? font_group(scale).s.(scale == 1 ? "" : "}") : \
     system(sprintf("printf '%%s\\n' '%s' | awk -v width=%d -v open='%s' -v shut='%s' -f figures/wrap.awk", \
     quoted(s), int(title_chars / scale), font_group(scale), scale == 1 ? "" : "}"))
 quoted(s) = strstrt(s, "'") == 0 ? s : substr(s, 1, strstrt(s, "'") - 1)."'\\''".quoted(substr(s, strstrt(s, "'") + 1, strlen(s)))
@@ -79,10 +80,10 @@ breaks(s) = strstrt(s, "\n") == 0 ? 0 : 1 + breaks(substr(s, strstrt(s, "\n") + 
 # times a power of ten that leaves at most four intervals, as a command
 # appended to the axis's range; none where the axis keeps gnuplot's own.
 tic_step(span, p) = span / p <= 4 ? p : span / (2 * p) <= 4 ? 2 * p : span / (5 * p) <= 4 ? 5 * p : tic_step(span, 10 * p)
-narrow_xtics(span) = terminal ne "narrow" ? "" : "; ".few_xtics(0, span)
+narrow_xtics(span) = !narrow ? "" : "; ".few_xtics(0, span)
 # the same as a command of its own, "eval few_xtics(lo, hi)", for an axis
 # from lo to hi
-few_xtics(lo, hi) = terminal ne "narrow" ? "" : sprintf("set xtics %g", tic_step(hi - lo, 10 ** floor(log10((hi - lo) / 4.0))))
+few_xtics(lo, hi) = !narrow ? "" : sprintf("set xtics %g", tic_step(hi - lo, 10 ** floor(log10((hi - lo) / 4.0))))
 # "eval letter(k)": the k-th panel's letter above its frame's top-left
 # corner, where it hides no data.
 letter(k) = sprintf("set label 1 \"(%s)\" at graph 0, 1 left offset 0, character 0.6 front", substr("abcdefghijkl", k, k))

@@ -37,9 +37,10 @@
  *   even_lines, odd_lines  the weakest ratio by which the power at the
  *                     even (mass) or odd (tip) multiples k omega_1, k <=
  *                     13, stands above its neighbours' (the largest value
- *                     within 0.3 omega_1 of each multiple), above 1; a
- *                     band whose power is not a decade above the power
- *                     beside it holds no line, and dominates nothing.
+ *                     within 0.3 omega_1 of each multiple), above a
+ *                     decade, LINE_PROMINENCE; a band whose power is not a
+ *                     decade above the power beside it holds no line, and
+ *                     dominates nothing.
  *   fading_mass, fading_tip  the mass's line at omega or the tip's at
  *                     omega_1 in our finer spectrogram window: the ratio
  *                     of its greatest to its least power in a typical
@@ -862,14 +863,14 @@ static struct outcome rule_weaker_high(const char *p, const char *c, int parity)
 }
 
 /* A spectrogram's power at its frequency nearest line, one value a
- * window in time order, into *power (*count of them, the caller frees),
- * each averaged over `average` consecutive windows (1: as they are); the
- * greatest over the least is returned. */
-static double line_series(const char *path, double line, long average, double **power, long *count)
+ * window in time order (*count of them, the caller frees), and the
+ * spacing of the windows in time (0 for one window). */
+static double *line_series(const char *path, double line, long *count, double *spacing)
 {
     long n, m = 0;
     double *t = lookup_numbers(path, "t", &n), *w = lookup_numbers(path, "omega", &n),
            *s = lookup_numbers(path, "psd", &n), *v = xmalloc((size_t)n * sizeof *v);
+    *spacing = 0;
     for (long i = 0; i < n;) { /* one window: the rows of one t */
         long best = i, j = i;
         for (; j < n && t[j] == t[i]; j++)
@@ -879,10 +880,31 @@ static double line_series(const char *path, double line, long average, double **
         if (j - i < 2 || fabs(w[best] - line) > fabs(w[i + 1] - w[i]))
             die_input("%s%s: no bin within one bin's width of omega = %g, the spectrum ending at %g",
                       lookup_where, path, line, w[j - 1]);
+        if (!(s[best] > 0))
+            die_input("%s%s: no power at omega = %g in some window", lookup_where, path, line);
+        if (m == 1)
+            *spacing = t[i] - t[0];
         v[m++] = s[best];
         i = j;
     }
     free(t), free(w), free(s);
+    *count = m;
+    return v;
+}
+
+/* The greatest of n values over the least. */
+static double spread(const double *v, long n)
+{
+    double hi = 0, lo = INFINITY;
+    for (long i = 0; i < n; i++)
+        hi = fmax(hi, v[i]), lo = fmin(lo, v[i]);
+    return hi / lo;
+}
+
+/* The spread of the means of `average` consecutive values of path's line
+ * series v (m of them). */
+static double mean_spread(const char *path, const double *v, long m, long average)
+{
     if (m < average)
         die_input("%s%s: %ld windows, fewer than the %ld to average", lookup_where, path, m, average);
     double hi = 0, lo = INFINITY;
@@ -890,11 +912,8 @@ static double line_series(const char *path, double line, long average, double **
         double sum = 0;
         for (long j = i; j < i + average; j++)
             sum += v[j];
-        v[i] = sum / average, hi = fmax(hi, v[i]), lo = fmin(lo, v[i]);
+        hi = fmax(hi, sum / average), lo = fmin(lo, sum / average);
     }
-    if (!(lo > 0))
-        die_input("%s%s: no power at omega = %g in some window", lookup_where, path, line);
-    *power = v, *count = m - average + 1;
     return hi / lo;
 }
 
@@ -905,22 +924,6 @@ static long every(double *v, long count, long stride)
     for (long i = 0; i < count; i += stride)
         v[m++] = v[i];
     return m;
-}
-
-/* The spread over time of a spectrogram's power at one line: the ratio of
- * its greatest to its least value over the windows, at the bin nearest
- * the line, from every stride-th window. */
-static double line_spread(const char *path, double line, long stride)
-{
-    double *power;
-    long count;
-    line_series(path, line, 1, &power, &count);
-    count = every(power, count, stride);
-    double hi = 0, lo = INFINITY;
-    for (long i = 0; i < count; i++)
-        hi = fmax(hi, power[i]), lo = fmin(lo, power[i]);
-    free(power);
-    return hi / lo;
 }
 
 /* A spread read from a spectrogram's columns is a lower bound of the
@@ -937,43 +940,25 @@ static int by_value(const void *a, const void *b)
 }
 
 /* How far a line rises and falls in a typical beat: over every span of
- * a spectrogram's columns that holds one beat period tau (one column
- * more than tau spans, so that wherever it starts it holds a column of
- * each of the beat's rise and fall), the greatest power over the least;
- * the median of those.  The run's greatest over its least is set by its
- * one deepest dip, which a column that happens to fall on a beat's
- * minimum makes, and is *deepest; a run shorter than one such span has
- * the one.  Read from every stride-th column (1: all of them). */
-static double typical_spread(const char *path, double line, double tau, long stride, double *deepest)
+ * a line series' columns (count of them, `spacing` apart in time) that
+ * holds one beat period tau (one column more than tau spans, so that
+ * wherever it starts it holds a column of each of the beat's rise and
+ * fall), the greatest power over the least; the median of those.  The
+ * run's greatest over its least (spread) is set by its one deepest dip,
+ * which a column that happens to fall on a beat's minimum makes; a run
+ * shorter than one such span has that one. */
+static double typical_spread(const double *power, long count, double spacing, double tau)
 {
-    double *power;
-    long count, k;
-    line_series(path, line, 1, &power, &count);
-    count = every(power, count, stride);
-    double hi = 0, lo = INFINITY;
-    for (long i = 0; i < count; i++)
-        hi = fmax(hi, power[i]), lo = fmin(lo, power[i]);
-    double whole = *deepest = hi / lo;
-    double *t = lookup_numbers(path, "t", &k), spacing = 0;
-    for (long i = 1; i < k && spacing == 0; i++)
-        spacing = stride * (t[i] - t[0]);
-    free(t);
     long span = spacing > 0 ? (long)ceil(tau / spacing) + 1 : count;
-    if (span >= count) {
-        free(power);
-        return whole;
-    }
+    if (span >= count)
+        return spread(power, count);
     long windows = count - span + 1;
     double *ratio = xmalloc((size_t)windows * sizeof *ratio);
-    for (long i = 0; i < windows; i++) {
-        double hi = 0, lo = INFINITY;
-        for (long j = i; j < i + span; j++)
-            hi = fmax(hi, power[j]), lo = fmin(lo, power[j]);
-        ratio[i] = hi / lo;
-    }
+    for (long i = 0; i < windows; i++)
+        ratio[i] = spread(power + i, span);
     qsort(ratio, (size_t)windows, sizeof *ratio, by_value);
     double median = windows % 2 ? ratio[windows / 2] : 0.5 * (ratio[windows / 2 - 1] + ratio[windows / 2]);
-    free(ratio), free(power);
+    free(ratio);
     return median;
 }
 
@@ -992,8 +977,12 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
     const char *window = case_file(c, tip ? "spectrogram-tip" : "spectrogram-mass");
     double dt = lookup_number(case_file(c, "numerical"), "@dt_out", NULL);
     double tau = lookup_number(case_file(c, "match"), "#tau_measured", NULL);
-    double fine_deepest, case_deepest;
-    double fine_ratio = typical_spread(fine, line, tau, 1, &fine_deepest), case_ratio = typical_spread(window, line, tau, 1, &case_deepest);
+    long nfine, ncase;
+    double fine_spacing, case_spacing;
+    double *fine_line = line_series(fine, line, &nfine, &fine_spacing), *case_line = line_series(window, line, &ncase, &case_spacing);
+    double fine_deepest = spread(fine_line, nfine), case_deepest = spread(case_line, ncase);
+    double fine_ratio = typical_spread(fine_line, nfine, fine_spacing, tau), case_ratio = typical_spread(case_line, ncase, case_spacing, tau);
+    free(case_line);
     double segments = lookup_number(window, "@segments", NULL), segment = lookup_number(window, "@segment", NULL);
     double fine_segments = lookup_number(fine, "@segments", NULL), fine_segment = lookup_number(fine, "@segment", NULL);
     number(p, "fine_segments", fine_segments);
@@ -1008,10 +997,7 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
      * the case's deepest dip, so that its weaker fading is the window's
      * alone. */
     if (fine_segments == 1 && segment == fine_segment) {
-        double *power;
-        long count;
-        double averaged = line_series(fine, line, (long)segments, &power, &count);
-        free(power);
+        double averaged = mean_spread(fine, fine_line, nfine, (long)segments);
         number(p, "averaged_ratio", averaged);
         number(p, "averaged_difference", fabs(averaged / case_deepest - 1));
     }
@@ -1030,7 +1016,8 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
     char a[32], b[32], c2[32];
     two_digits(fine_ratio, a, sizeof a), two_digits(case_ratio, b, sizeof b);
     /* a factor short of the decade may be the columns' spacing's */
-    double unused, coarse = fine_ratio < FADES ? typical_spread(fine, line, tau, 2, &unused) : fine_ratio;
+    double coarse = fine_ratio < FADES ? typical_spread(fine_line, every(fine_line, nfine, 2), 2 * fine_spacing, tau) : fine_ratio;
+    free(fine_line);
     int unconverged = fabs(fine_ratio / coarse - 1) > CONVERGED;
     two_digits(coarse, c2, sizeof c2);
     char columns[TEXT_LEN];
@@ -1061,14 +1048,16 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
 static struct outcome rule_steady(const char *p, const char *c, int multiple)
 {
     double line = multiple * lookup_number(case_file(c, "numerical"), "@omega", NULL) / 2;
-    const char *fine = case_file(c, "spectrogram-tip-fine");
-    double spread = line_spread(fine, line, 1), coarse = line_spread(fine, line, 2);
-    int unconverged = spread <= 2 && fabs(spread / coarse - 1) > CONVERGED;
+    long n;
+    double spacing, *series = line_series(case_file(c, "spectrogram-tip-fine"), line, &n, &spacing);
+    double whole = spread(series, n), coarse = spread(series, every(series, n, 2));
+    free(series);
+    int unconverged = whole <= 2 && fabs(whole / coarse - 1) > CONVERGED;
     number(p, "multiple", multiple);
     number(p, "every_other", coarse);
     if (unconverged)
-        snprintf(qualifier, sizeof qualifier, "by a factor of %.3g over the run, but %.3g from every other column: a reading not converged in the columns' spacing", spread, coarse);
-    return (struct outcome){spread, 2, 0, 1, unconverged};
+        snprintf(qualifier, sizeof qualifier, "by a factor of %.3g over the run, but %.3g from every other column: a reading not converged in the columns' spacing", whole, coarse);
+    return (struct outcome){whole, 2, 0, 1, unconverged};
 }
 
 /* The width of the sigma range where xi3 - xi2 > 1/2, per mass; the gaps at
@@ -2012,8 +2001,8 @@ static void claims_decide(const char *claims)
             words(prefix, "test", res.above ? "above" : "at most");
             /* an outcome a twentieth of its threshold away would be the
              * other: the headline says so, and by how much */
-            double off = fabs(res.value / res.threshold - 1);
-            if (!res.undecided && res.threshold > 0 && off < MARGINAL) {
+            double off = res.threshold > 0 ? fabs(res.value / res.threshold - 1) : INFINITY;
+            if (!res.undecided && off < MARGINAL) {
                 char near[NAME_LEN];
                 snprintf(near, sizeof near, "marginal, %.2g%% from its threshold", 100 * off);
                 words(prefix, "marginal", "yes");

@@ -317,11 +317,14 @@ fr() { "$BIN/datum" "$dir/frame/frame.dat" "$1" 2>&1; }
 # 1e6 at the deepest dip.
 mkdir -p "$dir/typ" && cp -R "$dir/good/data" "$dir/good/tests" "$dir/typ/"
 sed 's/^# result tau_measured = .*/# result tau_measured = 20/' "$dir/good/data/case-fig02-match.dat" > "$dir/typ/data/case-fig02-match.dat"
-awk '/^#/ || $1 == "t" { print; next } { k = $1 / 10; if ($4 == 1 || $4 == 0.001) $4 = k == 11 ? 1e-6 : k % 2 ? 0.01 : 1; print }' \
-    "$dir/good/data/case-fig02-spectrogram-mass-fine.dat" > "$dir/typ/data/case-fig02-spectrogram-mass-fine.dat"
 printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig02\tfading\tthe fading\tfading_mass\tCASE\t-\n' > "$dir/typ/typ.tsv"
-(cd "$dir/typ" && "$BIN/report-facts" -q -o typ.dat claims=typ.tsv cases="$cases" count_published=no) 2> "$dir/typ.err"
+fine_typ() { # AWK-EXPRESSION of k, the column: the line's power there
+    awk '/^#/ || $1 == "t" { print; next } { k = $1 / 10; if ($4 == 1 || $4 == 0.001) $4 = '"$1"'; print }' \
+        "$dir/good/data/case-fig02-spectrogram-mass-fine.dat" > "$dir/typ/data/case-fig02-spectrogram-mass-fine.dat"
+    (cd "$dir/typ" && "$BIN/report-facts" -q -o typ.dat claims=typ.tsv cases="$cases" count_published=no) 2> "$dir/typ.err"
+}
 ty() { "$BIN/datum" "$dir/typ/typ.dat" "$1" 2>&1; }
+fine_typ 'k == 11 ? 1e-6 : k % 2 ? 0.01 : 1'
 awk -v v="$(ty '#fig02_fading_value')" -v d="$(ty '#fig02_fading_deepest')" 'BEGIN { exit !(v == 100 && d == 1e6) }' &&
     [ "$(ty @fig02_fading_outcome)" = reproduced ] &&
     pass "report-facts: a line falling a hundredfold at each beat and once a millionfold fades by 100 in a typical beat, 1e6 at its deepest" ||
@@ -329,9 +332,7 @@ awk -v v="$(ty '#fig02_fading_value')" -v d="$(ty '#fig02_fading_deepest')" 'BEG
 
 # An outcome within a twentieth of its threshold says so: the same line
 # falling 10.2-fold at every beat, against the decade asked.
-awk '/^#/ || $1 == "t" { print; next } { if ($4 == 1e-6 || $4 == 0.01) $4 = 1 / 10.2; print }' \
-    "$dir/typ/data/case-fig02-spectrogram-mass-fine.dat" > "$dir/typ/marginal" && mv "$dir/typ/marginal" "$dir/typ/data/case-fig02-spectrogram-mass-fine.dat"
-(cd "$dir/typ" && "$BIN/report-facts" -q -o typ.dat claims=typ.tsv cases="$cases" count_published=no) 2> "$dir/typ.err"
+fine_typ 'k % 2 ? 1 / 10.2 : 1'
 [ "$(ty @fig02_fading_outcome)" = reproduced ] && [ "$(ty @fig02_fading_marginal)" = yes ] &&
     ty @fig02_headline | grep -qF 'marginal, 2% from its threshold' &&
     pass "report-facts: a fading of 10.2 against 10 is reproduced and marked as marginal, 2% from its threshold" ||
@@ -343,11 +344,6 @@ awk '/^#/ || $1 == "t" { print; next } { if ($4 == 1e-6 || $4 == 0.01) $4 = 1 / 
 # over two columns in every four, which every other column sees as well,
 # differs.  (A factor that reaches the decade needs no such check: more
 # columns can only raise it.)
-fine_typ() { # AWK-EXPRESSION of k, the column: the line's power there
-    awk '/^#/ || $1 == "t" { print; next } { k = $1 / 10; if ($4 == 1 || $4 == 0.001) $4 = '"$1"'; print }' \
-        "$dir/good/data/case-fig02-spectrogram-mass-fine.dat" > "$dir/typ/data/case-fig02-spectrogram-mass-fine.dat"
-    (cd "$dir/typ" && "$BIN/report-facts" -q -o typ.dat claims=typ.tsv cases="$cases" count_published=no) 2> "$dir/typ.err"
-}
 fine_typ 'k % 2 ? 1 / 8 : 1'
 [ "$(ty @fig02_fading_outcome)" = "not checked" ] && [ "$(ty '#fig02_fading_every_other')" = 1 ] &&
     ty @fig02_headline | grep -qF 'every other column of it gives 1: a reading not converged' &&
