@@ -8,6 +8,8 @@ load "figures/style.gp"
 file = "data/pm1-sigma-beam.dat"
 masses = param("params/pm1-sigma-beam.par", "m_list")
 N = words(masses)
+# a phone's copy names (d)'s bounds below it, under its axis's name
+if (narrow) stack_bottom = stack_bottom + 2 * title_line + 0.2
 eval stack(4, "Figure 6. Roots, beam-started (s_{10} = 10^{-5}, v_{t0} = 0.1, s_e = 0.5)")
 # the key in the empty middle of (a), below the cusp at sigma = 0
 set key center bottom
