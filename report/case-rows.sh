@@ -13,7 +13,7 @@ case_rows() {
     ROW='energy data/$c-match.dat'; row "energy" "$@"
     ROW='printf "%.8g " $(value data/$c-match.dat "#sigma"); say "{{ interval(data/$c-match.dat:#sigma_low, data/$c-match.dat:#sigma_high) }}" | "$DATUM" -t -'; row "\$\\sigma\$, ours [interval]" "$@"
     [ "${PUBLISHED_ROWS:-}" = no ] || { ROW='published_or_lost data/$c-match.dat "#sigma"'; row "\$\\sigma\$, published" "$@"; }
-    ROW='awk -v w=$(param $c omega) -v w1=$(value data/$c-match.dat "#omega1_onemode") "BEGIN { printf \"%.5f\", w - 2 * w1 }"'; row "natural detuning" "$@"
+    ROW='printf "%.5f" $(value data/$c-numerical.dat "#natural_detuning")'; row "natural detuning" "$@"
     ROW='printf "%.5f (rtol %s)" $(value data/$c-numerical.dat "#mean_step") $(param $c rtol)'; row "mean solver step, ours" "$@"
     [ "${PUBLISHED_ROWS:-}" = no ] || { ROW='published_or_lost data/$c-numerical.dat "#mean_step"'; row "mean solver step, published" "$@"; }
     ROW='say "$(value data/$c-spectrogram-mass.dat @segments) x $(value data/$c-spectrogram-mass.dat @segment) points"'; row "spectrogram window, ours" "$@"

@@ -23,7 +23,8 @@
  * position for every model and tip = v(1, t); `columns` keeps t and the
  * ones it names (the pipeline's histories need only s and tip).  Solver
  * statistics follow the data as `# result` lines; steps' mean is the
- * "average delta t" of Tables 2 and 4.
+ * "average delta t" of Tables 2 and 4.  Before the data, the run's natural
+ * detuning omega - 2 omega_1, with the one-mode omega_1 of eq. (10).
  */
 #include <math.h>
 #include <stdio.h>
@@ -248,6 +249,10 @@ int main(int argc, char **argv)
     out_result(w.o, "rtol", o.rtol); /* rtol x tolerance_scale */
     if (model == MODEL_NM1)
         out_result(w.o, "omega1_onemode", g.omega1);
+    /* omega - 2 omega_1 with eq. (10)'s omega_1, whatever the model: the
+     * detuning of the perturbation solution (eq. 19) at the run's own
+     * omega, beside which the matched sigma is read */
+    out_result(w.o, "natural_detuning", omega - 2 * onemode_omega1(m, se));
     out_columns(w.o, line);
 
     struct integrate_stats st;

@@ -409,12 +409,11 @@ static int published_sigma(const char *c, double *value, double *tol)
 }
 
 /* The run's own detuning, omega - 2 omega_1 with the one-mode omega_1 of
- * eq. (10): where the one-mode model's error is its frequency, the matched
- * sigma lies near it. */
+ * eq. (10), as galerkin-integrate writes it: where the one-mode model's
+ * error is its frequency, the matched sigma lies near it. */
 static double natural_detuning(const char *c)
 {
-    return lookup_number(case_file(c, "numerical"), "@omega", NULL) -
-           2 * lookup_number(case_file(c, "match"), "#omega1_onemode", NULL);
+    return lookup_number(case_file(c, "numerical"), "#natural_detuning", NULL);
 }
 
 /* PM1 exchanges energy as the run does when its largest mass and tip

@@ -181,6 +181,20 @@ refuses "a hexadecimal real" "key 'sigma' = '0x1p-10': not a decimal number" per
 refuses "a hexadecimal integer" "key 'elements' = '0x14': not a decimal number" fem-frequencies -o "$dir/o" m=1 se=0.5 elements=0x14
 refuses "perturb-elliptic: dt_out > t_end" "key 'dt_out' = '20': longer than t_end" perturb-elliptic -o "$dir/o" "$NM1_BEAM" t_end=10 dt_out=20
 
+# The run's natural detuning, omega - 2 omega_1 with eq. (10)'s omega_1:
+# zero where omega is derived from that omega_1 (to a few ulps of omega),
+# and for a given omega the difference from fem-frequencies' omega_1 of
+# the same eq. (10), another program's value of it, to the same.
+printf 'm = 1\nse = 0.9\ns0 = 0.90001\nvt0 = 0.1\nt_end = 0.1\n' > "$dir/free-omega.par"
+"$BIN/galerkin-integrate" -q -o "$dir/own.dat" "$dir/free-omega.par" omega_from=onemode &&
+"$BIN/galerkin-integrate" -q -o "$dir/given.dat" "$dir/free-omega.par" omega=3.5 &&
+"$BIN/fem-frequencies" -q -o "$dir/w1.dat" m=1 se=0.9 &&
+awk -v own="$("$BIN/datum" "$dir/own.dat" '#natural_detuning')" -v given="$("$BIN/datum" "$dir/given.dat" '#natural_detuning')" \
+    -v w1="$("$BIN/datum" "$dir/w1.dat" '#omega1_onemode')" \
+    'BEGIN { ulps = 8 * 3.5 * 2^-52; d = given - (3.5 - 2 * w1); exit !(own * own <= ulps * ulps && d * d <= ulps * ulps) }' &&
+    pass "galerkin-integrate's natural detuning: 0 at omega_from = onemode, omega - 2 x fem-frequencies' one-mode omega_1 at a given omega" ||
+    fail "galerkin-integrate's natural detuning: $(grep natural_detuning "$dir/own.dat" "$dir/given.dat")"
+
 # --help lists the word choices of each key and -o -.
 "$BIN/galerkin-integrate" --help > "$dir/help"
 grep -q 'model .*nm1|nm|lagrangian' "$dir/help" && grep -q 'method .*rk8pd|adams|bdf' "$dir/help" && grep -q -- '-o -' "$dir/help" &&

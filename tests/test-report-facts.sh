@@ -109,7 +109,7 @@ EOT
     printf '# perturb-elliptic (made up)\n# result tau_b = %s\n# result p1min = 0.01\n# result p1max = 0.03\n' \
         "$( [ "$good" = 1 ] && echo 100.01 || echo 150)" > "$d/$c-published-summary.dat"
     printf '# perturb-elliptic (made up)\n# result tau_b = 100\n# result p1min = 0.01\n# result p1max = 0.03\n' > "$d/$c-matched-summary.dat"
-    printf '# galerkin-integrate (made up)\n# model = nm1  (made up)\n# omega = 2.0008  (made up)\n# m = 1  (made up)\n# se = 0.5  (made up)\n# s0 = 0.53  (made up)\n# vt0 = 0.00001  (made up)\n# dt_out = 0.02  (made up)\nt s tip\n0 0.5 0.00001\n' > "$d/$c-numerical.dat"
+    printf '# galerkin-integrate (made up)\n# model = nm1  (made up)\n# omega = 2.0008  (made up)\n# result natural_detuning = 0.0008\n# m = 1  (made up)\n# se = 0.5  (made up)\n# s0 = 0.53  (made up)\n# vt0 = 0.00001  (made up)\n# dt_out = 0.02  (made up)\nt s tip\n0 0.5 0.00001\n' > "$d/$c-numerical.dat"
     tip=$( [ "$good" = 1 ] && echo 0.01 || echo 0.0001)
     envelope "$d/$c-numerical-envelope.dat" s 0.5 0.03 "$tip"
     pm1=$( [ "$good" = 1 ] && echo "$tip" || echo 0.0000001)
@@ -235,8 +235,8 @@ readings_world() { # B_LAGRANGIAN: case b's lagrangian-4 sigma
     m() { printf '# sigma-match (made up)\n# result sigma = %s\n# result omega1_onemode = 1\nbeat period\n1 100\n' "$2" > "data/$1-match.dat"; }
     m a -0.0008; m a-reading-lagrangian-4 -0.0008; m a-reading-arclength-4 -0.01
     m b -0.1; m b-reading-lagrangian-4 "$1"; m b-reading-arclength-4 -0.1
-    printf '# galerkin-integrate (made up)\n# model = nm1  (made up)\n# omega = 2  (made up)\nt s tip\n0 0 0\n' > data/a-numerical.dat
-    printf '# galerkin-integrate (made up)\n# model = nm  (made up)\n# modes = 4  (made up)\n# omega = 1.9903  (made up)\nt s tip\n0 0 0\n' > data/b-numerical.dat
+    printf '# galerkin-integrate (made up)\n# model = nm1  (made up)\n# omega = 2  (made up)\n# result natural_detuning = 0\nt s tip\n0 0 0\n' > data/a-numerical.dat
+    printf '# galerkin-integrate (made up)\n# model = nm  (made up)\n# modes = 4  (made up)\n# omega = 1.9903  (made up)\n# result natural_detuning = -0.0097\nt s tip\n0 0 0\n' > data/b-numerical.dat
     "$BIN/report-facts" -q -o facts.dat claims=none count_published=no published=published.tsv cases='fig90=a fig91=a fig92=b fig93=b' \
         reading_matches="$(ls data/*-reading-*-match.dat | paste -sd ' ')"
     cd "$OLDPWD" || return
@@ -544,7 +544,7 @@ exchange_at 0.0003 0.0001 > "$dir/amp/got"
 mkdir -p "$dir/like/data" "$dir/like/tests"
 case_files "$dir/like/data" x 1
 printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\tprinted\n' > "$dir/like/tests/published.tsv"
-printf '# galerkin-integrate (made up)\n# m = 1  (made up)\n# se = 0.9  (made up)\n# s0 = 0.95  (made up)\n# vt0 = 0.00001  (made up)\n# omega = 3.5  (made up)\nt s tip\n0 0.95 0.00001\n' > "$dir/like/data/x-numerical.dat"
+printf '# galerkin-integrate (made up)\n# m = 1  (made up)\n# se = 0.9  (made up)\n# s0 = 0.95  (made up)\n# vt0 = 0.00001  (made up)\n# omega = 3.5  (made up)\n# result natural_detuning = -0.0270848\nt s tip\n0 0.95 0.00001\n' > "$dir/like/data/x-numerical.dat"
 like() { # TAU TIP: the facts of a run with that period and largest tip
     printf '# sigma-match (made up)\n# result sigma = -0.10075929\n# result sigma_low = -0.1007634\n# result sigma_high = -0.1007552\n# result tau_measured = %s\n# result dtau_dsigma = 1e5\n# result tau_allowed = 0.04\n# result omega1_onemode = 1.7635424\nbeat t_start t_end period\n1 0 %s %s\n' "$1" "$1" "$1" > "$dir/like/data/x-match.dat"
     envelope "$dir/like/data/x-numerical-envelope.dat" s 0.9 0.05 "$2"
