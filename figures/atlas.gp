@@ -22,11 +22,12 @@ eval sprintf("set xrange [%.17g : %.17g]", xlo - pad, xhi + pad).narrow_xtics(xh
 N = words(masses); M = words(models)
 xlabel = (xvar eq "se") ? "s_e" : "{/Symbol s}"
 ok(c) = column("computed") == 1 && column("measured") == 1
-set multiplot layout 3, 1 title wrapped("Atlas: ".family." (lines PM1, markers numerical)", 1)
+set multiplot layout 3, 1 title wrapped("Atlas: ".family, 1)
 set lmargin 13
 set xlabel xlabel
-# each key right of its panel; in a phone's copy (figures/style.gp) below it
-if (narrow) { set key below } else { set key outside right top }
+# each key right of its panel, in a right margin that all three share so
+# that their sigma axes line up; in a phone's copy (figures/style.gp) below
+if (narrow) { set key below } else { set key outside right top; set rmargin at screen 1 - 4.5 / width }
 set logscale y
 set ylabel "{/Symbol t}_b"
 set label 1 "(a)" at graph -0.12, graph 1.06
@@ -37,7 +38,7 @@ plot for [i = 1:N] curves using xvar:(pick("m", num(word(masses, i)), "tau_b")) 
          with points pt (4 + 2 * (j - 1)) ps 0.9 lc rgb ramp(i, N) notitle, \
      for [j = 1:M] NaN with points pt (4 + 2 * (j - 1)) ps 0.9 lc rgb "#000000" title word(models, j)." (colour: m)"
 unset logscale y
-set ylabel "({/Symbol t}_{NM} - {/Symbol t}_{PM1}) / {/Symbol t}_{PM1}  [%]"
+set ylabel "({/Symbol t}_{run} - {/Symbol t}_{PM1}) / {/Symbol t}_{PM1}  [%]"
 set label 1 "(b)"
 set yrange [*:*]
 plot near with lines dt 2 lc rgb "#7a7a7a" title sprintf("±%g%%", near), -near with lines dt 2 lc rgb "#7a7a7a", \
@@ -52,7 +53,7 @@ set offsets 0, 0, graph 0.1, graph 0.1
 category(c) = column("computed") != 1 ? 4 : column("measured") != 1 ? 3 : \
     abs(column("tau_relative")) < near / 100 ? 0 : abs(column("tau_relative")) < far / 100 ? 1 : 2
 first_model(v) = column("model") == 1 ? v : NaN
-set title "|{/Symbol t}_{NM} - {/Symbol t}_{PM1}| / {/Symbol t}_{PM1} for ".word(models, 1)
+set title "|{/Symbol t}_{run} - {/Symbol t}_{PM1}| / {/Symbol t}_{PM1} for ".word(models, 1)
 # one clause for every point, styled by its category, and the key drawn
 # apart (keyentry): a clause of its own for a category without points
 # would only warn that it has none

@@ -88,7 +88,7 @@ a_range = zoom ? sprintf("set xrange [%.17g : %.17g]", T_min - dt / 2, T_min + s
 # name (their tick labels give the scale) and has fewer time ticks.
 rows = 2 + phases + (nb > 0 ? nb : 1) + fine_panels + (nlines > 0)
 # the lines panel names its curves below its axis
-lines_label = "solid: our finer window; dashed: the case's".(zoom ? sprintf("; the first %d beats", shown) : "")
+lines_label = "wide: our finer window; dashed: the case's".(zoom ? sprintf("; the first %d beats", shown) : "")
 lines_label = wrapped(lines_label, 1)
 title = wrapped(heading, 1)."\n".wrapped("(a) perturbation solution at ".(paper ? "two {/Symbol s}" : "the matched {/Symbol s}")." (lines) over the numerical band".(zoom ? sprintf(", its first %d beats", shown) : "")."; ".(phases ? "(b) its phases at the matched {/Symbol s}; " : "")."{/Symbol w}_1 = ".sprintf("%.6f", w1), 0.85)
 # the power spectrum's axis names its method, in the gap below it, where
@@ -121,9 +121,9 @@ label = 0
 # (a) The perturbation solution at our matched sigma and at the published
 # one, as the outlines of their bands, over the numerical band (grey): the
 # one that fits the numerical beats is the one that lies on its edge.
-# The matched one is drawn last and wider: where the two coincide it is
-# the one seen, and where it stays flat on the band's edge (Figure 16)
-# it still shows.  One
+# The matched one is drawn wider, the published one over it: where the two
+# coincide (Figure 2) both show, and where the matched one stays flat on
+# the band's edge (Figure 16) it still shows.  One
 # symmetric range for all three, with room above and below.
 stats band(pert, pband, 0) using 2:3 name "PA" nooutput
 if (paper) { stats band(pub, pband, 0) using 2:3 name "PB" nooutput } else { PB_min_x = 0; PB_max_y = 0 }
@@ -139,10 +139,10 @@ eval place(unit); eval letter(label = label + 1); eval above(a_keys); eval time_
 set ylabel (part eq "mass" ? "s_1, s - s_e" : "v(1,t)")
 if (paper) {
 plot band(num, nband, offset) using 1:2:3 with filledcurves fc rgb "#c4c4c4" fs solid noborder title "numerical", \
-     band(pub, pband, 0) using 1:3 with lines ls 3 title "published {/Symbol s} = ".published, \
-     band(pub, pband, 0) using 1:2 with lines ls 3, \
      band(pert, pband, 0) using 1:3 with lines ls 2 lw 2.5 title sprintf("matched {/Symbol s} = %.4g", sigma), \
-     band(pert, pband, 0) using 1:2 with lines ls 2 lw 2.5
+     band(pert, pband, 0) using 1:2 with lines ls 2 lw 2.5, \
+     band(pub, pband, 0) using 1:3 with lines ls 3 title "published {/Symbol s} = ".published, \
+     band(pub, pband, 0) using 1:2 with lines ls 3
 } else {
 plot band(num, nband, offset) using 1:2:3 with filledcurves fc rgb "#c4c4c4" fs solid noborder title "numerical", \
      band(pert, pband, 0) using 1:3 with lines ls 2 lw 2.5 title sprintf("matched {/Symbol s} = %.4g", sigma), \
@@ -248,7 +248,8 @@ if (spectrum) {
 }
 # The power of each line the claims follow, against t: in each window
 # the bin nearest j omega_1 (as report-facts reads it), our finer
-# window's solid, the case's dashed, in the line's colour.
+# window's wide and pale, the case's dashed over it, in the line's colour:
+# where the two windows agree both show.
 # Where (a) shows only the first beats, so does this panel, whose dips
 # would otherwise be hairlines.
 if (nlines > 0) {
@@ -266,7 +267,7 @@ if (nlines > 0) {
         name = (j == 1 ? "" : sprintf("%d", j))."{/Symbol w}_1"
         eval sprintf("set table $fine%d; plot spec_fine using \"t\":\"psd\" with table if (%s); unset table", k, bin_of(spec_fine, j))
         eval sprintf("set table $case%d; plot spec using \"t\":\"psd\" with table if (%s); unset table", k, bin_of(spec, j))
-        lines_plot = lines_plot.(k > 1 ? ", " : "").sprintf("$fine%d using 1:2 with lines ls %d lw 1.5 title \"%s\", $case%d using 1:2 with lines ls %d lw 1.5 dt 2", k, k + 1, name, k, k + 1)
+        lines_plot = lines_plot.(k > 1 ? ", " : "").sprintf("$fine%d using 1:2 with lines lc rgb \"%s\" lw 3 title \"%s\", $case%d using 1:2 with lines ls %d lw 1.5 dt 2", k, pale(k + 1), name, k, k + 1)
     }
     eval "plot ".lines_plot
 }

@@ -26,10 +26,11 @@ set datafile columnheaders
 set border lw 0.8
 set tics nomirror out scale 0.6
 set key noautotitle
-set style line 1 lc rgb "#000000" lw 1.2
-set style line 2 lc rgb "#1f5fa8" lw 1.2
-set style line 3 lc rgb "#b8321a" lw 1.2
-set style line 4 lc rgb "#2a8a3e" lw 1.2
+line_colours = "#000000 #1f5fa8 #b8321a #2a8a3e"
+do for [k = 1 : 4] { set style line k lc rgb word(line_colours, k) lw 1.2 }
+# line style K's colour, half transparent: a wide line under a narrower
+# one of the same colour that would otherwise hide it
+pale(k) = "#80".substr(word(line_colours, k), 2, 7)
 set style line 5 lc rgb "#7a7a7a" lw 1.0 dt 2
 set palette gray negative
 
