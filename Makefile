@@ -61,7 +61,7 @@ include tests/check.mk
 $(settings_check)
 $(settings_rules)
 
-.PHONY: all figures histories readings report clean
+.PHONY: all figures histories readings matching report clean
 
 # make clean keeps build/sundials, the CVODE build (solvers/sundials.sh),
 # which no change of ours alters.

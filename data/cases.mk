@@ -169,6 +169,15 @@ data/%-matched-summary.dat: $$(call case_par,$$*) data/%-match.dat $(BIN)/pertur
 	$(call perturbation,run=summary)
 data/%-published-envelope.dat: $$(call case_par,$$*) data/runs/%-published.dat $(BIN)/envelope
 	$(call step,ENVEL,$(BIN)/envelope -q -o $@ $< in=data/runs/$*-published.dat columns='s1 tip')
+# PM1's beat period against sigma at the case's mass, position and start,
+# on the branch that the match takes (sigma-match's, the negative one):
+# the curve that Algorithm 4.1 reads the matched sigma from, in equal
+# ratios of |sigma| over the decades from near exact tuning to past every
+# case's match (figures/matching.gp draws it).
+MATCH_CURVE = sweep_min=-0.5 sweep_max=-1e-6 sweep_points=2001
+data/%-pm1-tau.dat: $$(call case_par,$$*) $(BIN)/perturb-elliptic $(BIN)/datum | data/%-case.dat
+	$(call step,PM1,$(BIN)/perturb-elliptic -q -o $@ $< run=sweep sweep=sigma sweep_spacing=geometric $(MATCH_CURVE) \
+	    m_list=$$($(BIN)/datum data/$*-case.dat @m))
 
 # Spectrogram and power spectrum of the mass (column s) and of the tip.
 # The power spectra average segments of PSD_SEGMENT points, not the

@@ -160,6 +160,12 @@ for k in $(value "$F" @kinds); do
 done
 
 echo
+echo "### The match drawn {#the-match-drawn}"
+echo
+fill report/text/matching.md
+echo
+picture ../figures/matching "The match drawn"
+echo
 echo "### Candidate readings of the matched sigma"
 echo
 fill report/text/readings.md

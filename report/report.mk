@@ -51,6 +51,14 @@ figures/readings.png figures/readings.pdf figures/readings-narrow.png: figures/r
 	$(call step,PLOT,sh figures/plot.sh $(if $(filter -narrow.png,$*),narrow,$(patsubst .%,%,$*)) $@ $< \
 	    cases='$(PUBLISHED_CASES)' readings='$(READINGS)')
 readings: figures/readings.png figures/readings.pdf figures/readings-narrow.png
+# The match drawn (make matching, and the report): each case with a
+# published sigma, PM1's tau_b against sigma with the run's beat period.
+MATCHING_FIGURE_INPUTS = figures/matching.gp figures/style.gp figures/wrap.awk tests/published.tsv bin/datum \
+    $(foreach c,$(PUBLISHED_CASES),data/$c-pm1-tau.dat data/$c-match.dat data/$c-numerical.dat data/$c-case.dat data/$c-published-summary.dat)
+figures/matching.png figures/matching.pdf figures/matching-narrow.png: figures/matching%: $(MATCHING_FIGURE_INPUTS)
+	$(call step,PLOT,sh figures/plot.sh $(if $(filter -narrow.png,$*),narrow,$(patsubst .%,%,$*)) $@ $< \
+	    cases='$(PUBLISHED_CASES)')
+matching: figures/matching.png figures/matching.pdf figures/matching-narrow.png
 
 # The continuum study where make continuum has built it (all of its
 # tables and figures), else none: the report then says it is not built.
@@ -87,6 +95,7 @@ report/report.md: report/make-report.sh report/lookup.sh report/figures.tsv repo
                   data/report-facts.dat data/atlas-summary.dat \
                   $(foreach f,$(FIGURES),figures/$f.png figures/$f.pdf figures/$f-narrow.png) $(READING_DATA) \
                   figures/readings.png figures/readings.pdf figures/readings-narrow.png \
+                  figures/matching.png figures/matching.pdf figures/matching-narrow.png \
                   $(foreach c,$(CASES),$(call case_data,$c)) $(REPORT_ATLAS).md $(REPORT_ATLAS).html \
                   report/continuum-section.sh report/continuum-verdict.sh $(REPORT_CONTINUUM) \
                   $(call setting,READINGS) $(call setting,CONTINUUM_MODELS)

@@ -11,7 +11,8 @@
  *                  u1 = p2 cos(omega1 t + phi2) (17), s = s_e + s1 and the
  *                  tip deflection u1 phi1(1);
  *   run = sweep    the summary columns over sweep_points values of sigma or
- *                  s_e, one data block per mass ratio in m_list.
+ *                  s_e, one data block per mass ratio in m_list, in equal
+ *                  steps or (sweep_spacing = geometric) equal ratios.
  *
  * Initial values (19): p10 = s0 - s_e and p20 = vt0 / 2, or p10, p20 given
  * directly (one pair or the other).  For an s_e sweep p10, p20 stay fixed.
@@ -35,7 +36,8 @@ static const struct par_use use[] = {
     {"t_end", "1000"},         {"dt_out", "0.1"},
     {"phases", "exact"},       {"sweep", PAR_OPTIONAL},
     {"sweep_min", PAR_OPTIONAL}, {"sweep_max", PAR_OPTIONAL},
-    {"sweep_points", "401"},   {"m_list", PAR_OPTIONAL},
+    {"sweep_points", "401"},   {"sweep_spacing", "linear"},
+    {"m_list", PAR_OPTIONAL},
     {"max_rows", "10000000"},
 };
 
@@ -140,43 +142,61 @@ static void history(struct out *o, const struct pm1 *s, long n, double dt,
     }
 }
 
-static void sweep(struct out *o, struct params *p, double p10, double p20)
-{
-    const char *what = par_word(p, "sweep");
+/* A sweep's grid and fixed parameter, checked before any output. */
+struct sweep {
+    const char *what;
     const double *masses;
-    int nm = par_list(p, "m_list", &masses);
-    double lo = need(p, "sweep_min", "the sweep's first value");
-    double hi = need(p, "sweep_max", "the sweep's last value");
-    long n = par_int(p, "sweep_points");
-    int over_se = strcmp(what, "se") == 0;
-    double fixed = over_se ? need(p, "sigma", "fixed during an se sweep")
-                           : need(p, "se", "fixed during a sigma sweep");
-    if (over_se && (lo < 0 || hi > 1))
-        par_die(p, lo < 0 ? "sweep_min" : "sweep_max",
+    int nm, over_se, geometric;
+    double lo, hi, fixed;
+    long n;
+};
+
+static void plan_sweep(struct params *p, struct sweep *w)
+{
+    w->what = par_word(p, "sweep");
+    w->nm = par_list(p, "m_list", &w->masses);
+    w->lo = need(p, "sweep_min", "the sweep's first value");
+    w->hi = need(p, "sweep_max", "the sweep's last value");
+    w->n = par_int(p, "sweep_points");
+    w->over_se = strcmp(w->what, "se") == 0;
+    w->fixed = w->over_se ? need(p, "sigma", "fixed during an se sweep")
+                          : need(p, "se", "fixed during a sigma sweep");
+    w->geometric = strcmp(par_word(p, "sweep_spacing"), "geometric") == 0;
+    if (w->over_se && (w->lo < 0 || w->hi > 1))
+        par_die(p, w->lo < 0 ? "sweep_min" : "sweep_max",
                 "s_e must stay on the beam, in [0, 1]");
-    if (n > 1 && !(hi > lo))
-        par_die(p, "sweep_max", "must exceed sweep_min (%g)", lo);
-    if ((double)n * nm > par_real(p, "max_rows"))
+    if (w->n > 1 && !(w->hi > w->lo))
+        par_die(p, "sweep_max", "must exceed sweep_min (%g)", w->lo);
+    if (w->geometric && !(w->lo * w->hi > 0))
+        par_die(p, "sweep_spacing", "geometric needs sweep_min and sweep_max "
+                                    "nonzero and of one sign (%g, %g)", w->lo, w->hi);
+    if ((double)w->n * w->nm > par_real(p, "max_rows"))
         par_die(p, "sweep_points", "%ld points for each of %d masses, more "
-                                   "than max_rows = %ld rows", n, nm,
+                                   "than max_rows = %ld rows", w->n, w->nm,
                 par_int(p, "max_rows"));
+}
+
+static void sweep(struct out *o, struct params *p, const struct sweep *w,
+                  double p10, double p20)
+{
     out_columns(o, sweep_columns);
-    for (int k = 0; k < nm; k++) {
+    for (int k = 0; k < w->nm; k++) {
         struct pm1_coef c;
-        if (!over_se)
-            pm1_coefficients(masses[k], fixed, &c);
-        for (long i = 0; i < n; i++) {
-            double x = grid_value(lo, hi, n, i);
-            if (over_se)
-                pm1_coefficients(masses[k], x, &c);
+        if (!w->over_se)
+            pm1_coefficients(w->masses[k], w->fixed, &c);
+        for (long i = 0; i < w->n; i++) {
+            double x = w->geometric ? grid_geometric(w->lo, w->hi, w->n, i)
+                                    : grid_value(w->lo, w->hi, w->n, i);
+            if (w->over_se)
+                pm1_coefficients(w->masses[k], x, &c);
             struct pm1 s;
             const char *why =
-                pm1_solve(&c, over_se ? fixed : x, p10, p20, &s);
+                pm1_solve(&c, w->over_se ? w->fixed : x, p10, p20, &s);
             if (why)
-                par_die(p, over_se ? "sweep_min" : "m_list",
-                        "at m = %g, %s = %g: %s", masses[k], what, x, why);
+                par_die(p, w->over_se ? "sweep_min" : "m_list",
+                        "at m = %g, %s = %g: %s", w->masses[k], w->what, x, why);
             if (isinf(s.tau_b)) { /* no number to plot: break the curve */
-                out_comment(o, "m = %g, %s = %.17g: %s", masses[k], what, x,
+                out_comment(o, "m = %g, %s = %.17g: %s", w->masses[k], w->what, x,
                             s.kind == PM1_UNBOUNDED
                                 ? "tau_b infinite (xi1 = xi2, eta = 1)"
                                 : "no beats (p20 = 0)");
@@ -211,7 +231,10 @@ int main(int argc, char **argv)
     initial_amplitudes(p, se, &p10, &p20);
 
     struct pm1 s;
-    if (!is_sweep) {
+    struct sweep w;
+    if (is_sweep)
+        plan_sweep(p, &w);
+    else {
         double m = need(p, "m", "the mass ratio");
         double sigma = need(p, "sigma", "the detuning");
         struct pm1_coef c;
@@ -235,7 +258,7 @@ int main(int argc, char **argv)
         out_columns(o, sweep_columns);
         sweep_row(o, &s);
     } else {
-        sweep(o, p, p10, p20);
+        sweep(o, p, &w, p10, p20);
     }
     out_close(o);
     params_free(p);

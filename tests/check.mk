@@ -9,7 +9,7 @@ SH_TESTS = test-datum test-report-text test-checks test-params test-tables test-
 # Tests of the pipeline's outputs in data/ and report/ (release build only;
 # test-browser loads the report in headless Chromium), and of the CVODE
 # build against Debian's library.
-PIPELINE_TESTS = check-published check-certificates check-spectra test-browser test-sundials
+PIPELINE_TESTS = check-published check-certificates check-matching check-spectra test-browser test-sundials
 # A new user's first run, in clean trees of its own (release build only):
 # `make deps GOAL` installs before any step starts, and the cheap goals
 # the README names build alone (GOALS_CHEAP; make check-goals builds every
@@ -20,11 +20,13 @@ TREE_TESTS = test-first-run test-cases
 # case and inside make figures (which makes the paper's cases too).
 SLOW_TESTS = test-concurrent test-case-identity
 GOALS_CHEAP = fig01 table3 fig06
-GOALS_DOCUMENTED = all fig01 fig06 fig14 table1 table2 table3 table4 histories readings figures report \
+GOALS_DOCUMENTED = all fig01 fig06 fig14 table1 table2 table3 table4 histories readings matching figures report \
     atlas-quick check-fast bench-quick data/continuum/$(firstword $(CASES))-nm.dat
 
 # Every certified match (PUBLISHED_DATA: report/report.mk).
 CERTIFIED_DATA = $(foreach c,$(CASES),data/$c-match.dat) $(READING_DATA)
+# The curves the matching figure draws (report/report.mk).
+MATCH_CURVES = $(foreach c,$(PUBLISHED_CASES),data/$c-pm1-tau.dat)
 # One build's whole suite: unit, program, bad-input and robustness tests,
 # and in the release build the published values and the certificates of
 # the pipeline's outputs.  The sanitizer build tests its own programs and
@@ -34,7 +36,7 @@ check-suite: check-fast
 else
 check-suite: test-deps all $(addprefix $(BUILD)/tests/,$(C_TESTS)) $(PUBLISHED_DATA) $(CERTIFIED_DATA) \
              report/report.html report/timings.html report/reading-notes.html
-	BIN=$(BIN) TESTBIN=$(BUILD)/tests CERTIFIED='$(CERTIFIED_DATA)' GOALS_CHEAP='$(GOALS_CHEAP)' \
+	BIN=$(BIN) TESTBIN=$(BUILD)/tests CERTIFIED='$(CERTIFIED_DATA)' GOALS_CHEAP='$(GOALS_CHEAP)' MATCH_CURVES='$(MATCH_CURVES)' \
 	    sh tests/run.sh $(C_TESTS) $(SH_TESTS) $(PIPELINE_TESTS) $(TREE_TESTS) $(CHECK_SLOW)
 check-suite: $(BUILD)/debian-cvode/galerkin-integrate
 endif

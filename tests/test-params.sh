@@ -71,6 +71,20 @@ expect "perturb: se sweep off the beam" "key 'sweep_max' = '1.2': s_e must stay 
 expect "perturb: sweep reaching invalid sigma" "key 'm_list' = '1': at m = 1, sigma = 3: .*too far" $P "$dir/case.par" p10=1e-5 p20=0.05 run=sweep sweep=sigma m_list=1 sweep_min=-0.1 sweep_max=3 sweep_points=2
 expect "perturb: empty mass list" "key 'm_list' = '': empty value|key 'm_list' = '': empty list" $P "$dir/case.par" p10=1e-5 p20=0.05 run=sweep sweep=sigma m_list= sweep_min=0 sweep_max=0.1
 expect "perturb: negative mass in the list" "key 'm_list' = '1, -1': out of range" $P "$dir/case.par" p10=1e-5 p20=0.05 run=sweep sweep=sigma "m_list=1, -1" sweep_min=0 sweep_max=0.1
+expect "perturb: geometric sweep across zero" "key 'sweep_spacing' = 'geometric': geometric needs sweep_min and sweep_max nonzero and of one sign" $P "$dir/case.par" p10=1e-5 p20=0.05 run=sweep sweep=sigma m_list=1 sweep_min=-0.1 sweep_max=0.1 sweep_spacing=geometric
+expect "perturb: geometric sweep from zero" "key 'sweep_spacing' = 'geometric': geometric needs" $P "$dir/case.par" p10=1e-5 p20=0.05 run=sweep sweep=sigma m_list=1 sweep_min=-0.1 sweep_max=0 sweep_spacing=geometric
+# A refused sweep writes nothing, not even its header, to standard output.
+out=$("$BIN/$P" -q -o - "$dir/case.par" p10=1e-5 p20=0.05 run=sweep sweep=sigma m_list=1 sweep_min=-0.1 sweep_max=0.1 sweep_spacing=geometric 2>/dev/null)
+[ $? -ne 0 ] && [ -z "$out" ] && pass "perturb: a refused sweep writes nothing to -o -" || fail "perturb: a refused sweep wrote: $(printf '%s' "$out" | head -n 2)"
+# A geometric sweep: its ends exactly as given, and each value the same
+# ratio to the one before, to a few ulps (the ratio is one pow of the
+# ends' ratio: an error of about an ulp of it a step).
+"$BIN/$P" -q -o "$dir/geo.dat" "$dir/case.par" p10=1e-5 p20=0.05 run=sweep sweep=sigma m_list=1 sweep_min=-0.1 sweep_max=-1e-5 sweep_points=9 sweep_spacing=geometric &&
+    "$BIN/datum" "$dir/geo.dat" sigma 1 | grep -qx -- '-0.10000000000000001' && "$BIN/datum" "$dir/geo.dat" sigma 9 | grep -qx -- '-1.0000000000000001e-05' &&
+    awk '!/^#/ && $3 + 0 == $3 && NF { if (prev) { r = $3 / prev; if (!first) first = r; d = r / first - 1; if (d * d > (8 * 2^-52)^2) bad++ } prev = $3; n++ }
+         END { exit !(n == 9 && !bad && first > 0.3161 && first < 0.3163) }' "$dir/geo.dat" &&
+    pass "perturb: a geometric sweep, exact at its ends, one ratio between its values" ||
+    fail "perturb: geometric sweep: $(grep -v '^#' "$dir/geo.dat" | awk '{ print $3 }' | paste -sd ' ')"
 expect "perturb: non-positive dt_out" "key 'dt_out' = '0': out of range \(0," $P "$dir/case.par" p10=1e-5 p20=0.05 run=history dt_out=0
 
 G=galerkin-integrate

@@ -8,5 +8,9 @@
 double grid_intervals(double t_end, double dt);
 /* Point i of n from lo to hi (n = 1: lo). */
 double grid_value(double lo, double hi, long n, long i);
+/* The same in equal ratios, lo and hi nonzero and of one sign: for a
+ * quantity that spans decades (the detuning of a match, from near exact
+ * tuning to far from it), with both ends exact. */
+double grid_geometric(double lo, double hi, long n, long i);
 
 #endif

@@ -53,7 +53,10 @@ const struct par_def vocabulary[] = {
     {"sweep_max", PAR_REAL, -INFINITY, INFINITY, 0, NULL,
      "last value of the swept parameter"},
     {"sweep_points", PAR_INT, 1, 1e8, 0, NULL,
-     "number of equally spaced values"},
+     "number of values of the swept parameter"},
+    {"sweep_spacing", PAR_WORD, 0, 0, 0, "linear|geometric",
+     "the sweep's values in equal steps, or in equal ratios (sweep_min and "
+     "sweep_max nonzero and of one sign)"},
     {"m_list", PAR_LIST, 0, 1e4, 0, NULL,
      "mass ratios, one sweep (data block) each"},
     {"families", PAR_WORD, 0, 0, 0, NULL,
