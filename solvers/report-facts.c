@@ -499,6 +499,16 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
     snprintf(natural_text, sizeof natural_text,
              "At the run's own detuning, $\\omega - 2\\omega_1$ = %.6f%s, PM1 beats with $\\tau_b$ = %.5g, the run relative to it %+.2g%%",
              natural, fabs(natural) < 1e-12 ? ", zero since the run's $\\omega$ is twice PM1's $\\omega_1$" : "", at_natural.tau_b, natural_percent);
+    /* sigma-match's separatrix between exact tuning and the match: beyond
+     * it PM1's orbit is of the other kind than near exact tuning */
+    char separatrix_text[TEXT_LEN];
+    if (lookup_number(m, "#beyond_separatrix", NULL))
+        snprintf(separatrix_text, sizeof separatrix_text,
+                 "Our match lies beyond a separatrix of PM1, a pole of its $\\tau_b$ at $\\sigma$ = %.3g, %.2g%% of the way from exact tuning to the match, where PM1's orbit changes kind",
+                 lookup_number(m, "#separatrix_sigma", NULL), lookup_number(m, "#separatrix_percent", NULL));
+    else
+        snprintf(separatrix_text, sizeof separatrix_text, "PM1 has no separatrix between exact tuning and our match");
+    words(p, "separatrix_sentence", separatrix_text);
     if (!published_sigma(c, &pub, &tol)) {
         words(p, "natural_sentence", natural_text);
         return (struct outcome){0};
@@ -524,7 +534,7 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
     number(p, "period_size_percent", 100 * fabs(tau / tau_pub - 1));
     words(p, "period_direction", tau < tau_pub ? "shorter" : "longer");
     number(p, "period_allowed_percent", 100 * allowed / tau_pub);
-    snprintf(qualifier, sizeof qualifier, "the run's beat period %.2g%% from PM1's at the published $\\sigma$, where its printed digits, with our match's tolerance, leave %.2g%% of room",
+    snprintf(qualifier, sizeof qualifier, "the run's beat period %.2g%% from PM1's at the published $\\sigma$, whose printed digits, with our match's tolerance, leave %.2g%% of room",
              100 * fabs(tau / tau_pub - 1), 100 * allowed / tau_pub);
     words(p, "published_vs_natural", published_within(natural, pub, tol) ? "equals" : "differs from");
     return (struct outcome){fabs(ours - pub), tol, 0, 1, 0}; /* published_within(), as outcome_word decides it */

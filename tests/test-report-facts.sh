@@ -102,6 +102,7 @@ case_files() {
 # result dtau_dsigma = 1000
 # result tau_allowed = 0.01
 # result omega1_onemode = 1
+# result beyond_separatrix = 0
 beat t_start t_end period
 1 0 100 100
 2 100 200.5 100.5
@@ -232,7 +233,7 @@ mkdir -p "$dir/read/data"
 readings_world() { # B_LAGRANGIAN: case b's lagrangian-4 sigma
     cd "$dir/read" || return
     printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\tprinted\na\t-0.0008\t0.00005\tdata/a-match.dat\t#sigma\t-\tunexplained\tdynamic\t4\t\t\nb\t-0.0097\t0.00005\tdata/b-match.dat\t#sigma\t-\tunexplained\tdynamic\t4\t\t\n' > published.tsv
-    m() { printf '# sigma-match (made up)\n# result sigma = %s\n# result omega1_onemode = 1\nbeat period\n1 100\n' "$2" > "data/$1-match.dat"; }
+    m() { printf '# sigma-match (made up)\n# result sigma = %s\n# result omega1_onemode = 1\n# result beyond_separatrix = 0\nbeat period\n1 100\n' "$2" > "data/$1-match.dat"; }
     m a -0.0008; m a-reading-lagrangian-4 -0.0008; m a-reading-arclength-4 -0.01
     m b -0.1; m b-reading-lagrangian-4 "$1"; m b-reading-arclength-4 -0.1
     printf '# galerkin-integrate (made up)\n# model = nm1  (made up)\n# omega = 2  (made up)\n# result natural_detuning = 0\nt s tip\n0 0 0\n' > data/a-numerical.dat
@@ -467,7 +468,7 @@ awk -v k="$leak" 'BEGIN { exit !(k > 5.99 && k < 6.01) }' &&
 room=$(printf '%.2g' "$("$BIN/datum" "$dir/good/facts.dat" '#fig02_sigma_period_allowed_percent' 2>&1)")
 off=$(printf '%.2g' "$("$BIN/datum" "$dir/good/facts.dat" '#fig02_sigma_period_size_percent' 2>&1)")
 at=$(printf '%.3g' "$(meet good meet_sigma)")
-"$BIN/datum" "$dir/good/facts.dat" @fig02_headline | grep -qF "reproduced, the run's beat period $off% from PM1's at the published \$\\sigma\$, where its printed digits, with our match's tolerance, leave $room% of room" &&
+"$BIN/datum" "$dir/good/facts.dat" @fig02_headline | grep -qF "reproduced, the run's beat period $off% from PM1's at the published \$\\sigma\$, whose printed digits, with our match's tolerance, leave $room% of room" &&
     "$BIN/datum" "$dir/good/facts.dat" @fig06_headline | grep -qF "reproduced, at \$|\\sigma|\$ = $at," &&
     pass "report-facts: the headlines qualify sigma by the period's difference, $off%, and its room, $room%, and the roots' meeting by where, $at" ||
     fail "report-facts: the headlines '$("$BIN/datum" "$dir/good/facts.dat" @fig02_headline)' and '$("$BIN/datum" "$dir/good/facts.dat" @fig06_headline)' do not give room $room% and meeting $at"
@@ -546,7 +547,7 @@ case_files "$dir/like/data" x 1
 printf 'id\tpublished\ttolerance\tfile\tcolumn\trow\tkind\tclass\tdigits\tdocumented\tprinted\n' > "$dir/like/tests/published.tsv"
 printf '# galerkin-integrate (made up)\n# m = 1  (made up)\n# se = 0.9  (made up)\n# s0 = 0.95  (made up)\n# vt0 = 0.00001  (made up)\n# omega = 3.5  (made up)\n# result natural_detuning = -0.0270848\nt s tip\n0 0.95 0.00001\n' > "$dir/like/data/x-numerical.dat"
 like() { # TAU TIP: the facts of a run with that period and largest tip
-    printf '# sigma-match (made up)\n# result sigma = -0.10075929\n# result sigma_low = -0.1007634\n# result sigma_high = -0.1007552\n# result tau_measured = %s\n# result dtau_dsigma = 1e5\n# result tau_allowed = 0.04\n# result omega1_onemode = 1.7635424\nbeat t_start t_end period\n1 0 %s %s\n' "$1" "$1" "$1" > "$dir/like/data/x-match.dat"
+    printf '# sigma-match (made up)\n# result sigma = -0.10075929\n# result sigma_low = -0.1007634\n# result sigma_high = -0.1007552\n# result tau_measured = %s\n# result dtau_dsigma = 1e5\n# result tau_allowed = 0.04\n# result omega1_onemode = 1.7635424\n# result beyond_separatrix = 1\n# result separatrix_sigma = -0.0994202\n# result separatrix_percent = 98.671\nbeat t_start t_end period\n1 0 %s %s\n' "$1" "$1" "$1" > "$dir/like/data/x-match.dat"
     envelope "$dir/like/data/x-numerical-envelope.dat" s 0.9 0.05 "$2"
     (cd "$dir/like" && "$BIN/report-facts" -q -o facts.dat claims="$OLDPWD/report/case-claims.tsv" cases=case=x count_published=no)
 }
@@ -566,6 +567,14 @@ lf @case_exchange_like_run | grep -q 'not the matched' &&
     awk -v t="$(tau_at "$root")" 'BEGIN { d = t - 400; if (d < 0) d = -d; exit !(d <= 1e-9 * 400) }' &&
     pass "report-facts: an exchanging PM1 orbit beats at 400: sigma $root, tau_b there $(tau_at "$root")" ||
     fail "report-facts: exchange at 400: '$(lf @case_exchange_like_run)', sigma $root, tau_b there $(tau_at "$root")"
+like 373.47 0.00001
+# The separatrix between exact tuning and the match, as sigma-match found
+# it, in the sigma claim's words; its absence where there is none (the
+# Figures 14-15 world above, beyond_separatrix = 0).
+[ "$(lf @case_sigma_separatrix_sentence)" = "Our match lies beyond a separatrix of PM1, a pole of its \$\\tau_b\$ at \$\\sigma\$ = -0.0994, 99% of the way from exact tuning to the match, where PM1's orbit changes kind" ] &&
+    [ "$("$BIN/datum" "$dir/good/facts.dat" @fig02_sigma_separatrix_sentence)" = "PM1 has no separatrix between exact tuning and our match" ] &&
+    pass "report-facts: the separatrix the match lies beyond, and none where there is none" ||
+    fail "report-facts: separatrix: '$(lf @case_sigma_separatrix_sentence)', '$("$BIN/datum" "$dir/good/facts.dat" @fig02_sigma_separatrix_sentence)'"
 like 373.47 0.00001
 lf @case_exchange_like_run | grep -q 'the matched $\\sigma$ itself' &&
     pass "report-facts: a run that keeps its energy in the mass is matched by PM1's orbit at the matched sigma $(lf '#case_exchange_like_run_sigma')" ||
