@@ -17,8 +17,8 @@ data/%-facts.dat: report/case-claims.tsv tests/published.tsv $(BIN)/report-facts
 	    cases=case=$* count_published=no)
 report/cases/%.md: export CASE_DATA = $(call case_data,$*)
 report/cases/%.md: report/case-page.sh report/case-rows.sh report/lookup.sh $(BIN)/datum tests/published.tsv \
-                   $$(call case_data,$$*) data/%-facts.dat $$(call case_figures,$$*)
-	$(call markdown,report/case-page.sh $* $(call case_pngs,$*))
+                   $$(call case_data,$$*) data/%-facts.dat $$(call case_figures,$$*) figures/cases/%-matching.png figures/cases/%-matching.pdf
+	$(call markdown,report/case-page.sh $* $(call case_pngs,$*) figures/cases/$*-matching.png)
 # The Markdown is kept beside its page, as the report's is.
 .PRECIOUS: report/cases/%.md
 report/cases/%.html: report/cases/%.md $(HTML_PAGE)
@@ -29,6 +29,7 @@ $(error make case: which case? CASE=NAME (one of: $(CASES)) or CASE=FILE)
 endif
 endif
 CASE_GOALS = $(call case_data,$(CASE_NAME)) $(call case_figures,$(CASE_NAME)) $(call case_readings,$(CASE_NAME)) \
+    figures/cases/$(CASE_NAME)-matching.png figures/cases/$(CASE_NAME)-matching.pdf \
     $(call case_continuum,$(CASE_NAME)) report/cases/$(CASE_NAME).md report/cases/$(CASE_NAME).html
 # The cost first (data/case-cost.awk), from the last build's times.
 case:

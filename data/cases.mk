@@ -225,11 +225,11 @@ data/%-psd-tip.dat: $$(call case_par,$$*) data/runs/%-spectrum.dat $(SPECTRUM_IN
 	$(call psd,column=tip)
 
 # $(call case_data,CASE): the data of a case.  The published sigma's
-# solution where tests/published.tsv has one; the eq. (41) phases where
+# solution, and PM1's tau_b about it, where tests/published.tsv has one; the eq. (41) phases where
 # the case's figures draw them (Figures 2-5).
-case_data = $(foreach k,case frequencies numerical numerical-envelope match perturbation-envelope matched-summary \
+case_data = $(foreach k,case frequencies numerical numerical-envelope match perturbation-envelope matched-summary pm1-tau \
               spectrogram-mass spectrogram-tip spectrogram-mass-fine spectrogram-tip-fine psd-mass psd-tip \
-              $(if $(call case_fact,$1,published),published-envelope published-summary) \
+              $(if $(call case_fact,$1,published),published-envelope published-summary pm1-tau-published) \
               $(if $(filter yes,$(call case_fact,$1,eq41_phases)),eq41-envelope),data/$1-$k.dat)
 histories: $(foreach c,$(CASES),$(call case_data,$c))
 

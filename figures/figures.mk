@@ -30,6 +30,15 @@ figures/cases/%.png: $$(call case_figure_inputs,$$(call case_of_part,$$*))
 	$(call step,PLOT,sh figures/plot.sh png $@ $< $(call response_vars,$(call case_of_part,$*)) part=$(call case_part,$*))
 figures/cases/%.pdf: $$(call case_figure_inputs,$$(call case_of_part,$$*))
 	$(call step,PLOT,sh figures/plot.sh pdf $@ $< $(call response_vars,$(call case_of_part,$*)) part=$(call case_part,$*))
+# A case's match drawn for its page (figures/matching.gp), about the
+# published sigma too where the paper has one; the shorter stem makes
+# these rules, not the two above, draw figures/cases/NAME-matching.*.
+case_matching_inputs = figures/matching.gp figures/style.gp figures/wrap.awk tests/published.tsv bin/datum \
+    $(foreach k,pm1-tau match numerical case $(if $(call case_fact,$1,published),published-summary pm1-tau-published),data/$1-$k.dat)
+figures/cases/%-matching.png: $$(call case_matching_inputs,$$*)
+	$(call step,PLOT,sh figures/plot.sh png $@ $< cases='$*')
+figures/cases/%-matching.pdf: $$(call case_matching_inputs,$$*)
+	$(call step,PLOT,sh figures/plot.sh pdf $@ $< cases='$*')
 
 $(FIGURES): %: figures/%.pdf figures/%.png figures/%-narrow.png
 # Every case of the registry is drawn: the paper's in their figures, any

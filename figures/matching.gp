@@ -10,18 +10,24 @@
 # far it moves across the band is the room that the printed digits
 # leave, and where the run's period lies off the curve there the match
 # moves sigma to wherever the curve reaches it.
+# A case without a published sigma (a case page's) has the left panel
+# alone, without the published marks.
 # make passes
-#   cases     the cases with a published sigma
+#   cases     the cases (the report's: those with a published sigma)
 # A phone's copy (figures/style.gp) stacks the panels under a key of one
 # entry a row.
-width = 16; height = 3 + 4.6 * words(cases); narrow_height = 6.5 + 10.5 * words(cases)
+published_or_none(c, column) = system(sprintf("bin/datum tests/published.tsv %s 'file=data/%s-match.dat&column=#sigma&row=-' 2>/dev/null", \
+    column, c))
+sides = 1
+do for [k = 1 : words(cases)] { if (published_or_none(word(cases, k), "published") ne "") { sides = 2 } }
+width = 16; height = 3 + 4.6 * words(cases); narrow_height = 6.5 + 5.25 * sides * words(cases)
 load "figures/style.gp"
 # the natural detuning darker, wider and wider-dashed than style.gp's,
 # and drawn over the others: it coincides with our sigma in Figures 14-15
 # and with the published one in Figures 16-17
 set style line 5 lc rgb "#000000" lw 2.5 dt (3, 5)
 band_colour = "#f2c4bc"
-entries = 8
+entries = sides == 2 ? 8 : 5
 left = 2.4; right = 1.0; bottom = 1.3; gap = 1.5; middle = 2.3   # cm
 title = wrapped("The match of Algorithm 4.1: PM1's {/Symbol t}_b against {/Symbol s}, and the run's beat period", 1)
 top = narrow ? 2.0 + title_line * (breaks(title) + entries) : 2.9
@@ -35,19 +41,19 @@ set xrange [0 : 1]; set yrange [0 : 1]
 plot NaN notitle, keyentry with lines ls 1 title "PM1's {/Symbol t}_b", keyentry with lines ls 4 lw 2 title "the run's beat period", \
      keyentry with lines ls 2 lw 2 title "our matched {/Symbol s}", \
      keyentry with points pt 6 ps 1.6 lc rgb word(line_colours, 2) title "the match", \
-     keyentry with lines ls 3 lw 2 title "published {/Symbol s}", \
-     keyentry with boxes fc rgb band_colour fs solid noborder title "its printed precision", \
-     keyentry with points pt 7 ps 1.2 lc rgb word(line_colours, 3) title "PM1 there", \
+     for [i = 1 : sides - 1] keyentry with lines ls 3 lw 2 title "published {/Symbol s}", \
+     for [i = 1 : sides - 1] keyentry with boxes fc rgb band_colour fs solid noborder title "its printed precision", \
+     for [i = 1 : sides - 1] keyentry with points pt 7 ps 1.2 lc rgb word(line_colours, 3) title "PM1 there", \
      keyentry with lines ls 5 title "natural detuning"
 unset key; set border; set xtics; set ytics
-# the panels' slots: a row of two a case, or on a phone two rows of one
+# the panels' slots: a row of SIDES a case, or on a phone SIDES rows of one
 rows = words(cases)
-slots = narrow ? 2 * rows : rows
+slots = narrow ? sides * rows : rows
 slot_height = (height - top - bottom - (slots - 1) * gap) / slots
-column_width = narrow ? width - left - right : (width - left - right - middle) / 2
+column_width = narrow ? width - left - right : (width - left - right - (sides - 1) * middle) / sides
 # "eval panel(k, side)": the margins of case k's left (0) or right (1) panel
 slot_top(n) = 1 - (top + (n - 1) * (slot_height + gap)) / height
-panel(k, side) = (n = narrow ? 2 * k - 1 + side : k, x0 = narrow ? left : left + side * (column_width + middle), \
+panel(k, side) = (n = narrow ? sides * (k - 1) + 1 + side : k, x0 = narrow ? left : left + side * (column_width + middle), \
     sprintf("set lmargin at screen %.5f; set rmargin at screen %.5f; set tmargin at screen %.5f; set bmargin at screen %.5f", \
     x0 / width, (x0 + column_width) / width, slot_top(n), slot_top(n) - slot_height / height))
 figure_number(f) = int(num(f[4:]))
@@ -61,10 +67,14 @@ do for [k = 1 : rows] {
     c = word(cases, k)
     match_file = "data/".c."-match.dat"
     tau = num(datum(match_file, "#tau_measured")); ours = -num(datum(match_file, "#sigma"))
-    p = -num(published_sigma(c, "published")); tol = num(published_sigma(c, "tolerance"))
-    tau_published = num(datum("data/".c."-published-summary.dat", "#tau_b"))
+    published = published_or_none(c, "published") ne ""
+    p = published ? -num(published_sigma(c, "published")) : NaN; tol = published ? num(published_sigma(c, "tolerance")) : NaN
+    tau_published = published ? num(datum("data/".c."-published-summary.dat", "#tau_b")) : tau
     natural = -num(datum("data/".c."-numerical.dat", "#natural_detuning"))
-    named = figures_named(datum("data/".c."-case.dat", "@figures"))
+    # the paper's figures that draw the case, or (a case of the user's)
+    # its name
+    shown = system(sprintf("bin/datum 'data/%s-case.dat' @figures 2>/dev/null", c))
+    named = shown eq "" ? "case ".c : figures_named(shown)
     # left: the whole branch the sweep covers, -sigma on a log scale;
     # tau_b from half the least to one and a half times the most of the
     # run's and PM1's at the published sigma, on a linear scale that
@@ -78,13 +88,17 @@ do for [k = 1 : rows] {
     set yrange [smaller(tau, tau_published) / 2.0 : larger(tau, tau_published) * 1.5]
     set ylabel "{/Symbol t}_b"
     set label 1 sprintf("(%s) %s", substr("abcdefgh", 2 * k - 1, 2 * k - 1), named) at graph 0, 1 left offset 0, character 0.6 front
-    set object 1 rect from first p - tol, graph 0 to first p + tol, graph 1 fc rgb band_colour fs solid noborder behind
-    unset arrow
-    eval mark(1, p, "ls 3 lw 2 back"); eval mark(2, ours, "ls 2 lw 2 front")
+    unset arrow; unset object 1
+    if (published) {
+        set object 1 rect from first p - tol, graph 0 to first p + tol, graph 1 fc rgb band_colour fs solid noborder behind
+        eval mark(1, p, "ls 3 lw 2 back")
+    }
+    eval mark(2, ours, "ls 2 lw 2 front")
     if (natural > 0) { eval mark(3, natural, "ls 5 front") }
     plot whole using (-column("sigma")):"tau_b" with lines ls 1, tau with lines ls 4 lw 2, \
          '+' using (p):(tau_published) every ::0::0 with points pt 7 ps 1.2 lc rgb word(line_colours, 3), \
          '+' using (ours):(tau) every ::0::0 with points pt 6 ps 1.6 lc rgb word(line_colours, 2)
+    if (!published) { continue }
     # right: about the published sigma, in equal steps, the run's beat
     # period against PM1's in percent, as the sigma claims give it: the
     # run is the zero line, and the curve's extent across the band is the

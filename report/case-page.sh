@@ -104,6 +104,9 @@ if [ "$(value "$m" '#beyond_separatrix')" = 1 ]; then
 fi
 echo
 echo "## Figures"
+echo
+echo "The last figure draws the match: PM1's beat period against sigma on the branch that the match takes, with the run's" \
+     "beat period, whose crossing is the matched sigma (as the report's [match drawn](../report.html#the-match-drawn) does for the paper's cases)."
 for f; do
     echo
     say "[![$f](../../$f)](../../$f)"

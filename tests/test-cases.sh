@@ -141,12 +141,13 @@ grep -q '^case beam4: .*core-seconds\|^case beam4: no estimate' "$dir/case.log" 
     pass "make case prints its cost first and its progress" || fail "make case's cost or progress: $(head -n 3 "$dir/case.log")"
 missing=
 for f in report/cases/beam4.html figures/cases/beam4-mass.png figures/cases/beam4-tip.png figures/cases/beam4-mass.pdf \
+         figures/cases/beam4-matching.png data/beam4-pm1-tau.dat \
          data/beam4-frequencies.dat data/beam4-psd-tip.dat data/beam4-perturbation-envelope.dat; do
     [ -s "$t/$f" ] || missing="$missing $f"
 done
-[ -z "$missing" ] && grep -q 'beam4-mass.png' "$t/report/cases/beam4.html" &&
+[ -z "$missing" ] && grep -q 'beam4-mass.png' "$t/report/cases/beam4.html" && grep -q 'beam4-matching.png' "$t/report/cases/beam4.html" &&
     pass "the case's page, figures and data are written, the page shows its figures" || fail "missing:$missing"
-others=$(cd "$t" && find data figures report -newer "$dir/marker" -type f | grep -v -E '^(data/beam4-[a-z-]+\.dat|figures/cases/beam4-(mass|tip)\.(png|pdf)|report/cases/beam4\.(md|html))$' | head -n 5 | paste -sd ' ')
+others=$(cd "$t" && find data figures report -newer "$dir/marker" -type f | grep -v -E '^(data/beam4-[a-z0-9-]+\.dat|figures/cases/beam4-(mass|tip|matching)\.(png|pdf)|report/cases/beam4\.(md|html))$' | head -n 5 | paste -sd ' ')
 [ -z "$others" ] && pass "make case wrote no file but the case's own" || fail "make case wrote others: $others"
 
 # The optional studies of make case are its goals (a list read before the
