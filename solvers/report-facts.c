@@ -22,8 +22,9 @@
  *                     tests/published.tsv (not checked where none is);
  *                     also PM1's tau_b at the published sigma against the
  *                     run's beat period, in percent, and the percentage
- *                     the printed precision of sigma allows
- *                     (|dtau/dsigma| x tolerance, plus the certificate's);
+ *                     the printed precision of sigma allows (how far
+ *                     PM1's tau_b moves across the printed band towards
+ *                     the run's period, plus the certificate's);
  *                     also the run's natural detuning omega - 2 omega_1
  *                     and, where it is not near zero, ours' distance
  *                     from it in percent.
@@ -467,6 +468,28 @@ static double like_run_minus(double sigma, void *r)
     return s.tau_b - run->tau;
 }
 
+/* The room that the published sigma's printed digits leave the beat
+ * period: how far PM1's tau_b moves from its value at the published
+ * sigma to the end of the band (published +- tolerance) on the side of
+ * the run's period TAU; the slope at our match would be another
+ * sigma's.  None where neither end moves towards the run's. */
+static double band_room(const struct like_run *r, double pub, double tol, double tau)
+{
+    struct pm1 at, end;
+    const char *why = pm1_solve(&r->coef, pub, r->p10, r->p20, &at);
+    double room = 0;
+    for (int side = -1; side <= 1 && !why; side += 2) {
+        why = pm1_solve(&r->coef, pub + side * tol, r->p10, r->p20, &end);
+        if (!why && !(isfinite(end.tau_b) && isfinite(at.tau_b)))
+            why = "tau_b is infinite in the printed band (a separatrix lies in it)";
+        if (!why && (end.tau_b - at.tau_b) * (tau - at.tau_b) > 0)
+            room = fmax(room, fabs(end.tau_b - at.tau_b));
+    }
+    if (why)
+        die_input("%sPM1 in the published sigma's band, %g +- %g: %s", lookup_where, pub, tol, why);
+    return room;
+}
+
 static struct outcome rule_sigma(const char *p, const char *c, int unused)
 {
     (void)unused; /* the table of rules gives every rule an argument */
@@ -525,7 +548,7 @@ static struct outcome rule_sigma(const char *p, const char *c, int unused)
      * there against the run's, the same test as sigma's, seen as periods */
     double tau = lookup_number(m, "#tau_measured", NULL);
     double tau_pub = lookup_number(case_file(c, "published-summary"), "#tau_b", NULL);
-    double allowed = fabs(lookup_number(m, "#dtau_dsigma", NULL)) * tol + lookup_number(m, "#tau_allowed", NULL);
+    double allowed = band_room(&r, pub, tol, tau) + lookup_number(m, "#tau_allowed", NULL);
     number(p, "tau_published", tau_pub);
     number(p, "tau_measured", tau);
     /* the run's period relative to PM1's, (run - PM1) / PM1, as the atlas

@@ -473,6 +473,25 @@ at=$(printf '%.3g' "$(meet good meet_sigma)")
     pass "report-facts: the headlines qualify sigma by the period's difference, $off%, and its room, $room%, and the roots' meeting by where, $at" ||
     fail "report-facts: the headlines '$("$BIN/datum" "$dir/good/facts.dat" @fig02_headline)' and '$("$BIN/datum" "$dir/good/facts.dat" @fig06_headline)' do not give room $room% and meeting $at"
 
+# The room is PM1's own across the printed band, at the published sigma,
+# not the slope at our match (which in Figures 14-17 lies a decade away):
+# in the good world (published -0.0008 +- 0.00005, the run's period 100,
+# the certificate's 0.01, a made-up slope of 1000 at the match) it is
+# tau_b's move from -0.0008 to the band's end on the run's side, plus the
+# certificate's, in percent of tau_b there, with tau_b from perturb-elliptic
+# (run=summary) at the case's start; the slope's would be 0.06/100.01.
+tau_pm1() { "$BIN/perturb-elliptic" -q -o "$dir/good/t.dat" run=summary m=1 se=0.5 s0=0.53 vt0=0.00001 sigma="$1" && "$BIN/datum" "$dir/good/t.dat" '#tau_b'; }
+awk -v got="$("$BIN/datum" "$dir/good/facts.dat" '#fig02_sigma_period_allowed_percent')" -v pub_file="$("$BIN/datum" "$dir/good/facts.dat" '#fig02_sigma_tau_published')" \
+    -v at="$(tau_pm1 -0.0008)" -v lo="$(tau_pm1 -0.00085)" -v hi="$(tau_pm1 -0.00075)" 'BEGIN {
+    run = 100; a = lo - at; b = hi - at; room = 0
+    if (a * (run - at) > 0) room = a < 0 ? -a : a
+    if (b * (run - at) > 0 && (b < 0 ? -b : b) > room) room = b < 0 ? -b : b
+    want = 100 * (room + 0.01) / pub_file; slope = 100 * (1000 * 0.00005 + 0.01) / pub_file
+    d = got - want; if (d < 0) d = -d; e = got - slope; if (e < 0) e = -e
+    exit !(d <= 1e-12 * want && e > 0.5 * slope) }' &&
+    pass "report-facts: the room is PM1's move across the printed band at the published sigma, $("$BIN/datum" "$dir/good/facts.dat" '#fig02_sigma_period_allowed_percent')%, not the slope at the match's" ||
+    fail "report-facts: the room $("$BIN/datum" "$dir/good/facts.dat" '#fig02_sigma_period_allowed_percent')% is not PM1's move across the band (tau_b $(tau_pm1 -0.00085), $(tau_pm1 -0.0008), $(tau_pm1 -0.00075))"
+
 # A claim decided again at exact tuning (FILE ALSO) says so in its
 # headline, and whether the outcome there is the same: the good world's
 # Figure 12 with the bad world's sweep at sigma = 0 reproduces but
