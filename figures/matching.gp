@@ -107,22 +107,25 @@ do for [k = 1 : rows] {
     eval panel(k, 1)
     unset logscale x; set format x "%g"; set xtics autofreq
     lo = -num(datum(near, "@sweep_max")); hi = -num(datum(near, "@sweep_min"))
-    # ticks at the ends and the published value
-    set xrange [lo : hi]; set xtics lo, (hi - lo) / 2.0, hi
+    # ticks at the band's ends (the red line marks the published value)
+    set xrange [lo : hi]; set xtics (p - tol, p + tol); set format x "%.4g"
     percent(t) = 100 * (tau / t - 1)
     set autoscale y
     stats near using (percent(column("tau_b"))) name "NEAR" nooutput
     y_lo = smaller(NEAR_min, 0); y_hi = larger(NEAR_max, 0); pad = 0.1 * (y_hi > y_lo ? y_hi - y_lo : 1)
     set yrange [y_lo - pad : y_hi + pad]
-    set ylabel "the run against PM1 (%)"
+    set ylabel "({/Symbol t}_{run} - {/Symbol t}_b) / {/Symbol t}_b  [%]"
     set label 1 sprintf("(%s) about the published {/Symbol s}", substr("abcdefgh", 2 * k, 2 * k))
     set object 1 rect from first p - tol, graph 0 to first p + tol, graph 1 fc rgb band_colour fs solid noborder behind
     unset arrow
     eval mark(1, p, "ls 3 lw 2 back")
-    if (ours > lo && ours < hi) { eval mark(2, ours, "ls 2 lw 2 front") }
+    # our sigma, or which way it lies off the panel
+    if (ours > lo && ours < hi) { eval mark(2, ours, "ls 2 lw 2 front") } \
+    else { if (ours > hi) { set label 2 "our {/Symbol s} →" at graph 0.98, graph 0.5 right } else { set label 2 "← our {/Symbol s}" at graph 0.02, graph 0.5 left }
+        set label 2 tc rgb word(line_colours, 2) front }
     if (natural > lo && natural < hi) { eval mark(3, natural, "ls 5 front") }
     plot near using (-column("sigma")):(percent(column("tau_b"))) with lines ls 1, 0 with lines ls 4 lw 2, \
          '+' using (p):(percent(tau_published)) every ::0::0 with points pt 7 ps 1.2 lc rgb word(line_colours, 3)
-    unset object 1
+    unset object 1; unset label 2
 }
 unset multiplot

@@ -1062,7 +1062,7 @@ static struct outcome rule_fading(const char *p, const char *c, int multiple)
     if (fine_ratio < FADES)
         number(p, "every_other", coarse);
     if (only_fine)
-        snprintf(qualifier, sizeof qualifier, "holding in our finer window only, by a factor of %s in a typical beat against the case's window's %s", a, b);
+        snprintf(qualifier, sizeof qualifier, "holding in our finer window only: a factor of %s in a typical beat there, against %s in the case's window", a, b);
     else if (unconverged)
         snprintf(qualifier, sizeof qualifier, "by a factor of %.3g in a typical beat in our finer window, against at least %d, but every other column of it gives %s: a reading not converged in the columns' spacing, which more columns can only raise",
                  fine_ratio, FADES, c2);
@@ -2021,8 +2021,8 @@ static void claims_decide(const char *claims)
             number(prefix, "also_sigma", sigma);
             words(prefix, "also_outcome", again);
             int same = strcmp(again, outcome_word(res)) == 0;
-            snprintf(qualifier, sizeof qualifier, "%.900s%s%s%s at $\\sigma$ = %g", own, *own ? ", " : "",
-                     same ? "likewise" : "but ", same ? "" : again, sigma);
+            snprintf(qualifier, sizeof qualifier, "%.900s%s%s%s at $\\sigma$ = %g%s", own, *own ? ", " : "",
+                     same ? "and" : "but ", same ? "" : again, sigma, same ? " too" : "");
         }
         window.on = 0;
         const char *word = outcome_word(res);

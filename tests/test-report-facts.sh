@@ -305,7 +305,7 @@ frame_facts frame
 fr() { "$BIN/datum" "$dir/frame/frame.dat" "$1" 2>&1; }
 [ "$(fr @fig02_fading_outcome)" = "not checked" ] && [ "$(fr @fig06_meet_outcome)" = "not checked" ] &&
     [ "$(fr '#claims_unchecked')" = 2 ] && [ "$(fr '#claims_reproduced')" = 0 ] && [ "$(fr '#figures_unchecked')" = 2 ] &&
-    fr @fig02_headline | grep -qF "The fading not checked, holding in our finer window only, by a factor of 1000 in a typical beat against the case's window's 2" &&
+    fr @fig02_headline | grep -qF "The fading not checked, holding in our finer window only: a factor of 1000 in a typical beat there, against 2 in the case's window" &&
     fr @fig06_headline | grep -qF 'The meeting not checked, the last of the masses meeting only at $|\sigma|$ = 0.1' && fr @fig06_headline | grep -qF 'beyond the range drawn, $|\sigma|$ up to 0.05' &&
     [ -n "$(fr '#fig02_fading_value')" ] &&
     pass "report-facts: a fading seen in our finer window only, and roots meeting beyond the drawn range, are not checked, and say why" ||
@@ -499,7 +499,7 @@ awk -v got="$("$BIN/datum" "$dir/good/facts.dat" '#fig02_sigma_period_allowed_pe
 printf 'figures\tclaim\tsubject\trule\tinput\twindow\nfig12\tfalls\tthe fall\tfalls_outwards\tdata/pm1-se-beam.dat %s\tse 0.01 0.9\n' \
     "$dir/bad/data/pm1-se-beam-exact.dat" > "$dir/good/also.tsv"
 also=$(cd "$dir/good" && "$BIN/report-facts" -q -o also.dat claims=also.tsv count_published=no && "$BIN/datum" also.dat @fig12_headline)
-[ "$("$BIN/datum" "$dir/good/facts.dat" @fig12_headline)" = 'The fall towards the free end reproduced, likewise at $\sigma$ = 0' ] &&
+[ "$("$BIN/datum" "$dir/good/facts.dat" @fig12_headline)" = 'The fall towards the free end reproduced, and at $\sigma$ = 0 too' ] &&
     [ "$also" = 'The fall reproduced, but differs at $\sigma$ = 0' ] &&
     pass "report-facts: a claim decided again at sigma = 0 says whether it holds there too" ||
     fail "report-facts: the headlines of a claim decided again at sigma = 0: '$("$BIN/datum" "$dir/good/facts.dat" @fig12_headline)', '$also'"
