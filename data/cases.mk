@@ -175,9 +175,9 @@ data/%-published-envelope.dat: $$(call case_par,$$*) data/runs/%-published.dat $
 # ratios of |sigma| over the decades from near exact tuning to past every
 # case's match (figures/matching.gp draws it).
 MATCH_CURVE = sweep_min=-0.5 sweep_max=-1e-6 sweep_points=2001
+tau_curve = $(call step,PM1,$(BIN)/perturb-elliptic -q -o $@ $< run=sweep sweep=sigma m_list=$$($(BIN)/datum data/$*-case.dat @m) $1)
 data/%-pm1-tau.dat: $$(call case_par,$$*) $(BIN)/perturb-elliptic $(BIN)/datum | data/%-case.dat
-	$(call step,PM1,$(BIN)/perturb-elliptic -q -o $@ $< run=sweep sweep=sigma sweep_spacing=geometric $(MATCH_CURVE) \
-	    m_list=$$($(BIN)/datum data/$*-case.dat @m))
+	$(call tau_curve,sweep_spacing=geometric $(MATCH_CURVE))
 # The same curve about the published sigma, in equal steps over
 # MATCH_NEAR times its printed tolerance either side: the room that its
 # printed digits leave the beat period, which the geometric grid's steps
@@ -187,8 +187,7 @@ TYPE.MATCH_NEAR = number
 SETTINGS += MATCH_NEAR
 data/%-pm1-tau-published.dat: $$(call case_par,$$*) data/published-band.sh tests/published.tsv $(BIN)/perturb-elliptic $(BIN)/datum \
         $(call setting,MATCH_NEAR) | data/%-case.dat
-	$(call step,PM1,$(BIN)/perturb-elliptic -q -o $@ $< run=sweep sweep=sigma sweep_points=241 m_list=$$($(BIN)/datum data/$*-case.dat @m) \
-	    $$(BIN=$(BIN) sh data/published-band.sh data/$*-match.dat $(MATCH_NEAR)))
+	$(call tau_curve,sweep_points=241 $$(BIN=$(BIN) sh data/published-band.sh data/$*-match.dat $(MATCH_NEAR)))
 
 # Spectrogram and power spectrum of the mass (column s) and of the tip.
 # The power spectra average segments of PSD_SEGMENT points, not the

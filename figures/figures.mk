@@ -33,6 +33,8 @@ figures/cases/%.pdf: $$(call case_figure_inputs,$$(call case_of_part,$$*))
 # A case's match drawn for its page (figures/matching.gp), about the
 # published sigma too where the paper has one; the shorter stem makes
 # these rules, not the two above, draw figures/cases/NAME-matching.*.
+# What it reads of a case is what the report's figure of every published
+# case reads (report/report.mk).
 case_matching_inputs = figures/matching.gp figures/style.gp figures/wrap.awk tests/published.tsv bin/datum \
     $(foreach k,pm1-tau match numerical case $(if $(call case_fact,$1,published),published-summary pm1-tau-published),data/$1-$k.dat)
 figures/cases/%-matching.png: $$(call case_matching_inputs,$$*)

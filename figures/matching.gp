@@ -46,20 +46,9 @@ plot NaN notitle, keyentry with lines ls 1 title "PM1's {/Symbol t}_b", keyentry
      for [i = 1 : sides - 1] keyentry with points pt 7 ps 1.2 lc rgb word(line_colours, 3) title "PM1 there", \
      keyentry with lines ls 5 title "natural detuning"
 unset key; set border; set xtics; set ytics
-# the panels' slots: a row of SIDES a case, or on a phone SIDES rows of one
+# the panels (style.gp's panel): a row of SIDES a case, or on a phone
+# SIDES rows of one
 rows = words(cases)
-slots = narrow ? sides * rows : rows
-slot_height = (height - top - bottom - (slots - 1) * gap) / slots
-column_width = narrow ? width - left - right : (width - left - right - (sides - 1) * middle) / sides
-# "eval panel(k, side)": the margins of case k's left (0) or right (1) panel
-slot_top(n) = 1 - (top + (n - 1) * (slot_height + gap)) / height
-panel(k, side) = (n = narrow ? sides * (k - 1) + 1 + side : k, x0 = narrow ? left : left + side * (column_width + middle), \
-    sprintf("set lmargin at screen %.5f; set rmargin at screen %.5f; set tmargin at screen %.5f; set bmargin at screen %.5f", \
-    x0 / width, (x0 + column_width) / width, slot_top(n), slot_top(n) - slot_height / height))
-figure_number(f) = int(num(f[4:]))
-figures_named(l) = (words(l) > 1 ? sprintf("Figures %d-%d", figure_number(word(l, 1)), figure_number(word(l, words(l)))) \
-    : sprintf("Figure %d", figure_number(l)))
-smaller(a, b) = a < b ? a : b; larger(a, b) = a > b ? a : b
 # a vertical line at -sigma = X, "eval mark(n, x, style)"
 mark(n, x, style) = sprintf("set arrow %d from first %.17g, graph 0 to first %.17g, graph 1 nohead %s", n, x, x, style)
 set xlabel "-{/Symbol s}"; set format y "%g"
@@ -67,8 +56,8 @@ do for [k = 1 : rows] {
     c = word(cases, k)
     match_file = "data/".c."-match.dat"
     tau = num(datum(match_file, "#tau_measured")); ours = -num(datum(match_file, "#sigma"))
-    published = published_or_none(c, "published") ne ""
-    p = published ? -num(published_sigma(c, "published")) : NaN; tol = published ? num(published_sigma(c, "tolerance")) : NaN
+    published_text = published_or_none(c, "published"); published = published_text ne ""
+    p = published ? -num(published_text) : NaN; tol = published ? num(published_or_none(c, "tolerance")) : NaN
     tau_published = published ? num(datum("data/".c."-published-summary.dat", "#tau_b")) : tau
     natural = -num(datum("data/".c."-numerical.dat", "#natural_detuning"))
     # the paper's figures that draw the case, or (a case of the user's)

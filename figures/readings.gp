@@ -22,11 +22,6 @@ set datafile nocolumnheaders
 native(c) = (datum("data/".c."-numerical.dat", "@model") eq "nm" ? "nm-".datum("data/".c."-numerical.dat", "@modes") : datum("data/".c."-numerical.dat", "@model"))
 match(c, r) = (r eq native(c) ? "data/".c."-match.dat" : "data/".c."-reading-".r."-match.dat")
 model(r) = (strstrt(r, "-") ? r[1:strstrt(r, "-") - 1] : r)
-# "Figures 2-3" from the paper's figures that draw a case, "fig02 fig03"
-# (its case file's @figures)
-figure_number(f) = int(num(f[4:]))
-figures_named(l) = (words(l) > 1 ? sprintf("Figures %d-%d", figure_number(word(l, 1)), figure_number(word(l, words(l)))) \
-    : sprintf("Figure %d", figure_number(l)))
 modes(r) = (strstrt(r, "-") ? num(r[strstrt(r, "-") + 1:]) : 1)
 # the models, in the order the readings first name them
 models = ""
@@ -34,7 +29,6 @@ do for [i = 1 : words(readings)] {
     m = model(word(readings, i))
     if (strstrt(" ".models." ", " ".m." ") == 0) { models = models." ".m }
 }
-max(a, b) = (a > b ? a : b)
 # each model its own style whatever the readings' order (style.gp's ls 5
 # is the natural detuning's)
 named = "nm1 nm lagrangian arclength"
@@ -67,15 +61,9 @@ plot 2 with lines lc rgb "#e07b00" lw 3 title "published", 2 with lines ls 5 tit
      2 @ring title "the figures' run"
 unset key; set border; set ytics; set yrange [*:*]
 set logscale x 2; set xrange [0.8 : 11]; set xtics ("1" 1, "2" 2, "4" 4, "8" 8)
-# the panels' slots: a row of two, or on a phone two rows of one
-slots = narrow ? 2 * rows : rows
-row_height = (height - top - bottom - (slots - 1) * gap) / slots
-column_width = narrow ? width - left - right : (width - left - right - middle) / 2
-# "eval panel(k, side)": the margins of row k's left (0) or right (1) panel
-slot_top(n) = 1 - (top + (n - 1) * (row_height + gap)) / height
-panel(k, side) = (n = narrow ? 2 * k - 1 + side : k, x0 = narrow ? left : left + side * (column_width + middle), \
-    sprintf("set lmargin at screen %.5f; set rmargin at screen %.5f; set tmargin at screen %.5f; set bmargin at screen %.5f", \
-    x0 / width, (x0 + column_width) / width, slot_top(n), slot_top(n) - row_height / height))
+# the panels (style.gp's panel): a row of two a case, or on a phone two
+# rows of one
+sides = 2
 do for [k = 1 : rows] {
     c = word(cases, k)
     # the readings' points, one block per model: N, sigma, its interval,
@@ -111,9 +99,9 @@ do for [k = 1 : rows] {
     set label 1 sprintf("(%s) %sbelow 1 fits", substr("abcdefgh", 2 * k, 2 * k), narrow ? "" : "in printed tolerances: ")
     set object 1 rect from graph 0, graph 0 to graph 1, first 1 fc rgb "#fbd9b0" fs solid noborder behind
     plot 1 with lines lc rgb "#e07b00" lw 2 notitle, \
-         max(abs(natural - p) / tol, 1e-2) with lines ls 5 notitle, \
-         for [m = 1 : words(models)] $points index (m - 1) using 1:(max($5, 1e-2)) with linespoints ls style(m) lw width_of(m) pt point(m) ps size(m) notitle, \
-         '+' using (own_n):(max(abs(own_sigma - p) / tol, 1e-2)) every ::0::0 @ring notitle
+         larger(abs(natural - p) / tol, 1e-2) with lines ls 5 notitle, \
+         for [m = 1 : words(models)] $points index (m - 1) using 1:(larger($5, 1e-2)) with linespoints ls style(m) lw width_of(m) pt point(m) ps size(m) notitle, \
+         '+' using (own_n):(larger(abs(own_sigma - p) / tol, 1e-2)) every ::0::0 @ring notitle
     unset object 1; set yrange [*:*]
 }
 unset multiplot

@@ -128,8 +128,7 @@ label = 0
 stats band(pert, pband, 0) using 2:3 name "PA" nooutput
 if (paper) { stats band(pub, pband, 0) using 2:3 name "PB" nooutput } else { PB_min_x = 0; PB_max_y = 0 }
 stats band(num, nband, offset) using 2:3 name "NB" nooutput
-big(a, b) = (a > b ? a : b)
-amp = 1.15 * big(big(big(abs(PA_min_x), PA_max_y), big(abs(PB_min_x), PB_max_y)), big(abs(NB_min_x), NB_max_y))
+amp = 1.15 * larger(larger(larger(abs(PA_min_x), PA_max_y), larger(abs(PB_min_x), PB_max_y)), larger(abs(NB_min_x), NB_max_y))
 if (phases) {
     stats pert using "phi1_min" name "P1" nooutput
     stats pert using "phi2_min" name "P2" nooutput
@@ -210,7 +209,7 @@ do for [b = 1 : panels] {
     stats file using (in_band(lo, hi) ? column("omega") / w1 : NaN) name "BIN" nooutput
     set cbrange [BAND_max * 1e-4 : BAND_max]
     eval time_range
-    set yrange [big(0, BIN_min - half_bin) : BIN_max + half_bin]
+    set yrange [larger(0, BIN_min - half_bin) : BIN_max + half_bin]
     eval place(unit); eval letter(label = label + 1)
     eval "set label 4 window(file) at ".window_at." front"
     plot file using "t":(column("omega") / w1):"psd" with image

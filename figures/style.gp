@@ -52,6 +52,24 @@ published_sigma(c, column) = system(sprintf("bin/datum tests/published.tsv %s 'f
 # A value of a parameter file, lists as blank-separated words, so that a
 # figure plots exactly the masses its parameter file swept.
 param(file, key) = system(sprintf("sed -n 's/^%s *= *//p' %s | sed 's/#.*//; s/,/ /g'", key, file))
+# The larger and the smaller of two numbers.
+larger(a, b) = a > b ? a : b
+smaller(a, b) = a < b ? a : b
+# "Figures 2-3" from the paper's figures that draw a case, "fig02 fig03"
+# (its case file's @figures)
+figure_number(f) = int(num(f[4:]))
+figures_named(l) = (words(l) > 1 ? sprintf("Figures %d-%d", figure_number(word(l, 1)), figure_number(word(l, words(l)))) \
+    : sprintf("Figure %d", figure_number(l)))
+# Rows of SIDES panels, a case a row (on a phone SIDES rows of one), below
+# TOP cm of title and key: "eval panel(k, side)" sets the margins of case
+# k's panel SIDE (0 the left, 1 the right), from the script's rows, sides
+# and left, right, top, bottom, gap and middle (cm).
+panel(k, side) = (slots = narrow ? sides * rows : rows, slot_height = (height - top - bottom - (slots - 1) * gap) / slots, \
+    column_width = narrow ? width - left - right : (width - left - right - (sides - 1) * middle) / sides, \
+    n = narrow ? sides * (k - 1) + 1 + side : k, x0 = narrow ? left : left + side * (column_width + middle), \
+    slot_top = 1 - (top + (n - 1) * (slot_height + gap)) / height, \
+    sprintf("set lmargin at screen %.5f; set rmargin at screen %.5f; set tmargin at screen %.5f; set bmargin at screen %.5f", \
+    x0 / width, (x0 + column_width) / width, slot_top, slot_top - slot_height / height))
 # The n-th of N curves: a hue ramp from red to blue.
 ramp(n, N) = hsv2rgb(0.75 * (n - 1) / (N > 1 ? N - 1 : 1), 0.85, 0.75)
 

@@ -53,9 +53,8 @@ figures/readings.png figures/readings.pdf figures/readings-narrow.png: figures/r
 readings: figures/readings.png figures/readings.pdf figures/readings-narrow.png
 # The match drawn (make matching, and the report): each case with a
 # published sigma, PM1's tau_b against sigma with the run's beat period.
-MATCHING_FIGURE_INPUTS = figures/matching.gp figures/style.gp figures/wrap.awk tests/published.tsv bin/datum \
-    $(foreach c,$(PUBLISHED_CASES),data/$c-pm1-tau.dat data/$c-pm1-tau-published.dat data/$c-match.dat data/$c-numerical.dat data/$c-case.dat data/$c-published-summary.dat)
-figures/matching.png figures/matching.pdf figures/matching-narrow.png: figures/matching%: $(MATCHING_FIGURE_INPUTS)
+figures/matching.png figures/matching.pdf figures/matching-narrow.png: figures/matching%: \
+        figures/matching.gp $(sort $(foreach c,$(PUBLISHED_CASES),$(call case_matching_inputs,$c)))
 	$(call step,PLOT,sh figures/plot.sh $(if $(filter -narrow.png,$*),narrow,$(patsubst .%,%,$*)) $@ $< \
 	    cases='$(PUBLISHED_CASES)')
 matching: figures/matching.png figures/matching.pdf figures/matching-narrow.png
